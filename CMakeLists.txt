@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(metree VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact reference implementation of the mixed element tree mesh generator")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(METREE_BUILD_TESTS "Build the unit and property tests" ON)
+option(METREE_BUILD_PROOFS "Build the exhaustive proof programs in proofs/" ON)
+option(METREE_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang with -fsanitize=fuzzer)" OFF)
+option(METREE_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+
+include(cmake/metree_options.cmake)
+
+# GMP rationals are the exact number type (include/metree/kernel/number.hpp); CGAL supplies the
+# kernel and predicates over them. Boost comes with CGAL.
+find_package(CGAL 5.5 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+
+add_subdirectory(src)
+
+if(METREE_BUILD_TESTS OR METREE_BUILD_PROOFS)
+  enable_testing()
+endif()
+if(METREE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(METREE_BUILD_PROOFS)
+  add_subdirectory(proofs)
+endif()
+add_subdirectory(fuzz)

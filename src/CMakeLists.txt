@@ -1,0 +1,22 @@
+# One library, one folder per pipeline stage. Dependencies run one way: kernel -> element -> ...
+add_library(metree
+  kernel/decimal.cpp
+  kernel/lattice.cpp
+  kernel/polytope.cpp
+  element/symmetry.cpp
+  element/element.cpp
+  element/split.cpp
+)
+add_library(metree::metree ALIAS metree)
+target_include_directories(metree PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_link_libraries(metree PUBLIC CGAL::CGAL PkgConfig::GMPXX PRIVATE metree_warnings)
+target_compile_definitions(metree PUBLIC CGAL_USE_GMPXX=1)
+
+configure_file(${PROJECT_SOURCE_DIR}/include/metree/version.hpp.in
+               ${PROJECT_BINARY_DIR}/include/metree/version.hpp @ONLY)
+
+add_executable(metree_cli cli/main.cpp)
+set_target_properties(metree_cli PROPERTIES OUTPUT_NAME metree RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings)

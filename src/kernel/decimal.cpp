@@ -1,0 +1,116 @@
+#include "metree/kernel/decimal.hpp"
+
+#include <cctype>
+#include <string>
+
+#include "metree/kernel/errors.hpp"
+
+namespace metree {
+
+std::string to_exact_string(const Rational& value) {
+  Rational v = value;
+  v.canonicalize();
+  if (v.get_den() == 1) return v.get_num().get_str();
+  return v.get_num().get_str() + "/" + v.get_den().get_str();
+}
+
+namespace {
+
+[[noreturn]] void refuse(std::string_view text, const std::string& why) {
+  throw Input_error("not an exact number: \"" + std::string(text) + "\": " + why);
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Reads a run of decimal digits starting at `pos`; returns them (possibly empty).
+std::string_view digits_at(std::string_view text, std::size_t& pos) {
+  const std::size_t start = pos;
+  while (pos < text.size() && is_digit(text[pos])) ++pos;
+  return text.substr(start, pos - start);
+}
+
+Rational power_of_ten(long exponent) {
+  mpz_class p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
+  return exponent < 0 ? Rational(mpz_class(1), p) : Rational(p);
+}
+
+std::string describe_character(char c) {
+  if (std::isprint(static_cast<unsigned char>(c))) return std::string("'") + c + "'";
+  return "byte " + std::to_string(static_cast<unsigned>(static_cast<unsigned char>(c)));
+}
+
+}  // namespace
+
+Rational parse_rational(std::string_view text) {
+  if (text.empty()) refuse(text, "the text is empty");
+  if (text.size() > max_number_length)
+    refuse(text.substr(0, 40), "longer than " + std::to_string(max_number_length) + " characters");
+
+  std::size_t pos = 0;
+  bool negative = false;
+  if (text[pos] == '+' || text[pos] == '-') negative = text[pos++] == '-';
+
+  const std::string_view integer = digits_at(text, pos);
+  if (integer.empty()) {
+    if (pos < text.size() && (std::isalpha(static_cast<unsigned char>(text[pos]))))
+      refuse(text, "only finite decimal numbers and fractions p/q are accepted");
+    refuse(text, pos < text.size() ? "expected a digit at " + describe_character(text[pos])
+                                   : "expected a digit after the sign");
+  }
+  if (pos < text.size() && (text[pos] == 'x' || text[pos] == 'X'))
+    refuse(text, "hexadecimal numbers are not accepted");
+
+  Rational value;
+  if (pos < text.size() && text[pos] == '/') {
+    ++pos;
+    const std::string_view denominator = digits_at(text, pos);
+    if (denominator.empty()) refuse(text, "expected the digits of a denominator after '/'");
+    if (pos != text.size()) refuse(text, "unexpected " + describe_character(text[pos]) + " after the fraction");
+    const mpz_class den(std::string(denominator), 10);
+    if (den == 0) refuse(text, "the denominator is zero");
+    value = Rational(mpz_class(std::string(integer), 10), den);
+    value.canonicalize();
+    return negative ? Rational(-value) : value;
+  }
+
+  std::string mantissa(integer);
+  if (pos < text.size() && text[pos] == ',')
+    refuse(text, "a decimal comma is not accepted; write a decimal point");
+  if (pos < text.size() && text[pos] == '.') {
+    ++pos;
+    const std::string_view fraction = digits_at(text, pos);
+    if (fraction.empty()) refuse(text, "expected digits after the decimal point");
+    mantissa += fraction;
+  }
+  // The value is mantissa * 10^(exponent - fraction digits).
+  long exponent = -static_cast<long>(mantissa.size() - integer.size());
+  if (pos < text.size() && (text[pos] == 'e' || text[pos] == 'E')) {
+    ++pos;
+    bool negative_exponent = false;
+    if (pos < text.size() && (text[pos] == '+' || text[pos] == '-')) negative_exponent = text[pos++] == '-';
+    const std::string_view exponent_digits = digits_at(text, pos);
+    if (exponent_digits.empty()) refuse(text, "expected the digits of an exponent");
+    if (exponent_digits.size() > 6) refuse(text, "the exponent exceeds the supported range");
+    const long e = std::stol(std::string(exponent_digits));
+    exponent += negative_exponent ? -e : e;
+  }
+  if (pos != text.size()) refuse(text, "unexpected " + describe_character(text[pos]) + " after the number");
+
+  mpz_class m(mantissa, 10);
+  if (m != 0) {
+    // The exponent of the leading digit decides the range: 1e999999 and 1e-999999 are refused,
+    // whatever the number of trailing zeros written.
+    std::size_t leading_zeros = 0;
+    while (leading_zeros + 1 < mantissa.size() && mantissa[leading_zeros] == '0') ++leading_zeros;
+    const long leading_exponent = exponent + static_cast<long>(mantissa.size() - leading_zeros) - 1;
+    if (leading_exponent > max_decimal_exponent || leading_exponent < -max_decimal_exponent)
+      refuse(text, "the magnitude exceeds the supported range of 10^-" + std::to_string(max_decimal_exponent) +
+                       " to 10^" + std::to_string(max_decimal_exponent));
+    value = Rational(m) * power_of_ten(exponent);
+    value.canonicalize();
+  }
+  return negative ? Rational(-value) : value;
+}
+
+}  // namespace metree
