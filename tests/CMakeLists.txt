@@ -1,2 +1,21 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+
+# One test executable per pipeline stage, labelled with the stage (ctest -L element).
+# RapidCheck reads its settings from RC_PARAMS; ctest sets a fixed seed-free configuration so that
+# every run explores new cases, and a failure prints the seed to replay it.
+function(metree_stage_tests stage)
+  add_executable(metree_${stage}_tests ${ARGN})
+  target_link_libraries(metree_${stage}_tests PRIVATE metree::metree metree_warnings
+                        GTest::gtest_main rapidcheck rapidcheck_gtest)
+  gtest_discover_tests(metree_${stage}_tests
+    TEST_PREFIX "${stage}."
+    PROPERTIES LABELS "${stage}" ENVIRONMENT "RC_PARAMS=${METREE_RC_PARAMS}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(METREE_RC_PARAMS "max_success=300" CACHE STRING "RapidCheck parameters for the property tests")
+
 add_subdirectory(kernel)
 add_subdirectory(element)

@@ -106,7 +106,7 @@ const Orientation_table& orientations(Element_type type) {
 }
 
 Rational unit_fraction(Lattice_coordinate numerator, Lattice_coordinate denominator) {
-  return Rational(mpz_class(static_cast<long>(numerator)), mpz_class(static_cast<long>(denominator)));
+  return make_rational(numerator, denominator);
 }
 
 }  // namespace

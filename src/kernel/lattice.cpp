@@ -81,9 +81,7 @@ Rational Lattice_frame::physical(int axis, Lattice_coordinate c) const {
   const Lattice_coordinate offset = c % unit;
   const auto i = static_cast<std::size_t>(index);
   if (offset == 0) return l[i];
-  Rational fraction(mpz_class(static_cast<long>(offset)), mpz_class(static_cast<long>(unit)));
-  fraction.canonicalize();
-  return Rational(l[i] + (l[i + 1] - l[i]) * fraction);
+  return Rational(l[i] + (l[i + 1] - l[i]) * make_rational(offset, unit));
 }
 
 Point_3 Lattice_frame::physical(const Lattice_point& p) const {

@@ -28,6 +28,14 @@ using Point_3 = Kernel::Point_3;
 using Vector_3 = Kernel::Vector_3;
 using Plane_3 = Kernel::Plane_3;
 
+/// numerator / denominator in lowest terms (GMP requires canonical rationals for arithmetic).
+/// \pre denominator != 0
+inline Rational make_rational(long numerator, long denominator) {
+  Rational r{mpz_class(numerator), mpz_class(denominator)};
+  r.canonicalize();
+  return r;
+}
+
 /// The exact text of a rational: "p" for integers, "p/q" in lowest terms otherwise.
 std::string to_exact_string(const Rational& value);
 
