@@ -22,9 +22,8 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_subdirectory(src)
 
-if(METREE_BUILD_TESTS OR METREE_BUILD_PROOFS)
-  enable_testing()
-endif()
+# Always: the fuzz corpus replays are tests in every build tree, the fuzz preset's included.
+enable_testing()
 if(METREE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,12 +1,6 @@
-# One library, one folder per pipeline stage. Dependencies run one way: kernel -> element -> ...
-add_library(metree
-  kernel/decimal.cpp
-  kernel/lattice.cpp
-  kernel/polytope.cpp
-  element/symmetry.cpp
-  element/element.cpp
-  element/split.cpp
-)
+# One library, one folder per pipeline stage, each adding its sources with target_sources.
+# Dependencies run one way along the pipeline: kernel -> element -> geometry -> forest -> balance -> ...
+add_library(metree)
 add_library(metree::metree ALIAS metree)
 target_include_directories(metree PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -16,6 +10,13 @@ target_compile_definitions(metree PUBLIC CGAL_USE_GMPXX=1)
 
 configure_file(${PROJECT_SOURCE_DIR}/include/metree/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/metree/version.hpp @ONLY)
+
+# The stages, in pipeline order; a stage folder exists once its work has started.
+foreach(stage kernel element geometry forest balance tessellate voronoi io check)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
 
 add_executable(metree_cli cli/main.cpp)
 set_target_properties(metree_cli PROPERTIES OUTPUT_NAME metree RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,8 +3,8 @@ find_package(rapidcheck REQUIRED)
 include(GoogleTest)
 
 # One test executable per pipeline stage, labelled with the stage (ctest -L element).
-# RapidCheck reads its settings from RC_PARAMS; ctest sets a fixed seed-free configuration so that
-# every run explores new cases, and a failure prints the seed to replay it.
+# RapidCheck reads its settings from RC_PARAMS (METREE_RC_PARAMS below). The seed is new on every run,
+# so each run explores new cases; a failure prints the seed and a `reproduce` string to replay it.
 function(metree_stage_tests stage)
   add_executable(metree_${stage}_tests ${ARGN})
   target_link_libraries(metree_${stage}_tests PRIVATE metree::metree metree_warnings
@@ -17,5 +17,8 @@ endfunction()
 
 set(METREE_RC_PARAMS "max_success=300" CACHE STRING "RapidCheck parameters for the property tests")
 
-add_subdirectory(kernel)
-add_subdirectory(element)
+foreach(stage kernel element geometry forest balance tessellate voronoi io check cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()

@@ -101,8 +101,22 @@ static_assert(orientation_tables[1].count == 12, "a prism has 12 orientations");
 static_assert(orientation_tables[2].count == 24, "a pyramid has 24 orientations");
 static_assert(mask_of(prism_topology) == 0xBB && mask_of(pyramid_topology) == 0x8F);
 
+void check_type(Element_type type) {
+  if (static_cast<unsigned>(type) > 2)
+    throw Input_error("element type " + std::to_string(static_cast<unsigned>(type)) + " is unknown");
+}
+
 const Orientation_table& orientations(Element_type type) {
+  check_type(type);
   return orientation_tables[static_cast<std::size_t>(type)];
+}
+
+const Orientation_table& checked_orientations(Element_type type, int orientation) {
+  const auto& table = orientations(type);
+  if (orientation < 0 || orientation >= table.count)
+    throw Input_error("orientation " + std::to_string(orientation) + " of a " + to_string(type) +
+                      " is out of range 0.." + std::to_string(table.count - 1));
+  return table;
 }
 
 Rational unit_fraction(Lattice_coordinate numerator, Lattice_coordinate denominator) {
@@ -137,17 +151,18 @@ const Element_topology& topology(Element_type type) {
     case Element_type::prism: return prism_topology;
     case Element_type::pyramid: return pyramid_topology;
   }
+  check_type(type);
   throw Internal_error("unknown element type");
 }
 
 int orientation_count(Element_type type) { return orientations(type).count; }
 
 Corner_mask corner_mask(Element_type type, int orientation) {
-  return orientations(type).mask.at(static_cast<std::size_t>(orientation));
+  return checked_orientations(type, orientation).mask[static_cast<std::size_t>(orientation)];
 }
 
 Cube_symmetry orientation_symmetry(Element_type type, int orientation) {
-  return Cube_symmetry::from_index(orientations(type).symmetry.at(static_cast<std::size_t>(orientation)));
+  return Cube_symmetry::from_index(checked_orientations(type, orientation).symmetry[static_cast<std::size_t>(orientation)]);
 }
 
 std::optional<int> orientation_of(Element_type type, Corner_mask corners) {
@@ -164,10 +179,7 @@ std::optional<std::pair<Element_type, int>> element_of_corners(Corner_mask corne
 }
 
 void validate(const Element& e) {
-  if (static_cast<int>(e.type) > 2) throw Input_error("element type " + std::to_string(static_cast<int>(e.type)) + " is unknown");
-  if (e.orientation >= orientation_count(e.type))
-    throw Input_error(std::string("orientation ") + std::to_string(e.orientation) + " of a " + to_string(e.type) +
-                      " is out of range 0.." + std::to_string(orientation_count(e.type) - 1));
+  checked_orientations(e.type, e.orientation);
   for (int axis = 0; axis < 3; ++axis)
     if (!(e.box.min[axis] < e.box.max[axis]))
       throw Input_error("element box " + to_string(e.box.min) + " - " + to_string(e.box.max) +

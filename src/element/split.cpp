@@ -78,15 +78,18 @@ constexpr const char* local_axis_names = "uvw";
 }  // namespace
 
 const Split_rule& split_rule(Element_type type, Axis_set local_axes) {
+  if (static_cast<unsigned>(type) > 2) throw std::invalid_argument("unknown element type");
   if (local_axes.is_empty()) throw std::invalid_argument("a split needs at least one axis");
   return rules(type)[local_axes.bits() - 1];
 }
 
 bool is_closed_split(const Element& e, Axis_set axes) {
+  validate(e);
   return split_rule(e.type, orientation_symmetry(e).pull_axes(axes)).is_closed;
 }
 
 Axis_set smallest_closed_superset(const Element& e, Axis_set axes) {
+  validate(e);
   const Cube_symmetry s = orientation_symmetry(e);
   return s.push_axes(split_rule(e.type, s.pull_axes(axes)).closed_superset);
 }
@@ -130,6 +133,16 @@ Children split(const Element& e, Axis_set axes) {
     child.orientation = static_cast<std::uint8_t>(*o);
     children.push_back(child);
   }
+#if METREE_EXPENSIVE_CHECKS
+  // Postcondition (Theorem 5 (ii)): the children fill the parent exactly and stay inside it.
+  Rational sum = 0;
+  for (const auto& child : children) {
+    sum += volume(child);
+    for (const auto& v : vertices(child))
+      if (side_of(e, to_rational(v)) > 0) throw Internal_error("split: a child of " + to_string(e) + " leaves its parent");
+  }
+  if (sum != volume(e)) throw Internal_error("split: the children of " + to_string(e) + " do not fill it");
+#endif
   return children;
 }
 

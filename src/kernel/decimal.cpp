@@ -40,6 +40,23 @@ std::string describe_character(char c) {
   return "byte " + std::to_string(static_cast<unsigned>(static_cast<unsigned char>(c)));
 }
 
+std::string magnitude_reason() {
+  return "the magnitude exceeds the supported range of 10^-" + std::to_string(max_decimal_exponent) +
+         " to 10^" + std::to_string(max_decimal_exponent + 1) + " (exclusive)";
+}
+
+// The limits hold for the value, whichever way it was written, so that its exact text
+// (to_exact_string) is always accepted again.
+void check_value_limits(std::string_view text, const Rational& value) {
+  if (value == 0) return;
+  const Rational magnitude = abs(value);
+  if (magnitude < power_of_ten(-max_decimal_exponent) || magnitude >= power_of_ten(max_decimal_exponent + 1))
+    refuse(text, magnitude_reason());
+  if (magnitude.get_num().get_str().size() > max_value_digits || magnitude.get_den().get_str().size() > max_value_digits)
+    refuse(text, "the numerator or denominator in lowest terms has more than " + std::to_string(max_value_digits) +
+                     " digits");
+}
+
 }  // namespace
 
 Rational parse_rational(std::string_view text) {
@@ -71,6 +88,7 @@ Rational parse_rational(std::string_view text) {
     if (den == 0) refuse(text, "the denominator is zero");
     value = Rational(mpz_class(std::string(integer), 10), den);
     value.canonicalize();
+    check_value_limits(text, value);
     return negative ? Rational(-value) : value;
   }
 
@@ -85,30 +103,34 @@ Rational parse_rational(std::string_view text) {
   }
   // The value is mantissa * 10^(exponent - fraction digits).
   long exponent = -static_cast<long>(mantissa.size() - integer.size());
+  bool huge_exponent = false;
   if (pos < text.size() && (text[pos] == 'e' || text[pos] == 'E')) {
     ++pos;
     bool negative_exponent = false;
     if (pos < text.size() && (text[pos] == '+' || text[pos] == '-')) negative_exponent = text[pos++] == '-';
-    const std::string_view exponent_digits = digits_at(text, pos);
+    std::string_view exponent_digits = digits_at(text, pos);
     if (exponent_digits.empty()) refuse(text, "expected the digits of an exponent");
-    if (exponent_digits.size() > 6) refuse(text, "the exponent exceeds the supported range");
-    const long e = std::stol(std::string(exponent_digits));
+    while (exponent_digits.size() > 1 && exponent_digits[0] == '0') exponent_digits.remove_prefix(1);
+    // An exponent of seven or more digits is beyond any supported magnitude (unless the mantissa is 0).
+    huge_exponent = exponent_digits.size() > 6;
+    const long e = huge_exponent ? 0 : std::stol(std::string(exponent_digits));
     exponent += negative_exponent ? -e : e;
   }
   if (pos != text.size()) refuse(text, "unexpected " + describe_character(text[pos]) + " after the number");
 
   mpz_class m(mantissa, 10);
   if (m != 0) {
+    if (huge_exponent) refuse(text, magnitude_reason());
     // The exponent of the leading digit decides the range: 1e999999 and 1e-999999 are refused,
     // whatever the number of trailing zeros written.
     std::size_t leading_zeros = 0;
     while (leading_zeros + 1 < mantissa.size() && mantissa[leading_zeros] == '0') ++leading_zeros;
     const long leading_exponent = exponent + static_cast<long>(mantissa.size() - leading_zeros) - 1;
     if (leading_exponent > max_decimal_exponent || leading_exponent < -max_decimal_exponent)
-      refuse(text, "the magnitude exceeds the supported range of 10^-" + std::to_string(max_decimal_exponent) +
-                       " to 10^" + std::to_string(max_decimal_exponent));
+      refuse(text, magnitude_reason());
     value = Rational(m) * power_of_ten(exponent);
     value.canonicalize();
+    check_value_limits(text, value);
   }
   return negative ? Rational(-value) : value;
 }

@@ -27,12 +27,13 @@ Lattice_coordinate checked_mul(Lattice_coordinate a, Lattice_coordinate b, const
 Lattice_point midpoint(const Lattice_point& a, const Lattice_point& b) {
   Lattice_point m;
   for (int axis = 0; axis < 3; ++axis) {
-    const Lattice_coordinate sum = checked_add(a[axis], b[axis], "midpoint");
-    if (sum % 2 != 0)
+    if ((a[axis] & 1) != (b[axis] & 1))
       throw Limit_error("maximum depth reached: the midpoint of " + to_string(a) + " and " + to_string(b) +
                         " is not on the lattice; an edge would be split more often than the maximum depth "
                         "allows (raise --max-depth)");
-    m[axis] = sum / 2;
+    // Same parity r: (a - r) / 2 + (b - r) / 2 + r is exact and cannot overflow, unlike (a + b) / 2.
+    const Lattice_coordinate r = a[axis] & 1;
+    m[axis] = (a[axis] - r) / 2 + (b[axis] - r) / 2 + r;
   }
   return m;
 }

@@ -145,6 +145,10 @@ TEST(Element, ValidateRefusesBrokenElements) {
   EXPECT_THROW(validate(Element{Element_type::prism, 12, test_box}), Input_error);
   EXPECT_THROW(validate(Element{Element_type::pyramid, 24, test_box}), Input_error);
   EXPECT_THROW(validate(Element{Element_type::brick, 1, test_box}), Input_error);
+  EXPECT_THROW(corner_mask(Element_type::prism, 12), Input_error);
+  EXPECT_THROW(orientation_symmetry(Element_type::pyramid, 24), Input_error);
+  EXPECT_THROW(corner_mask(static_cast<Element_type>(3), 0), Input_error);
+  EXPECT_THROW(is_closed_split(Element{Element_type::prism, 40, test_box}, Axis_set::all()), Input_error);
   Lattice_box flat = test_box;
   flat.max[1] = 0;
   EXPECT_THROW(validate(Element{Element_type::brick, 0, flat}), Input_error);

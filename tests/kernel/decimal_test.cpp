@@ -30,7 +30,17 @@ INSTANTIATE_TEST_SUITE_P(
                       Accepted{"1e3", 1000, 1}, Accepted{"1E+3", 1000, 1}, Accepted{"12.50", 25, 2},
                       Accepted{"0.1", 1, 10}, Accepted{"3.0e-1", 3, 10}, Accepted{"000.5", 1, 2},
                       Accepted{"1e-6", 1, 1000000}, Accepted{"0/5", 0, 1}, Accepted{"1000e-3", 1, 1},
-                      Accepted{"0e999999", 0, 1}));
+                      Accepted{"0e999999", 0, 1}, Accepted{"1e0001", 10, 1}, Accepted{"25e-0000002", 1, 4}));
+
+TEST(Kernel, LimitsHoldForTheValueWhicheverWayItIsWritten) {
+  const std::string zeros(1001, '0');
+  EXPECT_THROW(parse_rational("1" + zeros + "/1"), Input_error);      // 10^1001 as a fraction
+  EXPECT_THROW(parse_rational("1/1" + zeros), Input_error);           // 10^-1001 as a fraction
+  EXPECT_NO_THROW(parse_rational("9.99e1000"));                       // below 10^1001
+  EXPECT_NO_THROW(parse_rational("1e-1000"));
+  // 1.000...0001e-1000 has a 2550-digit denominator in lowest terms: more than max_value_digits.
+  EXPECT_THROW(parse_rational("1." + std::string(1548, '0') + "1e-1000"), Input_error);
+}
 
 struct Refused {
   const char* text;

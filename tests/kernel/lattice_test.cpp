@@ -29,7 +29,10 @@ TEST(Lattice, OddMidpointMeansDepthExhausted) {
 
 TEST(Lattice, OverflowIsAnErrorNotWrapAround) {
   constexpr auto big = std::numeric_limits<Lattice_coordinate>::max();
-  EXPECT_THROW(midpoint(point(big, 0, 0), point(big, 0, 0)), Limit_error);
+  // The midpoint of two representable points is representable, even where their sum is not.
+  EXPECT_EQ(midpoint(point(big - 1, 0, 0), point(big - 1, 0, 0)), point(big - 1, 0, 0));
+  EXPECT_EQ(midpoint(point(big, -big, 0), point(big - 2, -big + 2, 0)), point(big - 1, -big + 1, 0));
+  EXPECT_EQ(midpoint(point(-big - 1, 0, 0), point(-big + 1, 0, 0)), point(-big, 0, 0));
   EXPECT_THROW(checked_mul(big / 2 + 1, 2, "test"), Limit_error);
   EXPECT_THROW(checked_add(big, 1, "test"), Limit_error);
   EXPECT_EQ(checked_add(big - 1, 1, "test"), big);

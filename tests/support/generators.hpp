@@ -29,7 +29,10 @@ inline rc::Gen<Lattice_box> lattice_box(int min_exponent = 6) {
   const auto extent = rc::gen::apply(
       [](Lattice_coordinate m, int k) { return m << k; }, rc::gen::inRange<Lattice_coordinate>(1, 16),
       rc::gen::inRange(min_exponent, 41));
-  const auto coordinate = rc::gen::inRange<Lattice_coordinate>(-(Lattice_coordinate{1} << 50), Lattice_coordinate{1} << 50);
+  // Magnitude and sign separately, so that counterexamples shrink towards the origin.
+  const auto coordinate = rc::gen::apply([](Lattice_coordinate magnitude, bool negative) { return negative ? -magnitude : magnitude; },
+                                         rc::gen::inRange<Lattice_coordinate>(0, Lattice_coordinate{1} << 50),
+                                         rc::gen::arbitrary<bool>());
   return rc::gen::apply(
       [](Lattice_coordinate x, Lattice_coordinate y, Lattice_coordinate z, Lattice_coordinate ex,
          Lattice_coordinate ey, Lattice_coordinate ez) {

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer harness for a bounded time on a temporary copy of its seed corpus.
+#
+#   fuzz/run.sh BUILD_DIR [SECONDS]       (SECONDS per harness, default 30)
+#
+# BUILD_DIR is a tree configured with -DMETREE_BUILD_FUZZERS=ON (clang), e.g. build/fuzz-clang. The
+# committed corpus fuzz/corpus/<stage>/ is copied, so it never grows; new inputs and crash artifacts
+# stay in a temporary directory, which is kept and printed when something is found and removed
+# otherwise. Exit status: 0 when no harness found anything, 1 on a finding (crash, failed oracle,
+# timeout, out-of-memory, or a fuzzer that did not stop in time), 2 on a usage error.
+set -u -o pipefail
+
+usage() { echo "usage: $0 BUILD_DIR [SECONDS]" >&2; exit 2; }
+[ $# -ge 1 ] && [ $# -le 2 ] || usage
+build_dir=$1
+seconds=${2:-30}
+case $seconds in '' | *[!0-9]*) usage ;; esac
+[ "$seconds" -ge 1 ] || usage
+
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+work=$(mktemp -d "${TMPDIR:-/tmp}/metree-fuzz.XXXXXX") || exit 1
+
+# Longest input per harness: element inputs are a few dozen bytes; number texts reach the parser's
+# 4096-character limit.
+declare -A max_len=([element]=256 [kernel]=4200)
+
+# UBSan reports become crashes. ASan's leak checker stays off (GMP keeps its allocations); a small
+# quarantine and short allocation stacks make the GMP-heavy element harness about 2.5 times faster.
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_stacktrace=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:quarantine_size_mb=32:malloc_context_size=2}
+
+found=0
+for stage in element kernel; do
+  binary=$build_dir/fuzz/${stage}_fuzzer
+  if [ ! -x "$binary" ]; then
+    echo "error: $binary not found: configure $build_dir with -DMETREE_BUILD_FUZZERS=ON and build it" >&2
+    found=1
+    continue
+  fi
+  corpus=$work/$stage/corpus
+  artifacts=$work/$stage/artifacts
+  mkdir -p "$corpus" "$artifacts"
+  if ! cp "$source_dir/corpus/$stage/"* "$corpus/" 2>/dev/null || [ -z "$(ls -A "$corpus")" ]; then
+    echo "error: seed corpus $source_dir/corpus/$stage is empty or missing" >&2
+    found=1
+    continue
+  fi
+  log=$work/$stage/fuzz.log
+  echo "== $stage: ${seconds}s, seeds $(ls "$corpus" | wc -l), log $log"
+  # libFuzzer stops itself after -max_total_time; the outer timeout is the backstop (a hang in a
+  # single input is caught by -timeout before that).
+  timeout --kill-after=10 $((seconds + 60)) "$binary" \
+    -max_total_time="$seconds" -max_len="${max_len[$stage]}" -timeout=20 -rss_limit_mb=4096 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1
+  status=$?
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  speed=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  coverage=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9]+[a-zA-Z]*')
+  echo "   exit $status, ${runs:-?} runs, ${speed:-?} execs/s, ${coverage:-no coverage line}, corpus now $(ls "$corpus" | wc -l) files"
+  if [ "$status" -ne 0 ] || [ -n "$(ls -A "$artifacts")" ]; then
+    found=1
+    [ "$status" -ge 124 ] && [ "$status" -le 137 ] && echo "   the fuzzer did not stop in time (timeout status $status)"
+    echo "   FINDING: artifacts in $artifacts:"
+    ls -l "$artifacts" | sed 's/^/     /'
+    echo "   --- the report in $log ---"
+    # The harness's own message (a failed oracle) or the sanitizer's, then libFuzzer's summary.
+    sed -n '/metree fuzz: oracle failed\|ERROR: AddressSanitizer\|runtime error:\|ERROR: libFuzzer/,$p' "$log" |
+      grep -v '^ *#[0-9]\+ 0x' | head -45 | sed 's/^/   | /'
+    echo "   replay: $build_dir/fuzz/${stage}_fuzzer_replay $artifacts/<file>"
+  fi
+done
+
+if [ "$found" -ne 0 ]; then
+  echo "fuzz/run.sh: FINDINGS (kept in $work)"
+  exit 1
+fi
+rm -rf "$work"
+echo "fuzz/run.sh: no findings"

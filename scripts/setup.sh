@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs what metree needs to build and test, from Debian 12's packages only. Idempotent: it asks
+# apt only for what is missing and prints nothing when everything is there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config  # the toolchain
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # exact kernel: CGAL over GMP rationals
+  librapidcheck-dev libgtest-dev                   # property and unit tests
+  clang-14 libclang-rt-14-dev                      # libFuzzer harnesses
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,1 @@
+target_sources(metree PRIVATE symmetry.cpp element.cpp split.cpp)

@@ -1,0 +1,1 @@
+target_sources(metree PRIVATE decimal.cpp lattice.cpp polytope.cpp)
