@@ -1,0 +1,86 @@
+#pragma once
+// The device as read from its file (Algorithm 1's Read_Device_Geometry): material regions, each a box,
+// an extruded polygon or a closed polyhedron, with exact rational coordinates in micrometres.
+#include <array>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "metree/kernel/errors.hpp"
+#include "metree/kernel/polytope.hpp"
+
+namespace metree {
+
+/// Where something was written: file, 1-based line and column (0 when unknown).
+struct Source_location {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+/// `box = { min = [...], max = [...] }`.
+struct Box_shape {
+  Rational_point min, max;
+};
+
+/// `extrude = { axis, from, to, polygon }`: the polygon lies in the plane of the two other axes, its
+/// points given in (x, y, z) order without the extrusion axis ((x, z) for axis y).
+struct Extrusion_shape {
+  int axis = 2;
+  Rational from, to;
+  std::vector<std::array<Rational, 2>> polygon;
+};
+
+/// `polyhedron = { vertices, faces }`: faces are cycles of vertex indices.
+struct Polyhedron_shape {
+  std::vector<Rational_point> vertices;
+  std::vector<std::vector<int>> faces;
+};
+
+using Region_shape = std::variant<Box_shape, Extrusion_shape, Polyhedron_shape>;
+
+struct Region {
+  std::string name;      // unique, [A-Za-z0-9_.-]+
+  std::string material;
+  Region_shape shape;
+  Source_location location;  // of the [[region]] table
+};
+
+struct Device {
+  std::string name;
+  std::vector<Region> regions;
+  Source_location location;
+};
+
+/// One problem found in an input: `file:line: error[CODE]: message`.
+struct Diagnostic {
+  Source_location location;
+  std::string code;     // e.g. "E0101"; docs/geometry.md lists every code
+  std::string message;  // what is wrong and where (region, face, point)
+};
+
+std::string to_string(const Diagnostic& d);
+
+/// An input with one or more problems; what() holds every diagnostic, one per line.
+class Device_error : public Input_error {
+ public:
+  explicit Device_error(std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// A region's boundary as a polyhedron: exact vertices and planar faces, each a cycle of vertex
+/// indices counter-clockwise seen from outside. Boxes give 8 vertices and 6 faces; an extrusion of an
+/// n-gon 2n vertices, n side faces and the two caps.
+struct Region_polyhedron {
+  std::vector<Rational_point> vertices;
+  std::vector<std::vector<int>> faces;
+};
+
+/// The boundary of a region's shape. For an extrusion the polygon's orientation is normalised so that
+/// faces point outward; a polyhedron is returned as written (validation checks its orientation).
+Region_polyhedron boundary(const Region_shape& shape);
+
+}  // namespace metree
