@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config  # the toolchain
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # exact kernel: CGAL over GMP rationals
+  libtomlplusplus-dev                              # device files (TOML)
   librapidcheck-dev libgtest-dev                   # property and unit tests
   clang-14 libclang-rt-14-dev                      # libFuzzer harnesses
 )

@@ -2,6 +2,7 @@
 # Sets up, builds and runs every test: unit and property tests of each stage, the proofs in proofs/,
 # the fuzz corpora replayed, and - where clang's libFuzzer is present - each fuzz harness for a bounded
 # time on a copy of its seed corpus (METREE_FUZZ_SECONDS, default 30 s per harness; 0 skips it).
+# ctest runs last, so that its summary closes the output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,7 +10,6 @@ bash scripts/setup.sh
 preset=${METREE_PRESET:-ci}
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
-ctest --preset "$preset"
 
 seconds=${METREE_FUZZ_SECONDS:-30}
 if [ "$seconds" != 0 ] && command -v clang++-14 >/dev/null; then
@@ -17,4 +17,5 @@ if [ "$seconds" != 0 ] && command -v clang++-14 >/dev/null; then
   cmake --build --preset fuzz
   bash fuzz/run.sh build/fuzz "$seconds"
 fi
-echo "all tests passed"
+
+ctest --preset "$preset"
