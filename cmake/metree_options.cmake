@@ -1,9 +1,10 @@
 # Compiler settings shared by every target of ours. Warnings are errors for our own code only:
-# third-party headers (CGAL, Boost, GMP, RapidCheck) come in as system headers.
+# third-party headers (CGAL, Boost, GMP, RapidCheck) come in as system headers. is
+# left out: gcc 12 reports false positives inside std::string as inlined from CLI11 at -O2.
 add_library(metree_warnings INTERFACE)
 target_compile_options(metree_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-  -Wunused -Woverloaded-virtual -Wnull-dereference -Wformat=2 -Werror)
+  -Wunused -Woverloaded-virtual -Wformat=2 -Werror)
 
 if(METREE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -14,3 +14,17 @@ set_tests_properties(proof.closure PROPERTIES
   LABELS proof
   FAIL_REGULAR_EXPRESSION "(^|\n)refuted "
   TIMEOUT 120)
+
+# patterns: the pattern table of cut cells (Section 4.2.2, Figure 13): atoms of the six diagonal planes,
+# the exact covers of atom sets by the 37 shapes, and decompose() against the derivation on all 2^24
+# atom sets (proofs/patterns.md). Reuses the first-principles shapes of closure_derivation.
+add_executable(metree_proof_patterns patterns.cpp closure_derivation.cpp)
+set_target_properties(metree_proof_patterns PROPERTIES
+  OUTPUT_NAME patterns
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/proofs)
+target_link_libraries(metree_proof_patterns PRIVATE metree::metree metree_warnings)
+add_test(NAME proof.patterns COMMAND metree_proof_patterns)
+set_tests_properties(proof.patterns PROPERTIES
+  LABELS proof
+  FAIL_REGULAR_EXPRESSION "(^|\n)refuted "
+  TIMEOUT 120)

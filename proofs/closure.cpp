@@ -11,13 +11,13 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "claims.hpp"
 #include "closure_derivation.hpp"
 #include "metree/element/split.hpp"
 
@@ -25,34 +25,9 @@ namespace {
 
 using namespace closure;
 
-// ---------------------------------------------------------------------------------------------------
-// Claims
-
-struct Claim {
-  std::string id;
-  std::string statement;
-  long cases = 0;
-  long failures = 0;
-  std::string counterexample;
-
-  template <class Why>
-  void check(bool ok, Why&& why) {
-    ++cases;
-    if (ok) return;
-    if (failures == 0) counterexample = why();
-    ++failures;
-  }
-};
-
-std::deque<Claim> claims;  // a deque: references to earlier claims stay valid
-
-Claim& claim(std::string id, std::string statement) {
-  Claim c;
-  c.id = std::move(id);
-  c.statement = std::move(statement);
-  claims.push_back(std::move(c));
-  return claims.back();
-}
+// Claims are kept in proofs/claims.hpp.
+using metree::proofs::Claim;
+using metree::proofs::claim;
 
 // ---------------------------------------------------------------------------------------------------
 // The derived splits of every shape across every non-empty axis set
@@ -712,7 +687,7 @@ void check_library(const Derivation& d) {
 }  // namespace
 
 int main() {
-  try {
+  return metree::proofs::run_proof("CLOSE-RUN", [] {
     const Derivation d = derive();
     print_table(d);
     prove_symmetries_and_orbits(d);
@@ -720,23 +695,5 @@ int main() {
     prove_split_table(d);
     prove_children(d);
     check_library(d);
-  } catch (const std::exception& x) {
-    std::cout << "refuted CLOSE-RUN: the proof stopped with an exception: " << x.what() << "\n0 proved, 1 refuted\n";
-    return 1;
-  }
-  int proved = 0, refuted = 0;
-  for (const Claim& c : claims) {
-    if (c.failures == 0 && c.cases > 0) {
-      ++proved;
-      std::cout << "proved " << c.id << ": " << c.statement << " [" << c.cases << " checks]\n";
-    } else {
-      ++refuted;
-      std::cout << "refuted " << c.id << ": "
-                << (c.cases == 0 ? "no case was checked" : c.counterexample + " [" + std::to_string(c.failures) +
-                                                              " of " + std::to_string(c.cases) + " checks fail]")
-                << "\n";
-    }
-  }
-  std::cout << proved << " proved, " << refuted << " refuted\n";
-  return refuted == 0 ? 0 : 1;
+  });
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sets up, builds metree and runs the main job on the bundled example. Until the mesher exists the
-# main job is printing the refinement table of the three macro-element types.
+# Sets up, builds metree and runs the main job on the bundled examples: until the mesher exists that is
+# fitting each example device with macro-elements (Section 4.2), after the split table of Section 3.3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -8,3 +8,8 @@ cmake --preset dev >/dev/null
 cmake --build --preset dev
 ./build/dev/metree --version
 ./build/dev/metree explain refinement
+for example in examples/*.toml; do
+  echo
+  echo "\$ metree fit $example"
+  ./build/dev/metree fit "$example"
+done

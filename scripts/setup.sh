@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config  # the toolchain
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # exact kernel: CGAL over GMP rationals
-  libtomlplusplus-dev                              # device files (TOML)
+  libtomlplusplus-dev libcli11-dev                 # device files (TOML), the command line
   librapidcheck-dev libgtest-dev                   # property and unit tests
   clang-14 libclang-rt-14-dev                      # libFuzzer harnesses
 )

@@ -20,4 +20,5 @@ endforeach()
 
 add_executable(metree_cli cli/main.cpp)
 set_target_properties(metree_cli PROPERTIES OUTPUT_NAME metree RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings)
+find_package(CLI11 REQUIRED)
+target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings CLI11::CLI11)

@@ -9,19 +9,6 @@ namespace {
 
 using Lines = std::array<std::set<Rational>, 3>;
 
-std::array<Rational, 3> face_normal(const std::vector<Rational_point>& polygon) {
-  // Newell's method: exact for planar polygons, non-zero for any non-degenerate one.
-  std::array<Rational, 3> n{0, 0, 0};
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    n[0] += (p[1] - q[1]) * (p[2] + q[2]);
-    n[1] += (p[2] - q[2]) * (p[0] + q[0]);
-    n[2] += (p[0] - q[0]) * (p[1] + q[1]);
-  }
-  return n;
-}
-
 // What one pass finds: new coordinates per axis, and which faces produced them.
 struct Pass_result {
   Lines added;
@@ -60,7 +47,7 @@ void edge_crossings(const Grid_face& face, const Lines& lines, Pass_result& resu
 // three non-zero components cannot be fitted (validation refuses it first; this is the guard).
 void check_fittable(const std::vector<Grid_face>& faces) {
   for (const auto& f : faces) {
-    const auto n = face_normal(f.polygon);
+    const auto n = polygon_normal(f.polygon);
     const int zeros = (n[0] == 0) + (n[1] == 0) + (n[2] == 0);
     if (zeros == 3) throw Input_error(f.description + " is degenerate (zero area)");
     if (zeros == 0)

@@ -138,6 +138,18 @@ Rational Convex_polytope::volume() const {
   return Rational(six_volume / 6);
 }
 
+std::array<Rational, 3> polygon_normal(const std::vector<Rational_point>& polygon) {
+  std::array<Rational, 3> n{0, 0, 0};
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& p = polygon[i];
+    const auto& q = polygon[(i + 1) % polygon.size()];
+    n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+    n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+    n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+  }
+  return n;
+}
+
 int affine_dimension(const std::vector<Rational_point>& points) {
   if (points.empty()) return -1;
   const auto& o = points[0];

@@ -45,6 +45,10 @@ class Convex_polytope {
   std::vector<Half_space> half_spaces_;
 };
 
+/// Newell's normal of a polygon in space: for a planar polygon twice its vector area, pointing to the
+/// side from which the cycle runs counter-clockwise; zero for a degenerate one. Exact.
+std::array<Rational, 3> polygon_normal(const std::vector<Rational_point>& polygon);
+
 /// The affine dimension of a point set: -1 for none, 0 to 3 otherwise.
 int affine_dimension(const std::vector<Rational_point>& points);
 

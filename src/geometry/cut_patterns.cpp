@@ -1,0 +1,249 @@
+// The pattern table of cut cells (Section 4.2.2, Figure 13): atoms of the six diagonal planes, the
+// atom sets of the 37 shapes and the exact covers of atom sets by them. proofs/patterns derives the same
+// table by exact volumes and checks it against this code.
+#include "metree/geometry/cut_patterns.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "metree/kernel/errors.hpp"
+
+namespace metree {
+namespace {
+
+struct Atom {
+  Convex_polytope polytope;
+  std::vector<Rational_point> vertices;
+  Rational_point interior;
+  unsigned sides = 0;
+};
+
+// The half-space on side `upper` of diagonal plane k: normal . t <= offset, or >= offset when upper.
+Half_space side_of_plane(int plane, bool upper) {
+  Half_space h = diagonal_plane(plane);
+  if (upper) {
+    for (auto& n : h.normal) n = -n;
+    h.offset = -h.offset;
+  }
+  return h;
+}
+
+std::string point_string(const Rational_point& p) {
+  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ", " + to_exact_string(p[2]) + ")";
+}
+
+// The arrangement of the six planes in the cube: one cell per side vector of positive volume (each is
+// convex, an intersection of half-spaces), sorted by vertex list.
+std::vector<Atom> build_atoms() {
+  std::vector<Atom> atoms;
+  const Convex_polytope cube = Convex_polytope::box({0, 0, 0}, {1, 1, 1});
+  for (unsigned sides = 0; sides < (1u << diagonal_plane_count); ++sides) {
+    std::vector<Half_space> h;
+    for (int k = 0; k < diagonal_plane_count; ++k) h.push_back(side_of_plane(k, (sides >> k) & 1u));
+    Atom a;
+    a.polytope = cube.intersection(Convex_polytope(std::move(h)));
+    if (a.polytope.volume() == 0) continue;
+    a.vertices = a.polytope.vertices();
+    Rational_point c{0, 0, 0};
+    for (const auto& p : a.vertices)
+      for (std::size_t i = 0; i < 3; ++i) c[i] += p[i];
+    for (auto& x : c) x /= static_cast<long>(a.vertices.size());
+    a.interior = c;
+    a.sides = sides;
+    if (a.polytope.side_of(c) >= 0) throw Internal_error("cut_patterns: an atom's centroid is not interior");
+    atoms.push_back(std::move(a));
+  }
+  std::sort(atoms.begin(), atoms.end(), [](const Atom& x, const Atom& y) { return x.vertices < y.vertices; });
+  if (static_cast<int>(atoms.size()) != cut_atom_count)
+    throw Internal_error("cut_patterns: the diagonal planes cut the cell into " + std::to_string(atoms.size()) +
+                         " atoms, not " + std::to_string(cut_atom_count));
+  return atoms;
+}
+
+const std::vector<Atom>& atoms() {
+  static const std::vector<Atom> table = build_atoms();
+  return table;
+}
+
+const Atom& checked_atom(int atom) {
+  if (atom < 0 || atom >= cut_atom_count)
+    throw Input_error("atom " + std::to_string(atom) + " is out of range 0.." + std::to_string(cut_atom_count - 1));
+  return atoms()[static_cast<std::size_t>(atom)];
+}
+
+// One of the 37 shapes with its atom set.
+struct Shape_atoms {
+  Element_type type;
+  int orientation;
+  Atom_mask atoms;
+};
+
+// The shapes in the unit box, bricks first, then prisms and pyramids by orientation. An atom belongs to a
+// shape iff its interior point is inside (a shape is a union of atoms, checked by the volumes).
+std::vector<Shape_atoms> build_shapes() {
+  std::vector<Shape_atoms> shapes;
+  const Rational atom_volume = atoms().front().polytope.volume();
+  for (Element_type type : all_element_types)
+    for (int o = 0; o < orientation_count(type); ++o) {
+      const Element e{type, static_cast<std::uint8_t>(o), Lattice_box{{{0, 0, 0}}, {{1, 1, 1}}}};
+      const Convex_polytope p = polytope(e);
+      Atom_mask mask = 0;
+      for (int a = 0; a < cut_atom_count; ++a)
+        if (p.side_of(atoms()[static_cast<std::size_t>(a)].interior) < 0) mask |= Atom_mask{1} << a;
+      if (atom_volume * std::popcount(mask) != p.volume())
+        throw Internal_error("cut_patterns: " + to_string(e) + " is not a union of atoms");
+      shapes.push_back({type, o, mask});
+    }
+  return shapes;
+}
+
+const std::vector<Shape_atoms>& shapes() {
+  static const std::vector<Shape_atoms> table = build_shapes();
+  return table;
+}
+
+// The rule of decompose(): fewer pieces, more bricks, more prisms, then lexicographically smaller pieces.
+auto coarse_rank(const Cut_decomposition& d) {
+  const auto count = [&](Element_type t) {
+    return std::count_if(d.begin(), d.end(), [t](const auto& piece) { return piece.first == t; });
+  };
+  return std::make_tuple(d.size(), -count(Element_type::brick), -count(Element_type::prism));
+}
+auto rank(const Cut_decomposition& d) { return std::make_tuple(coarse_rank(d), d); }
+
+// Every family of pairwise disjoint shapes (indices increasing), grouped by its union.
+void collect_covers(std::size_t next, Atom_mask used, Cut_decomposition& family,
+                    std::map<Atom_mask, std::vector<Cut_decomposition>>& covers) {
+  for (std::size_t i = next; i < shapes().size(); ++i) {
+    const Shape_atoms& s = shapes()[i];
+    if ((s.atoms & used) != 0) continue;
+    family.emplace_back(s.type, s.orientation);
+    covers[used | s.atoms].push_back(family);
+    collect_covers(i + 1, used | s.atoms, family, covers);
+    family.pop_back();
+  }
+}
+
+std::vector<Cut_pattern> build_patterns() {
+  std::map<Atom_mask, std::vector<Cut_decomposition>> covers;
+  Cut_decomposition family;
+  collect_covers(0, 0, family, covers);
+  std::vector<Cut_pattern> patterns;
+  for (const auto& [mask, list] : covers) {
+    const auto best = std::min_element(list.begin(), list.end(),
+                                       [](const auto& x, const auto& y) { return rank(x) < rank(y); });
+    const auto ties = std::count_if(list.begin(), list.end(),
+                                    [&](const auto& x) { return coarse_rank(x) == coarse_rank(*best); });
+    patterns.push_back({mask, *best, static_cast<int>(list.size()), static_cast<int>(ties)});
+  }
+  return patterns;  // std::map iterates in increasing mask order
+}
+
+}  // namespace
+
+Half_space diagonal_plane(int plane) {
+  // normal . t <= offset, t = (u, v, w)
+  switch (plane) {
+    case 0: return {{1, -1, 0}, 0};  // u = v
+    case 1: return {{1, 1, 0}, 1};   // u + v = 1
+    case 2: return {{0, 1, -1}, 0};  // v = w
+    case 3: return {{0, 1, 1}, 1};   // v + w = 1
+    case 4: return {{1, 0, -1}, 0};  // u = w
+    case 5: return {{1, 0, 1}, 1};   // u + w = 1
+    default: break;
+  }
+  throw Input_error("diagonal plane " + std::to_string(plane) + " is out of range 0..5");
+}
+
+int atom_count() { return static_cast<int>(atoms().size()); }
+
+Atom_mask full_atom_mask() { return (Atom_mask{1} << cut_atom_count) - 1; }
+
+const Convex_polytope& atom_polytope(int atom) { return checked_atom(atom).polytope; }
+const std::vector<Rational_point>& atom_vertices(int atom) { return checked_atom(atom).vertices; }
+const Rational_point& atom_interior_point(int atom) { return checked_atom(atom).interior; }
+unsigned atom_sides(int atom) { return checked_atom(atom).sides; }
+
+int atom_of(const Rational_point& point) {
+  for (const auto& x : point)
+    if (x <= 0 || x >= 1)
+      throw Input_error("atom_of: the point " + point_string(point) + " is not strictly inside the unit cell");
+  unsigned sides = 0;
+  for (int k = 0; k < diagonal_plane_count; ++k) {
+    const Half_space h = diagonal_plane(k);
+    const Rational s = h.normal[0] * point[0] + h.normal[1] * point[1] + h.normal[2] * point[2] - h.offset;
+    if (s == 0)
+      throw Input_error("atom_of: the point " + point_string(point) + " lies on diagonal plane " + std::to_string(k));
+    if (s > 0) sides |= 1u << k;
+  }
+  for (int a = 0; a < cut_atom_count; ++a)
+    if (atoms()[static_cast<std::size_t>(a)].sides == sides) return a;
+  throw Internal_error("atom_of: no atom has the sides of " + point_string(point));
+}
+
+Atom_mask atom_mask(Element_type type, int orientation) {
+  if (orientation < 0 || orientation >= orientation_count(type))
+    throw Input_error("orientation " + std::to_string(orientation) + " of a " + to_string(type) +
+                      " is out of range 0.." + std::to_string(orientation_count(type) - 1));
+  for (const auto& s : shapes())
+    if (s.type == type && s.orientation == orientation) return s.atoms;
+  throw Internal_error("atom_mask: shape not in the table");
+}
+
+const std::vector<Cut_pattern>& coverable_patterns() {
+  static const std::vector<Cut_pattern> table = build_patterns();
+  return table;
+}
+
+std::optional<Cut_decomposition> decompose(Atom_mask region_part) {
+  if (region_part == 0) return Cut_decomposition{};
+  const auto& table = coverable_patterns();
+  const auto it = std::lower_bound(table.begin(), table.end(), region_part,
+                                   [](const Cut_pattern& p, Atom_mask m) { return p.atoms < m; });
+  if (it == table.end() || it->atoms != region_part) return std::nullopt;
+  return it->pieces;
+}
+
+std::string explain_cut_patterns() {
+  std::ostringstream out;
+  out << "Cut cells (Section 4.2.2, Figure 13): the six diagonal planes u=v, u+v=1, v=w, v+w=1, u=w, u+w=1\n"
+      << "cut the unit cell into " << atom_count() << " atoms, tetrahedra of volume "
+      << to_exact_string(atom_polytope(0).volume())
+      << " (cell centre, one face centre, one edge of that face).\n"
+      << "Atom a is bit a of an atom set; atoms by their vertices:\n";
+  for (int a = 0; a < atom_count(); ++a) {
+    out << "  atom " << a << ":";
+    for (const auto& p : atom_vertices(a)) out << " " << point_string(p);
+    out << "\n";
+  }
+  // Group by (bricks, prisms, pyramids) of the chosen decomposition, fewest pieces first.
+  std::map<std::tuple<std::size_t, int, int, int>, std::vector<const Cut_pattern*>> groups;
+  for (const auto& p : coverable_patterns()) {
+    int counts[3] = {0, 0, 0};
+    for (const auto& piece : p.pieces) ++counts[static_cast<std::size_t>(piece.first)];
+    groups[{p.pieces.size(), -counts[0], -counts[1], counts[2]}].push_back(&p);
+  }
+  out << coverable_patterns().size() << " coverable non-empty atom sets; every other set is refused.\n";
+  for (const auto& [key, list] : groups) {
+    const int bricks = -std::get<1>(key), prisms = -std::get<2>(key), pyramids = std::get<3>(key);
+    out << "\n" << bricks << " brick(s) + " << prisms << " prism(s) + " << pyramids << " pyramid(s): "
+        << list.size() << " pattern(s)\n";
+    for (const Cut_pattern* p : list) {
+      std::ostringstream hex;
+      hex << std::hex << p->atoms;
+      out << "  0x" << std::string(6 - std::min<std::size_t>(6, hex.str().size()), '0') << hex.str() << " =";
+      for (std::size_t i = 0; i < p->pieces.size(); ++i)
+        out << (i ? " +" : "") << " " << to_string(p->pieces[i].first) << " " << p->pieces[i].second;
+      out << "  (" << p->cover_count << (p->cover_count == 1 ? " cover" : " covers");
+      if (p->best_cover_count > 1) out << ", " << p->best_cover_count << " with fewest pieces: tie broken by orientation";
+      out << ")\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace metree
