@@ -17,6 +17,8 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <typeinfo>
+#include <exception>
 
 #include "metree/element/element.hpp"
 #include "metree/element/symmetry.hpp"
@@ -30,6 +32,19 @@ namespace metree::fuzz {
   std::fprintf(stderr, "\nmetree fuzz: oracle failed: %s\n%s\n", oracle, details.c_str());
   std::fflush(stderr);
   std::abort();
+}
+
+/// The body of a harness's LLVMFuzzerTestOneInput: runs `run(data, size)`; an exception that escapes
+/// it is a finding (library code must end every input in a result or a documented error).
+template <class Run>
+int run_guarded(Run&& run, const std::uint8_t* data, std::size_t size) {
+  try {
+    return run(data, size);
+  } catch (const std::exception& error) {
+    fail("no unexpected exception", std::string(typeid(error).name()) + ": " + error.what());
+  } catch (...) {
+    fail("no unexpected exception", "an exception not derived from std::exception");
+  }
 }
 
 /// Checks `condition`; the details are only built when it fails.

@@ -310,11 +310,5 @@ int run(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  try {
-    return run(data, size);
-  } catch (const std::exception& error) {
-    fail("no unexpected exception", std::string(typeid(error).name()) + ": " + error.what());
-  } catch (...) {
-    fail("no unexpected exception", "an exception not derived from std::exception");
-  }
+  return metree::fuzz::run_guarded(run, data, size);
 }

@@ -5,7 +5,14 @@
 namespace metree {
 
 std::string to_string(const Lattice_point& p) {
-  return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")";
+  // Appended piece by piece: gcc 12 at -O3 reports a false -Wrestrict for "(" + std::to_string(...).
+  std::string s = "(";
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis > 0) s += ", ";
+    s += std::to_string(p[axis]);
+  }
+  s += ")";
+  return s;
 }
 
 Lattice_coordinate checked_add(Lattice_coordinate a, Lattice_coordinate b, const char* what) {

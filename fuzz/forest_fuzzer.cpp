@@ -1,0 +1,157 @@
+// Fuzz harness for the forest stage: refinement with closure and Algorithm 2 (Section 4.4.1).
+//
+// The input decodes (fuzz/decode.h) to a small forest of macro-elements that share whole faces and a
+// sequence of refinement requests; the forest is then balanced three ways. Oracles, each aborting with a
+// message: every refine splits across the smallest closed superset of its request; the balanced forests
+// are 1-irregular (overrefined_leaves, independent of the algorithms); the work list and the reference
+// produce the identical forest in as many rounds as passes; the leaves tile the roots (exact volumes);
+// balancing again changes nothing. Running out of lattice resolution cannot happen (roots of side 2^20,
+// at most 6 requested levels per axis), so Limit_error is a failure here.
+//
+// Input layout (fuzz/README.md):
+//   byte 0   shape: 0 brick, 1 prism, 2 pyramid, 3 2x2x1 bricks, 4 a cube cut into two prisms,
+//            5 a cube cut into three pyramids
+//   byte 1   orientation (0..23; modulo 12 for prisms)
+//   byte 2   apex corner of the three pyramids (0..7)
+//   then per request (at most 32): leaf (1 byte, an index into the depth-first leaves modulo their
+//            number), axis set (1 byte, 1..7)
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "decode.h"
+#include "metree/element.hpp"
+#include "metree/forest.hpp"
+#include "metree/kernel.hpp"
+
+namespace {
+
+using metree::Axis_set;
+using metree::Element;
+using metree::Element_type;
+using metree::Forest;
+using metree::Lattice_box;
+using metree::Lattice_coordinate;
+using metree::Lattice_point;
+using metree::Node_index;
+using metree::fuzz::fail;
+
+constexpr std::size_t max_input_size = 128;
+constexpr int max_requests = 32;
+constexpr int max_level = 6;
+constexpr Lattice_coordinate side = Lattice_coordinate{1} << 20;
+
+Lattice_box cube_at(Lattice_coordinate i, Lattice_coordinate j) {
+  return Lattice_box{Lattice_point{{i * side, j * side, 0}}, Lattice_point{{(i + 1) * side, (j + 1) * side, side}}};
+}
+
+std::vector<Forest::Root> decode_roots(metree::fuzz::Byte_decoder& in) {
+  const int shape = in.consume_integral_in_range<int>(0, 5);
+  const int orientation = in.consume_integral_in_range<int>(0, 23);
+  const int apex = in.consume_integral_in_range<int>(0, 7);
+  const Lattice_box cube = cube_at(0, 0);
+  std::vector<Forest::Root> roots;
+  auto add = [&](Element_type type, int o, std::uint32_t region, Lattice_box box) {
+    roots.push_back({Element{type, static_cast<std::uint8_t>(o), box}, region});
+  };
+  switch (shape) {
+    case 0: add(Element_type::brick, 0, 0, cube); break;
+    case 1: add(Element_type::prism, orientation % 12, 0, cube); break;
+    case 2: add(Element_type::pyramid, orientation, 0, cube); break;
+    case 3:
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) add(Element_type::brick, 0, static_cast<std::uint32_t>(j), cube_at(i, j));
+      break;
+    case 4: {
+      const int o = orientation % 12;
+      add(Element_type::prism, o, 0, cube);
+      const auto mask = metree::corner_mask(Element_type::prism, o);
+      for (int other = 0; other < 12; ++other) {
+        const auto m = metree::corner_mask(Element_type::prism, other);
+        if (other != o && (mask | m) == 0xFF && std::popcount(static_cast<unsigned>(mask & m)) == 4) {
+          add(Element_type::prism, other, 1, cube);
+          break;
+        }
+      }
+      break;
+    }
+    default:
+      for (int axis = 0; axis < 3; ++axis) {
+        unsigned mask = 1u << apex;
+        for (int c = 0; c < 8; ++c)
+          if (((c >> axis) & 1) != ((apex >> axis) & 1)) mask |= 1u << c;
+        const auto o = metree::orientation_of(Element_type::pyramid, static_cast<metree::Corner_mask>(mask));
+        METREE_FUZZ_CHECK(o.has_value(), "three pyramids tile a cube", "apex " + std::to_string(apex));
+        add(Element_type::pyramid, *o, 0, cube);
+      }
+      break;
+  }
+  return roots;
+}
+
+void check_one_irregular(const Forest& forest, const char* which) {
+  const auto bad = metree::overrefined_leaves(forest);
+  METREE_FUZZ_CHECK(bad.empty(), "balance makes the forest 1-irregular",
+                    std::string(which) + ": leaf " + (bad.empty() ? std::string() : metree::to_string(forest.node(bad.front()).element)) +
+                        " has an edge bisected more than once");
+}
+
+void check_tiling(const Forest& forest, const std::vector<Forest::Root>& roots, const char* which) {
+  metree::Rational total = 0, expected = 0;
+  for (const auto& root : roots) expected += metree::volume(root.element);
+  for (const Node_index leaf : forest.leaves()) total += metree::volume(forest.node(leaf).element);
+  METREE_FUZZ_CHECK(total == expected, "the leaves tile the roots",
+                    std::string(which) + ": leaf volume " + metree::to_exact_string(total) + ", roots " +
+                        metree::to_exact_string(expected));
+}
+
+int run(const std::uint8_t* data, std::size_t size) {
+  if (size == 0 || size > max_input_size) return -1;
+  metree::fuzz::Byte_decoder in(data, size);
+  const auto roots = decode_roots(in);
+  Forest forest(roots);
+  for (int step = 0; step < max_requests && !in.is_exhausted(); ++step) {
+    const auto leaves = forest.leaves();
+    const Node_index leaf = leaves[in.consume_byte() % leaves.size()];
+    const Axis_set requested = metree::fuzz::decode_axis_set(in, /*allow_empty=*/false);
+    const Element element = forest.node(leaf).element;
+    const Axis_set closed = metree::smallest_closed_superset(element, requested);
+    bool deep = false;
+    for (int axis = 0; axis < 3; ++axis)
+      deep = deep || (closed.contains(axis) && forest.node(leaf).level[static_cast<std::size_t>(axis)] >= max_level);
+    if (deep) continue;
+    forest.refine(leaf, requested);
+    METREE_FUZZ_CHECK(forest.node(leaf).split_axes == closed, "refine splits across the smallest closed superset",
+                      metree::to_string(element) + " asked for " + requested.to_string() + ", split across " +
+                          forest.node(leaf).split_axes.to_string());
+  }
+
+  Forest reference = forest, synchronous = forest;
+  const auto f = metree::balance(forest);
+  const auto r = metree::balance_reference(reference);
+  metree::balance_synchronous(synchronous);
+  check_one_irregular(forest, "balance");
+  check_one_irregular(reference, "balance_reference");
+  check_one_irregular(synchronous, "balance_synchronous");
+  METREE_FUZZ_CHECK(forest.nodes() == reference.nodes(), "the work list equals the reference",
+                    std::to_string(forest.node_count()) + " nodes against " + std::to_string(reference.node_count()));
+  METREE_FUZZ_CHECK(f.passes == r.passes && f.splits == r.splits, "the work list needs as many rounds as passes",
+                    std::to_string(f.passes) + " rounds, " + std::to_string(r.passes) + " passes");
+  check_tiling(forest, roots, "balance");
+  check_tiling(synchronous, roots, "balance_synchronous");
+  const auto again = metree::balance(forest);
+  METREE_FUZZ_CHECK(again.splits == 0 && again.passes == 1, "balance is idempotent",
+                    std::to_string(again.splits) + " splits in a second balance");
+  return 0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return metree::fuzz::run_guarded(run, data, size);
+}

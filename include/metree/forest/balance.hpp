@@ -1,0 +1,53 @@
+#pragma once
+// Make_Irregular_Leaves_Splittable, first half: Algorithm 2 of Section 4.4.1 makes a mixed element
+// forest 1-irregular (Definition 5: no leaf edge is bisected more than once).
+//
+// A leaf edge pq is bisected more than once when its midpoint m is in the point table and the midpoint
+// of pm or of mq is too. Such a leaf is refined across the axes parallel to its offending edges (both
+// axes of a face diagonal, all three of a space diagonal), closed by Forest::refine.
+//
+// Two implementations of Algorithm 2 that produce the identical forest (docs/forest.md gives the argument):
+//   balance_reference  Algorithm 2 as printed: full passes over the leaves until a pass splits nothing.
+//   balance            a work list of the leaves whose edges may carry a new quarter point, found
+//                      through a table of watched lattice points; close to linear in the leaves.
+// and balance_synchronous, an order-independent variant (see there).
+#include <cstddef>
+#include <vector>
+
+#include "metree/forest/forest.hpp"
+
+namespace metree {
+
+struct Balance_statistics {
+  /// balance_reference: full passes, the last of which splits nothing.
+  /// balance: rounds of the work list, each the leaves queued during the previous round.
+  std::size_t passes = 0;
+  std::size_t leaf_checks = 0;  // leaves whose edges were examined
+  std::size_t splits = 0;       // leaves refined
+};
+
+/// The global axes across which Algorithm 2 refines this leaf: the union of the axes of its edges that
+/// are bisected more than once according to the forest's point table; empty when the leaf is 1-irregular.
+Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf);
+
+/// Algorithm 2 with a work list. \throws Limit_error (the forest then partly balanced) when a split
+/// would exhaust the lattice resolution.
+Balance_statistics balance(Forest& forest);
+
+/// Algorithm 2 verbatim: repeated traversals of all leaves in depth-first order.
+/// \throws Limit_error as balance.
+Balance_statistics balance_reference(Forest& forest);
+
+/// A variant that does not depend on the order of the leaves: each pass first decides for every leaf on
+/// the point table as it was at the start of the pass, then splits them all (a Jacobi sweep instead of
+/// Algorithm 2's Gauss-Seidel sweep). Algorithm 2's result depends on the traversal order, because a
+/// leaf that sees two over-refined edges at once splits across both axes while one that sees them one
+/// after the other may split only some children the second time; this variant therefore commutes with
+/// the cube symmetries, balance and balance_reference do not. \throws Limit_error as balance.
+Balance_statistics balance_synchronous(Forest& forest);
+
+/// The checker, independent of both: every leaf edge of the forest carries at most one midpoint in the
+/// point table. Returns the leaves that violate it (empty when the forest is 1-irregular).
+std::vector<Node_index> overrefined_leaves(const Forest& forest);
+
+}  // namespace metree

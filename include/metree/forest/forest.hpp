@@ -1,0 +1,127 @@
+#pragma once
+// The mixed element forest (Section 4.1, Definition 7) and its point hash table (Section 4.1.2).
+//
+// Every macro-element is the root of a tree. All nodes live in one vector with 32-bit indices; the
+// children of a node are contiguous and in the order split() returns them. Every corner of every node
+// is entered once in one hash table keyed by its lattice coordinates, which gives it a point number
+// (numbers count up in insertion order) and answers "does the midpoint of this edge exist" in O(1).
+// docs/forest.md describes the layout and its measured size.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "metree/element/element.hpp"
+#include "metree/element/split.hpp"
+#include "metree/element/symmetry.hpp"
+#include "metree/kernel/lattice.hpp"
+
+namespace metree {
+
+using Node_index = std::uint32_t;
+using Point_number = std::uint32_t;
+inline constexpr Node_index no_node = std::numeric_limits<Node_index>::max();
+
+/// One tree node (Fig. 9, without the flags and cut information of later stages).
+struct Forest_node {
+  Element element;
+  std::uint32_t region = 0;
+  Node_index parent = no_node;       // no_node for a root
+  Node_index first_child = no_node;  // no_node for a leaf; children are first_child .. first_child + child_count - 1
+  Axis_set split_axes;               // global axes; empty for a leaf
+  std::uint8_t child_count = 0;
+  /// How often the node's ancestors were split across each global axis (0 for a root).
+  std::array<std::uint8_t, 3> level{};
+
+  bool is_leaf() const { return first_child == no_node; }
+  friend bool operator==(const Forest_node&, const Forest_node&) = default;
+};
+
+/// A good 64-bit mix of the three coordinates (splitmix64 finaliser on each, combined).
+struct Lattice_point_hash {
+  std::size_t operator()(const Lattice_point& p) const noexcept;
+};
+
+/// The midpoint of a and b when it is a lattice point (every coordinate sum even), without overflow.
+std::optional<Lattice_point> lattice_midpoint(const Lattice_point& a, const Lattice_point& b);
+
+/// The global axes along which a and b differ: the axes "parallel" to the edge ab (two for a face
+/// diagonal, three for a space diagonal).
+Axis_set axes_of_edge(const Lattice_point& a, const Lattice_point& b);
+
+/// Leaves by element type, points and memory, as the stage prints them.
+struct Forest_counts {
+  std::size_t nodes = 0;
+  std::size_t leaves = 0;
+  std::array<std::size_t, 3> leaves_by_type{};  // indexed by Element_type
+  std::size_t points = 0;
+  std::size_t node_bytes = 0;         // sizeof(Forest_node) * nodes
+  std::size_t point_table_bytes = 0;  // buckets, entries and the point list (an estimate of the allocator's use)
+  double bytes_per_leaf = 0;          // node_bytes / leaves
+  double bytes_per_point = 0;         // point_table_bytes / points
+};
+
+class Forest {
+ public:
+  struct Root {
+    Element element;
+    std::uint32_t region = 0;
+  };
+
+  /// A forest whose roots are these macro-elements, in this order (e.g. Macro_grid::elements).
+  /// Neighbouring roots must share whole faces (a conforming macro-grid); this is not checked.
+  /// \throws Input_error for an invalid element, Limit_error for more than 2^32 - 2 roots or points.
+  explicit Forest(const std::vector<Root>& roots);
+
+  std::size_t root_count() const { return root_count_; }
+  std::size_t node_count() const { return nodes_.size(); }
+  const Forest_node& node(Node_index n) const { return nodes_[n]; }
+  const std::vector<Forest_node>& nodes() const { return nodes_; }
+
+  /// The leaves in depth-first order: roots in order, children in split-table order. This order depends
+  /// only on the tree, not on the order in which it was refined.
+  std::vector<Node_index> leaves() const;
+
+  /// Splits a leaf across the smallest closed superset of `requested` (global axes; a prism asked for
+  /// one triangle axis splits across both, a pyramid across all three) and enters the children's corners
+  /// in the point table. Returns the index of the first child.
+  /// \throws std::invalid_argument when `leaf` is not a leaf or `requested` is empty; Limit_error, with
+  ///         the forest unchanged, when a split extent is odd (the lattice resolution is exhausted), a
+  ///         level would pass 255 or the 32-bit node numbers would overflow; Limit_error after the
+  ///         children were added but not all their corners entered when the 32-bit point numbers overflow.
+  Node_index refine(Node_index leaf, Axis_set requested);
+
+  /// The point number of a lattice point, if it is in the table.
+  std::optional<Point_number> find_point(const Lattice_point& p) const;
+  bool contains_point(const Lattice_point& p) const { return points_.find(p) != points_.end(); }
+  std::size_t point_count() const { return point_list_.size(); }
+  /// The points in order of their numbers.
+  const std::vector<Lattice_point>& points() const { return point_list_; }
+
+  /// Depth-first order of two leaves (or of any two nodes neither of which is an ancestor of the other).
+  bool precedes(Node_index a, Node_index b) const;
+
+  Forest_counts counts() const;
+
+  /// Called by refine for every point it newly enters (balance uses it); empty by default.
+  using Point_observer = void (*)(void* context, const Lattice_point& point);
+  void set_point_observer(Point_observer observer, void* context) {
+    observer_ = observer;
+    observer_context_ = context;
+  }
+
+ private:
+  void insert_point(const Lattice_point& p);
+
+  std::vector<Forest_node> nodes_;
+  std::size_t root_count_ = 0;
+  std::unordered_map<Lattice_point, Point_number, Lattice_point_hash> points_;
+  std::vector<Lattice_point> point_list_;
+  Point_observer observer_ = nullptr;
+  void* observer_context_ = nullptr;
+};
+
+}  // namespace metree

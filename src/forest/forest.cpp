@@ -1,0 +1,178 @@
+// The mixed element forest and its point hash table (Sections 4.1.1 and 4.1.2).
+#include "metree/forest/forest.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "metree/kernel/errors.hpp"
+
+namespace metree {
+namespace {
+
+constexpr std::size_t max_count = std::numeric_limits<std::uint32_t>::max() - 1;
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+
+}  // namespace
+
+std::size_t Lattice_point_hash::operator()(const Lattice_point& p) const noexcept {
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  for (int axis = 0; axis < 3; ++axis) h = mix(h ^ static_cast<std::uint64_t>(p[axis]));
+  return static_cast<std::size_t>(h);
+}
+
+std::optional<Lattice_point> lattice_midpoint(const Lattice_point& a, const Lattice_point& b) {
+  Lattice_point m;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Lattice_coordinate x = a[axis], y = b[axis];
+    if (((x ^ y) & 1) != 0) return std::nullopt;
+    // floor(x/2) + floor(y/2) + (1 when both are odd) = (x + y) / 2 exactly, without overflow.
+    m[axis] = (x >> 1) + (y >> 1) + (x & 1);
+  }
+  return m;
+}
+
+Axis_set axes_of_edge(const Lattice_point& a, const Lattice_point& b) {
+  unsigned bits = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    if (a[axis] != b[axis]) bits |= 1u << axis;
+  return Axis_set(bits);
+}
+
+Forest::Forest(const std::vector<Root>& roots) {
+  if (roots.size() > max_count)
+    throw Limit_error("forest: " + std::to_string(roots.size()) + " roots exceed the 32-bit node numbers (at most " +
+                      std::to_string(max_count) + ")");
+  nodes_.reserve(roots.size());
+  for (const auto& root : roots) {
+    validate(root.element);
+    Forest_node node;
+    node.element = root.element;
+    node.region = root.region;
+    nodes_.push_back(node);
+  }
+  root_count_ = roots.size();
+  for (const auto& node : nodes_)
+    for (const auto& p : vertices(node.element)) insert_point(p);
+}
+
+void Forest::insert_point(const Lattice_point& p) {
+  if (points_.find(p) != points_.end()) return;
+  if (point_list_.size() >= max_count)
+    throw Limit_error("forest: more than " + std::to_string(max_count) + " points exceed the 32-bit point numbers");
+  points_.emplace(p, static_cast<Point_number>(point_list_.size()));
+  point_list_.push_back(p);
+  if (observer_ != nullptr) observer_(observer_context_, p);
+}
+
+std::vector<Node_index> Forest::leaves() const {
+  std::vector<Node_index> result, stack;
+  for (std::size_t r = root_count_; r-- > 0;) stack.push_back(static_cast<Node_index>(r));
+  while (!stack.empty()) {
+    const Node_index n = stack.back();
+    stack.pop_back();
+    const Forest_node& node = nodes_[n];
+    if (node.is_leaf()) {
+      result.push_back(n);
+      continue;
+    }
+    for (int k = node.child_count; k-- > 0;) stack.push_back(node.first_child + static_cast<Node_index>(k));
+  }
+  return result;
+}
+
+Node_index Forest::refine(Node_index leaf, Axis_set requested) {
+  if (leaf >= nodes_.size()) throw std::invalid_argument("Forest::refine: no node " + std::to_string(leaf));
+  if (!nodes_[leaf].is_leaf())
+    throw std::invalid_argument("Forest::refine: node " + std::to_string(leaf) + " is not a leaf");
+  if (requested.is_empty()) throw std::invalid_argument("Forest::refine: no axes requested");
+  const Element parent = nodes_[leaf].element;
+  const Axis_set axes = smallest_closed_superset(parent, requested);
+  const Children children = split(parent, axes);  // Limit_error here leaves the forest unchanged
+  if (nodes_.size() + children.size() > max_count)
+    throw Limit_error("forest: more than " + std::to_string(max_count) + " nodes exceed the 32-bit node numbers");
+  const std::array<std::uint8_t, 3> parent_level = nodes_[leaf].level;
+  for (int axis = 0; axis < 3; ++axis)
+    if (axes.contains(axis) && parent_level[static_cast<std::size_t>(axis)] == 255)
+      throw Limit_error("forest: refinement level 255 reached along axis " + std::to_string(axis));
+  const auto first = static_cast<Node_index>(nodes_.size());
+  for (const auto& child : children) {
+    Forest_node node;
+    node.element = child;
+    node.region = nodes_[leaf].region;
+    node.parent = leaf;
+    node.level = parent_level;
+    for (int axis = 0; axis < 3; ++axis)
+      if (axes.contains(axis)) ++node.level[static_cast<std::size_t>(axis)];
+    nodes_.push_back(node);
+  }
+  Forest_node& split_node = nodes_[leaf];
+  split_node.first_child = first;
+  split_node.child_count = static_cast<std::uint8_t>(children.size());
+  split_node.split_axes = axes;
+  for (const auto& child : children)
+    for (const auto& p : vertices(child)) insert_point(p);
+  return first;
+}
+
+std::optional<Point_number> Forest::find_point(const Lattice_point& p) const {
+  const auto it = points_.find(p);
+  if (it == points_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool Forest::precedes(Node_index a, Node_index b) const {
+  // Depth-first order is the lexicographic order of the paths from the roots (an ancestor first). Lift
+  // the deeper node to the other's depth, then both to just below their lowest common ancestor; siblings
+  // and roots are ordered by index, since children are contiguous in split-table order. No allocation.
+  auto depth = [this](Node_index n) {
+    int d = 0;
+    for (; nodes_[n].parent != no_node; n = nodes_[n].parent) ++d;
+    return d;
+  };
+  const int depth_a = depth(a), depth_b = depth(b);
+  Node_index x = a, y = b;
+  for (int d = depth_a; d > depth_b; --d) x = nodes_[x].parent;
+  for (int d = depth_b; d > depth_a; --d) y = nodes_[y].parent;
+  if (x == y) return depth_a < depth_b;  // one is an ancestor of the other (or a == b)
+  while (nodes_[x].parent != nodes_[y].parent) {
+    x = nodes_[x].parent;
+    y = nodes_[y].parent;
+  }
+  return x < y;
+}
+
+Forest_counts Forest::counts() const {
+  Forest_counts c;
+  c.nodes = nodes_.size();
+  for (const auto& node : nodes_)
+    if (node.is_leaf()) {
+      ++c.leaves;
+      ++c.leaves_by_type[static_cast<std::size_t>(node.element.type)];
+    }
+  c.points = point_list_.size();
+  c.node_bytes = sizeof(Forest_node) * nodes_.capacity();
+  // libstdc++'s unordered_map: one pointer per bucket; one heap node per entry holding the next pointer,
+  // the key, the value and the cached hash; plus the point list (capacity).
+  struct Entry {
+    void* next;
+    Lattice_point key;
+    Point_number value;
+    std::size_t hash;
+  };
+  c.point_table_bytes = points_.bucket_count() * sizeof(void*) + points_.size() * sizeof(Entry) +
+                        point_list_.capacity() * sizeof(Lattice_point);
+  c.bytes_per_leaf = c.leaves == 0 ? 0.0 : static_cast<double>(c.node_bytes) / static_cast<double>(c.leaves);
+  c.bytes_per_point = c.points == 0 ? 0.0 : static_cast<double>(c.point_table_bytes) / static_cast<double>(c.points);
+  return c;
+}
+
+}  // namespace metree
