@@ -18,16 +18,6 @@ std::string join(const std::vector<Diagnostic>& diagnostics) {
   return text;
 }
 
-// Twice the signed area of a polygon in the plane (shoelace formula).
-Rational twice_signed_area(const std::vector<std::array<Rational, 2>>& polygon) {
-  Rational a = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    a += p[0] * q[1] - p[1] * q[0];
-  }
-  return a;
-}
 }  // namespace
 
 Device_error::Device_error(std::vector<Diagnostic> diagnostics)

@@ -118,15 +118,6 @@ std::optional<Point_2d> segment_intersection(const Point_2d& a, const Point_2d& 
   return std::nullopt;
 }
 
-Rational twice_signed_area(const std::vector<Point_2d>& polygon) {
-  Rational area = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    area += p[0] * q[1] - p[1] * q[0];
-  }
-  return area;
-}
 
 enum class Polygon_problem { too_few, repeated, collinear, self_intersecting, zero_area };
 

@@ -150,6 +150,16 @@ std::array<Rational, 3> polygon_normal(const std::vector<Rational_point>& polygo
   return n;
 }
 
+Rational twice_signed_area(const std::vector<std::array<Rational, 2>>& polygon) {
+  Rational area = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& p = polygon[i];
+    const auto& q = polygon[(i + 1) % polygon.size()];
+    area += p[0] * q[1] - p[1] * q[0];
+  }
+  return area;
+}
+
 int affine_dimension(const std::vector<Rational_point>& points) {
   if (points.empty()) return -1;
   const auto& o = points[0];

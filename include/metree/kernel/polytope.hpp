@@ -49,6 +49,9 @@ class Convex_polytope {
 /// side from which the cycle runs counter-clockwise; zero for a degenerate one. Exact.
 std::array<Rational, 3> polygon_normal(const std::vector<Rational_point>& polygon);
 
+/// Twice the signed area of a polygon in the plane (shoelace formula): positive when counter-clockwise.
+Rational twice_signed_area(const std::vector<std::array<Rational, 2>>& polygon);
+
 /// The affine dimension of a point set: -1 for none, 0 to 3 otherwise.
 int affine_dimension(const std::vector<Rational_point>& points);
 
