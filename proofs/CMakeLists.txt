@@ -1,30 +1,31 @@
 # Exhaustive proof programs: each prints "proved ID: ..." / "refuted ID: ..." lines and exits non-zero
-# when anything is refuted. Run them with `ctest -L proof`.
+# when anything is refuted. Run them with `ctest -L proof` (add -V to see the claims).
+
+# The first-principles shapes and symmetries (closure_derivation), shared by the proofs and never by
+# the library.
+add_library(metree_proof_derivation STATIC closure_derivation.cpp)
+target_link_libraries(metree_proof_derivation PUBLIC metree::metree PRIVATE metree_warnings)
+
+# metree_proof(NAME SOURCES...): executable proofs/NAME, ctest test proof.NAME with label proof. The
+# exit status fails the test; a line starting with "refuted " fails it too.
+function(metree_proof name)
+  add_executable(metree_proof_${name} ${ARGN})
+  set_target_properties(metree_proof_${name} PROPERTIES
+    OUTPUT_NAME ${name}
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/proofs)
+  target_link_libraries(metree_proof_${name} PRIVATE metree_proof_derivation metree_warnings)
+  add_test(NAME proof.${name} COMMAND metree_proof_${name})
+  set_tests_properties(proof.${name} PROPERTIES
+    LABELS proof
+    FAIL_REGULAR_EXPRESSION "(^|\n)refuted "
+    TIMEOUT 120)
+endfunction()
 
 # closure: regular refinement is closed (Theorem 5 (ii), Section 3.3); the split table matches the
 # derivation (proofs/closure.md).
-add_executable(metree_proof_closure closure.cpp closure_derivation.cpp)
-set_target_properties(metree_proof_closure PROPERTIES
-  OUTPUT_NAME closure
-  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/proofs)
-target_link_libraries(metree_proof_closure PRIVATE metree::metree metree_warnings)
-add_test(NAME proof.closure COMMAND metree_proof_closure)
-# The exit status already fails the test; a line starting with "refuted " fails it too.
-set_tests_properties(proof.closure PROPERTIES
-  LABELS proof
-  FAIL_REGULAR_EXPRESSION "(^|\n)refuted "
-  TIMEOUT 120)
+metree_proof(closure closure.cpp)
 
 # patterns: the pattern table of cut cells (Section 4.2.2, Figure 13): atoms of the six diagonal planes,
 # the exact covers of atom sets by the 37 shapes, and decompose() against the derivation on all 2^24
-# atom sets (proofs/patterns.md). Reuses the first-principles shapes of closure_derivation.
-add_executable(metree_proof_patterns patterns.cpp closure_derivation.cpp)
-set_target_properties(metree_proof_patterns PROPERTIES
-  OUTPUT_NAME patterns
-  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/proofs)
-target_link_libraries(metree_proof_patterns PRIVATE metree::metree metree_warnings)
-add_test(NAME proof.patterns COMMAND metree_proof_patterns)
-set_tests_properties(proof.patterns PROPERTIES
-  LABELS proof
-  FAIL_REGULAR_EXPRESSION "(^|\n)refuted "
-  TIMEOUT 120)
+# atom sets (proofs/patterns.md).
+metree_proof(patterns patterns.cpp)
