@@ -40,3 +40,8 @@ target_include_directories(metree_proof_well_shaped SYSTEM PRIVATE ${Z3_INCLUDE_
 target_link_libraries(metree_proof_well_shaped PRIVATE ${Z3_LIBRARY})
 # About 45 s of CPU on one core; the timeout is wall time, and on a loaded machine that is twice as much.
 set_tests_properties(proof.well_shaped PROPERTIES TIMEOUT 300)
+
+# theorem_4: Theorem 4 (Section 2) on random exact point sets in 2-D and 3-D, Voronoi vertices computed
+# directly against the hull-facet diametral spheres, and check::violates_theorem_4 against both
+# (proofs/theorem_4.md).
+metree_proof(theorem_4 theorem_4.cpp)
