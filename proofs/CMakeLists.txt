@@ -14,11 +14,16 @@ function(metree_proof name)
     OUTPUT_NAME ${name}
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/proofs)
   target_link_libraries(metree_proof_${name} PRIVATE metree_proof_derivation metree_warnings)
-  add_test(NAME proof.${name} COMMAND metree_proof_${name})
+  # Through run_proof.cmake, which keeps the output in proofs/NAME.out for proof.claims_documented.
+  add_test(NAME proof.${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:metree_proof_${name}>
+            -DOUTPUT=${PROJECT_BINARY_DIR}/proofs/${name}.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
   set_tests_properties(proof.${name} PROPERTIES
     LABELS proof
     FAIL_REGULAR_EXPRESSION "(^|\n)refuted "
+    FIXTURES_SETUP proof_outputs
     TIMEOUT 120)
+  set_property(GLOBAL APPEND PROPERTY METREE_PROOFS ${name})
 endfunction()
 
 # closure: regular refinement is closed (Theorem 5 (ii), Section 3.3); the split table matches the
@@ -45,3 +50,18 @@ set_tests_properties(proof.well_shaped PROPERTIES TIMEOUT 300)
 # directly against the hull-facet diametral spheres, and check::violates_theorem_4 against both
 # (proofs/theorem_4.md).
 metree_proof(theorem_4 theorem_4.cpp)
+
+# eccentricity: the eccentricity conditions of Section 3.4 for the 1-irregular right triangular prism and
+# the corner-apex pyramid, every closed-face pattern class decided with Z3 (proofs/eccentricity.md).
+metree_proof(eccentricity eccentricity.cpp well_shaped_elements.cpp well_shaped_brick.cpp well_shaped_encoding.cpp)
+target_include_directories(metree_proof_eccentricity SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
+target_link_libraries(metree_proof_eccentricity PRIVATE ${Z3_LIBRARY})
+set_tests_properties(proof.eccentricity PROPERTIES TIMEOUT 300)
+
+# claims_documented: every claim id the proof programs print appears in docs/theorems.md (after them:
+# it reads their outputs; run alone, ctest runs the proofs first through the fixture).
+get_property(metree_proofs GLOBAL PROPERTY METREE_PROOFS)
+add_test(NAME proof.claims_documented
+  COMMAND ${CMAKE_COMMAND} "-DPROOFS=${metree_proofs}" -DOUTPUT_DIR=${PROJECT_BINARY_DIR}/proofs
+          -DDOC=${PROJECT_SOURCE_DIR}/docs/theorems.md -P ${CMAKE_CURRENT_SOURCE_DIR}/claims_documented.cmake)
+set_tests_properties(proof.claims_documented PROPERTIES LABELS proof FIXTURES_REQUIRED proof_outputs)
