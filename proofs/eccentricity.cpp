@@ -98,9 +98,69 @@ std::optional<std::vector<Inequality>> separating_condition(const std::vector<In
   return k;
 }
 
+// A condition in disjunctive form: the well-shaped set is the union of the conjunctions.
+using Condition = std::vector<std::vector<Inequality>>;
+
+bool holds(const Condition& d, const Squares& s) {
+  return std::any_of(d.begin(), d.end(), [&](const std::vector<Inequality>& k) { return holds(k, s); });
+}
+
+std::string condition_string(const Condition& d) {
+  if (d.size() == 1) return condition_string(d[0]);
+  std::string out;
+  for (const auto& k : d) out += (out.empty() ? "(" : " or (") + condition_string(k) + ")";
+  return out;
+}
+
+z3::expr to_z3(Z3_encoding& z, const Condition& d) {
+  z3::expr_vector terms(z.ctx);
+  for (const auto& k : d) terms.push_back(z.conjunction(k));
+  return z3::mk_or(terms);
+}
+
+// The splitting forms of a two-term condition: x A + y B + z C with x, y, z in {-2, ..., 2}, coprime, of
+// both signs (a = b, a^2 + b^2 = c^2, 2 a^2 = c^2, ...): the cases where one side of such a form needs one
+// conjunction and the other side another.
+std::vector<Inequality> split_forms() {
+  std::vector<Inequality> out;
+  for (int x = -2; x <= 2; ++x)
+    for (int y = -2; y <= 2; ++y)
+      for (int z = -2; z <= 2; ++z)
+        if (std::max({x, y, z}) > 0 && std::min({x, y, z}) < 0 &&
+            std::gcd(std::gcd(std::abs(x), std::abs(y)), std::abs(z)) == 1)
+          out.push_back({mpq_class(x) * Poly::variable(0) + mpq_class(y) * Poly::variable(1) +
+                             mpq_class(z) * Poly::variable(2), true});
+  return out;
+}
+
+// One conjunction if the menu has one; else (h and K1) or (not h and K2) for a splitting form h.
+std::optional<Condition> separating_dnf(const std::vector<Inequality>& atoms, const std::vector<Sample>& samples) {
+  if (auto k = separating_condition(atoms, samples)) return Condition{*k};
+  for (const Inequality& h : split_forms()) {
+    const Inequality not_h{mpq_class(-1) * h.p, false};
+    Condition d;
+    bool ok = true;
+    for (const Inequality& side : {h, not_h}) {
+      std::vector<Sample> part;
+      for (const Sample& x : samples)
+        if (holds(side, x.squares)) part.push_back(x);
+      if (std::none_of(part.begin(), part.end(), [](const Sample& x) { return x.well_shaped; })) continue;
+      auto k = separating_condition(atoms, part);
+      if (!k) {
+        ok = false;
+        break;
+      }
+      k->insert(k->begin(), side);
+      d.push_back(*k);
+    }
+    if (ok && !d.empty()) return d;
+  }
+  return std::nullopt;
+}
+
 struct Verdict_line {
   std::string kind;  // always, never, iff, unresolved
-  std::vector<Inequality> condition;
+  Condition condition;
   std::string note;
 };
 
@@ -118,12 +178,13 @@ Verdict_line classify(Z3_encoding& z, const std::vector<Face_triangle>& triangle
       r = prove(z, {}, !ws, timeout_ms);
       if (r.verdict == Verdict::proved) return {"never", {}, ""};
     } else {
-      std::optional<std::vector<Inequality>> k = separating_condition(atoms, samples);
-      if (!k) return {"unresolved", {}, "no menu conjunction separates the samples"};
-      r = prove(z, *k, ws, timeout_ms);  // K and not well-shaped?
+      std::optional<Condition> d = separating_dnf(atoms, samples);
+      if (!d) return {"unresolved", {}, "no menu condition (one conjunction, or two split by a form) separates the samples"};
+      z3::expr k = to_z3(z, *d);
+      r = prove(z, {}, !k || ws, timeout_ms);  // K and not well-shaped?
       if (r.verdict == Verdict::proved) {
-        r = prove(z, {}, !ws || z.conjunction(*k), timeout_ms);  // well-shaped and not K?
-        if (r.verdict == Verdict::proved) return {"iff", *k, ""};
+        r = prove(z, {}, !ws || k, timeout_ms);  // well-shaped and not K?
+        if (r.verdict == Verdict::proved) return {"iff", *d, ""};
       }
     }
     if (r.verdict == Verdict::unknown) return {"unresolved", {}, "Z3 unknown: " + r.reason};
@@ -248,8 +309,8 @@ void classify_element(const Element& e, Z3_encoding& z, const std::vector<Inequa
   table.statement = e.name + ": " + std::to_string(total) + " closed-face patterns in " + std::to_string(reps.size()) +
                     " classes under " + std::to_string(e.symmetries.size()) + " symmetries; decided by Z3: " +
                     std::to_string(always) + " always well-shaped, " + std::to_string(never) + " never, " +
-                    std::to_string(conditional) + " iff a printed conjunction of linear inequalities in A=a^2, B=b^2, "
-                    "C=c^2; " + std::to_string(open.size()) + " left open (no such conjunction): " + (list.empty() ? "none" : list);
+                    std::to_string(conditional) + " iff a printed condition (linear inequalities in A=a^2, B=b^2, "
+                    "C=c^2, one conjunction or two); " + std::to_string(open.size()) + " left open: " + (list.empty() ? "none" : list);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "claims.hpp"
+#include "gram_centre.hpp"
 #include "metree/check.hpp"
 #include "metree/kernel/number.hpp"
 
@@ -50,35 +51,11 @@ Rational squared_distance(const Vec<D>& u, const Vec<D>& w) {
   return dot<D>(d, d);
 }
 
-// The circumcentre of p_0..p_k *in their affine hull*: o = p0 + sum l_i e_i (e_i = p_i - p0) with
-// (o - p0).e_j = |e_j|^2 / 2, i.e. G l = diag(G) / 2 for the Gram matrix G; solved by exact Gaussian
-// elimination. Nothing when the points are affinely dependent (G singular). With k = D this is the centre
-// of the circumsphere; with k = D - 1 (points on a hull facet) the centre of their diametral sphere.
+// The circumcentre of p_0..p_k in their affine hull (gram_centre.hpp): with D + 1 points the centre
+// of the circumsphere, with D (points on a hull facet) the centre of their diametral sphere.
 template <int D>
 std::optional<Vec<D>> circumcentre(const std::vector<Vec<D>>& p) {
-  const std::size_t k = p.size() - 1;
-  std::vector<Vec<D>> e;
-  for (std::size_t i = 1; i <= k; ++i) e.push_back(minus<D>(p[i], p[0]));
-  std::vector<std::vector<Rational>> m(k, std::vector<Rational>(k + 1));
-  for (std::size_t i = 0; i < k; ++i) {
-    for (std::size_t j = 0; j < k; ++j) m[i][j] = dot<D>(e[i], e[j]);
-    m[i][k] = dot<D>(e[i], e[i]) / 2;
-  }
-  for (std::size_t c = 0; c < k; ++c) {
-    std::size_t pivot = c;
-    while (pivot < k && m[pivot][c] == 0) ++pivot;
-    if (pivot == k) return std::nullopt;
-    std::swap(m[c], m[pivot]);
-    for (std::size_t r = 0; r < k; ++r) {
-      if (r == c || m[r][c] == 0) continue;
-      Rational f = m[r][c] / m[c][c];
-      for (std::size_t j = c; j <= k; ++j) m[r][j] -= f * m[c][j];
-    }
-  }
-  Vec<D> o = p[0];
-  for (std::size_t i = 0; i < k; ++i)
-    for (int d = 0; d < D; ++d) o[d] += m[i][k] / m[i][i] * e[i][d];
-  return o;
+  return metree::proofs::gram_centre(p, [](const Vec<D>& u, const Vec<D>& w) { return dot<D>(u, w); });
 }
 
 // Calls f(subset) for every subset of `size` indices of 0..n-1.

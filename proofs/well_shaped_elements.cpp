@@ -1,6 +1,8 @@
 // The prism and the pyramid of proofs/well_shaped_elements (well_shaped_elements.hpp explains the setting).
 #include "well_shaped_elements.hpp"
 
+#include "gram_centre.hpp"
+
 #include <algorithm>
 #include <optional>
 #include <set>
@@ -110,16 +112,8 @@ std::vector<Face_triangle> face_triangles(const Element& e, Pattern m) {
     for (std::size_t i = 0; i < pts.size(); ++i)
       for (std::size_t j = i + 1; j < pts.size(); ++j)
         for (std::size_t k = j + 1; k < pts.size(); ++k) {
-          Lattice a = coordinates(pts[i]), b = coordinates(pts[j]), c = coordinates(pts[k]);
-          Lattice u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-          Lattice n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-          if (n == Lattice{0, 0, 0}) continue;  // collinear
-          Face_triangle t;
-          t.face = static_cast<int>(fi);
-          t.vertices = {pts[i], pts[j], pts[k]};
-          for (Point q : pts) t.delaunay.push_back(sphere_test(pts[i], pts[j], pts[k], q));
-          for (Point q = 0; q < lattice_size; ++q)
-            if (has(m, q)) t.empty.push_back(sphere_test(pts[i], pts[j], pts[k], q));
+          if (collinear(pts[i], pts[j], pts[k])) continue;
+          Face_triangle t = face_triangle(static_cast<int>(fi), {pts[i], pts[j], pts[k]}, pts, m);
           t.empty_pruned = t.empty;
           out.push_back(std::move(t));
         }
@@ -152,32 +146,9 @@ Vec as_vec(Point p) {
   return {x[0], x[1], x[2]};
 }
 
-// The centre of the sphere through p in their affine hull (Gram system, Gaussian elimination), or
-// nothing when they are affinely dependent.
+// The centre of the sphere through p in their affine hull, in this metric (gram_centre.hpp).
 std::optional<Vec> centre(const std::vector<Vec>& p, const Squares& s) {
-  const std::size_t k = p.size() - 1;
-  std::vector<Vec> e;
-  for (std::size_t i = 1; i <= k; ++i) e.push_back(sub(p[i], p[0]));
-  std::vector<std::vector<mpq_class>> m(k, std::vector<mpq_class>(k + 1));
-  for (std::size_t i = 0; i < k; ++i) {
-    for (std::size_t j = 0; j < k; ++j) m[i][j] = inner(e[i], e[j], s);
-    m[i][k] = inner(e[i], e[i], s) / 2;
-  }
-  for (std::size_t c = 0; c < k; ++c) {
-    std::size_t r = c;
-    while (r < k && m[r][c] == 0) ++r;
-    if (r == k) return std::nullopt;
-    std::swap(m[c], m[r]);
-    for (std::size_t i = 0; i < k; ++i) {
-      if (i == c || m[i][c] == 0) continue;
-      mpq_class f = m[i][c] / m[c][c];
-      for (std::size_t j = c; j <= k; ++j) m[i][j] -= f * m[c][j];
-    }
-  }
-  Vec o = p[0];
-  for (std::size_t i = 0; i < k; ++i)
-    for (std::size_t d = 0; d < 3; ++d) o[d] += m[i][k] / m[i][i] * e[i][d];
-  return o;
+  return metree::proofs::gram_centre(p, [&](const Vec& u, const Vec& w) { return inner(u, w, s); });
 }
 
 bool some_inside(const std::vector<Vec>& pts, const Vec& o, const Vec& on, const Squares& s) {

@@ -110,12 +110,22 @@ Lattice minus(Point p, Point q) {
   return {x[0] - y[0], x[1] - y[1], x[2] - y[2]};
 }
 
+}  // namespace
+
 bool collinear(Point p0, Point p1, Point p2) {
   Lattice u = minus(p1, p0), w = minus(p2, p0);
   return u[1] * w[2] - u[2] * w[1] == 0 && u[2] * w[0] - u[0] * w[2] == 0 && u[0] * w[1] - u[1] * w[0] == 0;
 }
 
-}  // namespace
+Face_triangle face_triangle(int face, const std::array<Point, 3>& v, const std::vector<Point>& face_points, Pattern m) {
+  Face_triangle t;
+  t.face = face;
+  t.vertices = v;
+  for (Point q : face_points) t.delaunay.push_back(sphere_test(v[0], v[1], v[2], q));
+  for (Point q = 0; q < lattice_size; ++q)
+    if (has(m, q)) t.empty.push_back(sphere_test(v[0], v[1], v[2], q));
+  return t;
+}
 
 Poly sphere_test(Point v0, Point v1, Point v2, Point q) {
   // o - v0 = s e1 + t e2 with (o - v0).e_k = |e_k|^2 / 2 (o is equidistant from v0 and v_k, in T's plane):
@@ -138,12 +148,7 @@ std::vector<Face_triangle> face_triangles(Pattern m) {
       for (std::size_t j = i + 1; j < pts.size(); ++j)
         for (std::size_t k = j + 1; k < pts.size(); ++k) {
           if (collinear(pts[i], pts[j], pts[k])) continue;
-          Face_triangle t;
-          t.face = static_cast<int>(fi);
-          t.vertices = {pts[i], pts[j], pts[k]};
-          for (Point q : pts) t.delaunay.push_back(sphere_test(pts[i], pts[j], pts[k], q));
-          for (Point q = 0; q < lattice_size; ++q)
-            if (has(m, q)) t.empty.push_back(sphere_test(pts[i], pts[j], pts[k], q));
+          Face_triangle t = face_triangle(static_cast<int>(fi), {pts[i], pts[j], pts[k]}, pts, m);
           // Pruned: per position of the face that holds no point, the existing off-face point nearest
           // above it (lattice distance 1 before 2); farther points are inside only if the nearer one is.
           const auto n = static_cast<std::size_t>(f.normal);

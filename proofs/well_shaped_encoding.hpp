@@ -59,6 +59,12 @@ struct Face_triangle {
   std::vector<Poly> empty_pruned;
 };
 
+/// Whether three lattice points are collinear.
+bool collinear(Point p0, Point p1, Point p2);
+/// The triangle v of face `face` with its Delaunay conditions against `face_points` and its emptiness
+/// conditions against every existing point of m (empty_pruned left empty).
+Face_triangle face_triangle(int face, const std::array<Point, 3>& v, const std::vector<Point>& face_points, Pattern m);
+
 /// Every face triangle of a pattern, with its conditions.
 std::vector<Face_triangle> face_triangles(Pattern m);
 
