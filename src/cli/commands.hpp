@@ -22,6 +22,10 @@ struct Refinement_overrides {
   std::optional<std::string> max_asinh_difference;
   bool isotropic = false;
   std::string balance = "synchronous";  // or "algorithm2"
+  std::size_t max_smoothing_loops = 200;
+  /// Run the global checkers on the final mesh (--check, --no-check); neither: when it has fewer than
+  /// 10^5 points.
+  bool check = false, no_check = false;
 };
 
 struct Output_options {

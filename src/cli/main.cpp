@@ -67,6 +67,13 @@ int main(int argc, char** argv) {
                      "synchronous (order-independent, the default) or algorithm2 (Algorithm 2 as printed, with a work list)")
       ->check(CLI::IsMember({"synchronous", "algorithm2"}))
       ->capture_default_str();
+  refine->add_option("--max-smoothing-loops", overrides.max_smoothing_loops,
+                     "the most passes of Algorithm 3 (make irregular leaves splittable)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
+  refine->add_flag("--check", overrides.check,
+                   "run the exact global checkers on the mesh (the default when it has fewer than 100000 points)");
+  refine->add_flag("--no-check", overrides.no_check, "do not run the global checkers")->excludes("--check");
   refine->add_flag("--quiet,-q", output.quiet, "no progress on the terminal");
   refine->add_flag("--json", output.json, "print the summary as JSON");
 

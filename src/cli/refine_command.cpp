@@ -9,9 +9,12 @@
 
 #include "commands.hpp"
 #include "metree/balance.hpp"
+#include "metree/check.hpp"
 #include "metree/forest.hpp"
 #include "metree/geometry/device_reader.hpp"
 #include "metree/kernel/decimal.hpp"
+#include "metree/kernel/errors.hpp"
+#include "metree/tessellate.hpp"
 #include "usage_error.hpp"
 
 namespace metree::cli {
@@ -115,7 +118,44 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
   const Balance_statistics balanced = overrides.balance == "algorithm2" ? balance(forest) : balance_synchronous(forest);
   const double balance_seconds = clock.lap();
   if (progress) std::cerr << "balance: " << balanced.passes << " passes, " << balanced.splits << " splits\n";
+
+  Tessellation_cache cache;
+  Smoothing_options smoothing_options;
+  smoothing_options.max_loops = overrides.max_smoothing_loops;
+  smoothing_options.max_depth = max_depth;
+  smoothing_options.max_points = refine_options.max_points;
+  if (progress)
+    smoothing_options.progress = [&forest](const Smoothing_statistics& s) {
+      std::cerr << "\rsmoothing: loop " << s.loops << ", " << s.points_inserted << " points inserted, " << s.refinements
+                << " refinements, " << forest.point_count() << " points" << std::flush;
+    };
+  const Smoothing_statistics smoothed = make_leaves_splittable(forest, grid.frame, cache, smoothing_options);
+  const double smoothing_seconds = clock.lap();
+  if (progress) std::cerr << "\n";
   const Forest_counts counts = forest.counts();
+
+  Tessellation_counts cells;
+  const Mesh mesh = assemble_mesh(forest, grid.frame, cache, region_names, &cells);
+  const double tessellate_seconds = clock.lap();
+  const double leaves_per_second =
+      static_cast<double>(smoothed.leaf_decisions + cells.leaves) / std::max(1e-9, smoothing_seconds + tessellate_seconds);
+
+  const bool run_checks = overrides.check || (!overrides.no_check && mesh.points.size() < 100'000);
+  std::optional<check::Check_report> report;
+  if (run_checks) {
+    if (progress) std::cerr << "check: " << mesh.points.size() << " points, " << mesh.cells.size() << " cells\n";
+    check::Conformity_options expected;
+    Rational total = 0;
+    for (const auto& m : grid.elements) {
+      const Rational v = physical_volume(m.element, grid.frame);
+      expected.region_volumes[m.region] += v;
+      total += v;
+    }
+    expected.domain_volume = total;
+    report = check::check_mesh(mesh, expected);
+  }
+  const double check_seconds = clock.lap();
+  const auto verdict = [&](bool ok, std::size_t n) { return ok ? std::string("ok") : std::to_string(n) + " violations"; };
 
   if (output.json) {
     std::cout << std::setprecision(6) << "{\"device\": \"" << device.name << "\", \"macro_elements\": " << grid.elements.size()
@@ -127,25 +167,70 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
               << ", \"splits_by_interface\": " << refined.by_interface << ", \"splits_by_field\": " << refined.by_field
               << ", \"blocked_by_min_size\": " << refined.blocked_by_min_size << ", \"doping_ties\": " << refined.doping_ties
               << ", \"balance\": \"" << overrides.balance << "\", \"balance_passes\": " << balanced.passes
-              << ", \"balance_splits\": " << balanced.splits << ", \"bytes_per_leaf\": " << counts.bytes_per_leaf
-              << ", \"bytes_per_point\": " << counts.bytes_per_point << ", \"seconds\": {\"read\": " << read_seconds
-              << ", \"fit\": " << fit_seconds << ", \"refine\": " << refine_seconds << ", \"balance\": " << balance_seconds
-              << "}}\n";
-    return 0;
+              << ", \"balance_splits\": " << balanced.splits << ", \"smoothing_loops\": " << smoothed.loops
+              << ", \"points_before_smoothing\": " << smoothed.points_before << ", \"added_points\": " << smoothed.points_added
+              << ", \"added_points_percent\": " << smoothed.added_percent()
+              << ", \"inserted_points\": " << smoothed.points_inserted << ", \"smoothing_refinements\": " << smoothed.refinements
+              << ", \"deeper_refinements\": " << smoothed.deeper_refinements << ", \"elements\": " << mesh.cells.size()
+              << ", \"tetrahedra\": " << cells.cells_by_type[0] << ", \"pyramid_elements\": " << cells.cells_by_type[1]
+              << ", \"prism_elements\": " << cells.cells_by_type[2] << ", \"hexahedra\": " << cells.cells_by_type[3]
+              << ", \"templates\": " << cache.misses() << ", \"leaves_per_second\": " << leaves_per_second
+              << ", \"bytes_per_leaf\": " << counts.bytes_per_leaf << ", \"bytes_per_point\": " << counts.bytes_per_point;
+    if (report)
+      std::cout << ", \"check\": {\"admissible\": " << (report->admissible() ? "true" : "false")
+                << ", \"conformity_violations\": " << report->conformity.violations.size()
+                << ", \"delaunay_violations\": " << report->delaunay.violations.size()
+                << ", \"theorem_4_violations\": " << report->theorem_4.violations.size()
+                << ", \"voronoi_violations\": " << report->voronoi.violations.size() << "}";
+    std::cout << ", \"seconds\": {\"read\": " << read_seconds << ", \"fit\": " << fit_seconds << ", \"refine\": "
+              << refine_seconds << ", \"balance\": " << balance_seconds << ", \"smoothing\": " << smoothing_seconds
+              << ", \"tessellate\": " << tessellate_seconds << ", \"check\": " << check_seconds << "}}\n";
+  } else {
+    std::cout << std::setprecision(3) << std::fixed;
+    std::cout << "device '" << device.name << "': " << grid.elements.size() << " macro-elements"
+              << (overrides.isotropic ? " (isotropic refinement)" : "") << "\n"
+              << "refinement: " << refined.splits << " splits in " << refined.rounds << " rounds (size " << refined.by_size
+              << ", doping " << refined.by_doping << ", interface " << refined.by_interface << ", field "
+              << refined.by_field << "), " << refined.blocked_by_min_size << " stopped by min_size, "
+              << leaves_after_refinement << " leaves\n"
+              << "balance (" << overrides.balance << "): " << balanced.splits << " splits in " << balanced.passes
+              << " passes\n"
+              << "smoothing (Algorithm 3): " << smoothed.loops << " loops, " << smoothed.points_added << " points added ("
+              << smoothed.added_percent() << "% of " << smoothed.points_before << "): " << smoothed.points_inserted
+              << " inserted, " << smoothed.refinements << " refinements (" << smoothed.deeper_refinements
+              << " past the tree's depth)\n"
+              << "The forest has " << counts.leaves << " leaves: " << counts.leaves_by_type[0] << " bricks, "
+              << counts.leaves_by_type[1] << " prisms and " << counts.leaves_by_type[2] << " pyramids; " << counts.points
+              << " points\n"
+              << "The mesh has " << mesh.cells.size() << " elements: " << cells.cells_by_type[0] << " tetrahedra, "
+              << cells.cells_by_type[1] << " pyramids, " << cells.cells_by_type[2] << " prisms, "
+              << cells.cells_by_type[3] << " hexahedra (" << cache.misses() << " leaf templates, "
+              << std::setprecision(0) << leaves_per_second << " leaves per second)\n"
+              << std::setprecision(3);
+    if (report)
+      std::cout << "check: " << (report->admissible() ? "admissible" : "NOT admissible") << " (conformity "
+                << verdict(report->conformity.ok(), report->conformity.violations.size()) << ", Delaunay "
+                << verdict(report->delaunay.ok(), report->delaunay.violations.size()) << ", Theorem 4 "
+                << verdict(report->theorem_4.ok(), report->theorem_4.violations.size()) << ", Voronoi vertices "
+                << verdict(report->voronoi.ok(), report->voronoi.violations.size()) << ")\n";
+    else
+      std::cout << "check: skipped (--check runs it)\n";
+    std::cout << "memory: " << counts.bytes_per_leaf << " bytes per leaf, " << counts.bytes_per_point << " bytes per point\n"
+              << "seconds: read " << read_seconds << ", fit " << fit_seconds << ", refine " << refine_seconds
+              << ", balance " << balance_seconds << ", smoothing " << smoothing_seconds << ", tessellate "
+              << tessellate_seconds << ", check " << check_seconds << "\n";
   }
-  std::cout << std::setprecision(3) << std::fixed;
-  std::cout << "device '" << device.name << "': " << grid.elements.size() << " macro-elements"
-            << (overrides.isotropic ? " (isotropic refinement)" : "") << "\n"
-            << "refinement: " << refined.splits << " splits in " << refined.rounds << " rounds (size " << refined.by_size
-            << ", doping " << refined.by_doping << ", interface " << refined.by_interface << ", field " << refined.by_field
-            << "), " << refined.blocked_by_min_size << " stopped by min_size, " << leaves_after_refinement << " leaves\n"
-            << "balance (" << overrides.balance << "): " << balanced.splits << " splits in " << balanced.passes << " passes\n"
-            << "The forest has " << counts.leaves << " leaves: " << counts.leaves_by_type[0] << " bricks, "
-            << counts.leaves_by_type[1] << " prisms and " << counts.leaves_by_type[2] << " pyramids; " << counts.points
-            << " points\n"
-            << "memory: " << counts.bytes_per_leaf << " bytes per leaf, " << counts.bytes_per_point << " bytes per point\n"
-            << "seconds: read " << read_seconds << ", fit " << fit_seconds << ", refine " << refine_seconds << ", balance "
-            << balance_seconds << "\n";
+  if (report && !report->admissible()) {
+    std::size_t shown = 0;
+    const auto show = [&](const std::string& line) {
+      if (shown++ < 10) std::cerr << "metree: " << line << "\n";
+    };
+    for (const auto& v : report->conformity.violations) show(check::describe(mesh, v));
+    for (const auto& v : report->delaunay.violations) show(check::describe(mesh, v));
+    for (const auto& v : report->theorem_4.violations) show(check::describe(mesh, v));
+    for (const auto& v : report->voronoi.violations) show(check::describe(mesh, v));
+    throw Internal_error("the mesh failed the exact checkers (a bug in metree, or an erratum of the paper)");
+  }
   return 0;
 }
 

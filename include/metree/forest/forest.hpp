@@ -94,6 +94,14 @@ class Forest {
   ///         children were added but not all their corners entered when the 32-bit point numbers overflow.
   Node_index refine(Node_index leaf, Axis_set requested);
 
+  /// Enters a point that is not a corner of any node (Algorithm 3 inserts edge midpoints of leaves).
+  /// Returns whether it was new. \throws Limit_error when the 32-bit point numbers overflow.
+  bool add_point(const Lattice_point& p) {
+    if (contains_point(p)) return false;
+    insert_point(p);
+    return true;
+  }
+
   /// The point number of a lattice point, if it is in the table.
   std::optional<Point_number> find_point(const Lattice_point& p) const;
   bool contains_point(const Lattice_point& p) const { return points_.find(p) != points_.end(); }

@@ -1,0 +1,191 @@
+#pragma once
+// Make_Irregular_Leaves_Splittable, second half (Algorithm 3, Sections 3.4, 3.5 and 4.4.2), and the
+// tessellation of the leaves into the final mesh (Definition 6, Theorem 4, Theorem 8). docs/tessellate.md.
+//
+// A 1-irregular leaf's point set S (Definition 6) lies on the leaf's own 3 x 3 x 3 lattice: its corners,
+// edge midpoints and face centres that are in the forest's point table (and, for a brick, never its
+// centre). So a leaf is, for tessellation, its pattern (a 27-bit mask of those lattice positions) and the
+// exact ratios of its three physical edge lengths: the Leaf_key. Everything below is a function of that
+// key alone, which is why one cache of templates serves the whole forest.
+//
+// For a key, `tessellate_leaf` computes the Delaunay subdivision of S exactly (cells are the maximal
+// cospherical groups of points: bricks and prisms come out whole), decides well-shapedness by Theorem 4
+// (no point of S strictly inside the diametral sphere of a subdivision polygon on S's hull), and cuts
+// every cell that is not a tetrahedron, pyramid, prism or hexahedron by a rule that depends only on the
+// cell's own vertices in the global lexicographic order (so two neighbours cut a shared face alike).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "metree/forest/forest.hpp"
+#include "metree/kernel/lattice.hpp"
+#include "metree/kernel/mesh.hpp"
+
+namespace metree {
+
+/// Lattice position (i, j, k), each 0 (the box's lower end), 1 (the middle) or 2 (the upper end), as
+/// the number i + 3 j + 9 k.
+using Leaf_position = std::uint8_t;
+inline constexpr int leaf_position_count = 27;
+constexpr std::array<int, 3> leaf_position_offsets(Leaf_position p) { return {p % 3, (p / 3) % 3, p / 9}; }
+
+struct Leaf_key {
+  /// The leaf's physical half-extents along x, y, z scaled to coprime positive integers: position
+  /// (i, j, k) sits at (i * half_extents[0], j * half_extents[1], k * half_extents[2]).
+  std::array<std::int64_t, 3> half_extents{};
+  /// Bit p set: position p is a point of S.
+  std::uint32_t points = 0;
+  friend bool operator==(const Leaf_key&, const Leaf_key&) = default;
+};
+
+struct Leaf_key_hash {
+  std::size_t operator()(const Leaf_key& key) const noexcept;
+};
+
+/// One cell of a leaf's tessellation: vertices as lattice positions in Gmsh order, positively oriented.
+struct Leaf_cell {
+  Cell_type type = Cell_type::tetrahedron;
+  std::vector<Leaf_position> vertices;
+  friend bool operator==(const Leaf_cell&, const Leaf_cell&) = default;
+};
+
+/// A polygon of the Delaunay subdivision on S's hull whose diametral sphere holds a point of S strictly
+/// inside (Theorem 4): then S has a Voronoi vertex outside the leaf.
+struct Leaf_hull_violation {
+  std::vector<Leaf_position> polygon;  // sorted
+  Leaf_position point;
+  friend bool operator==(const Leaf_hull_violation&, const Leaf_hull_violation&) = default;
+};
+
+struct Leaf_tessellation {
+  /// The Delaunay subdivision: each cell's vertex set, sorted; cells sorted.
+  std::vector<std::vector<Leaf_position>> delaunay_cells;
+  /// The final cells (Delaunay cells, cut where they are of no final type), sorted.
+  std::vector<Leaf_cell> cells;
+  std::vector<Leaf_hull_violation> violations;
+  /// Delaunay cells that no cut by the rule turns into final cells while keeping their quadrilaterals
+  /// whole (a cube without one corner: all its vertices lie on quadrilaterals); their final cells are
+  /// missing from `cells`.
+  std::vector<std::vector<Leaf_position>> uncut_cells;
+  /// The edges of the subdivision's polygons on the leaf's hull, each as (smaller, larger) position;
+  /// sorted. A neighbour's leaf edge that runs across this leaf's face must be one of them, or the two
+  /// would meet in different patterns (a diamond against two rectangles): see Leaf_edge_table.
+  std::vector<std::array<Leaf_position, 2>> hull_edges;
+  /// Delaunay cells (indices into delaunay_cells) whose circumcentre - a Voronoi vertex of S - lies
+  /// strictly outside the leaf although every hull polygon passes Theorem 4's test: Theorem 4 is not
+  /// complete in 3-D (proofs/theorem_4, ERRATUM-THM4-3D), so Definition 6 is also checked directly.
+  std::vector<std::size_t> centres_outside;
+  /// Definition 6: no Voronoi vertex of S outside the leaf.
+  bool well_shaped() const { return violations.empty() && centres_outside.empty(); }
+  /// Theorem 8 (ii) and (iii): well-shaped, and tessellated into tetrahedra, pyramids, prisms and
+  /// hexahedra that meet every neighbour face to face. Algorithm 3 makes every leaf splittable.
+  /// (Face to face also needs the leaf's faces to agree with its neighbours: Leaf_edge_table.)
+  bool splittable() const { return well_shaped() && uncut_cells.empty(); }
+  friend bool operator==(const Leaf_tessellation&, const Leaf_tessellation&) = default;
+};
+
+/// The direct computation for one key (no cache). Exact: CGAL's filtered predicates on the key's
+/// integer coordinates, which are exactly representable as doubles (half-extents below 2^50).
+/// \throws Input_error for a key whose points are coplanar or whose extents are not positive,
+///         Limit_error for half-extents of 2^50 or more.
+Leaf_tessellation tessellate_leaf(const Leaf_key& key);
+
+/// Memoised tessellate_leaf. Not thread-safe; one per thread, or fill it before sharing it read-only.
+class Tessellation_cache {
+ public:
+  const Leaf_tessellation& get(const Leaf_key& key);
+  std::size_t hits() const { return hits_; }
+  std::size_t misses() const { return table_.size(); }
+
+ private:
+  std::unordered_map<Leaf_key, Leaf_tessellation, Leaf_key_hash> table_;
+  std::size_t hits_ = 0;
+};
+
+/// The lattice positions of the closed element of this type and orientation (a 27-bit mask).
+std::uint32_t element_positions(Element_type type, int orientation);
+/// The positions that are edge midpoints of the element.
+std::uint32_t edge_midpoint_positions(Element_type type, int orientation);
+/// The positions that are centres of the element's quadrilateral faces.
+std::uint32_t face_centre_positions(Element_type type, int orientation);
+/// The segments across the element's faces that a neighbour refined across the face has as leaf edges:
+/// between the midpoints of opposite edges of a quadrilateral, and from the hypotenuse midpoint to the
+/// leg midpoints of a right triangle; those whose end points are among `points`.
+std::vector<std::array<Leaf_position, 2>> face_segments(Element_type type, int orientation, std::uint32_t points);
+/// The lattice point at position p of a box; nothing when the box extent along an axis is odd and p
+/// asks for the middle.
+std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_position p);
+
+/// The key of a leaf: its physical half-extents and the positions of its element that are in the
+/// forest's point table. \throws Internal_error when a point of the table lies strictly inside the leaf.
+Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf);
+
+/// Every leaf edge of the forest, for the face-to-face test: a segment across a leaf's face (see
+/// face_segments) that is an edge of another leaf must be an edge of the leaf's subdivision.
+class Leaf_edge_table {
+ public:
+  explicit Leaf_edge_table(const Forest& forest);
+  bool contains(const Lattice_point& a, const Lattice_point& b) const;
+  /// The face segments of the leaf that are other leaves' edges but not edges of its subdivision t.
+  std::vector<std::array<Leaf_position, 2>> missing_edges(const Forest_node& leaf, const Leaf_key& key,
+                                                          const Leaf_tessellation& t) const;
+
+ private:
+  struct Hash {
+    std::size_t operator()(const std::pair<Lattice_point, Lattice_point>& e) const noexcept;
+  };
+  std::unordered_set<std::pair<Lattice_point, Lattice_point>, Hash> edges_;
+};
+
+struct Smoothing_options {
+  /// The most passes of Algorithm 3's outer loop (each: balance, then every leaf decided).
+  std::size_t max_loops = 200;
+  /// The most levels below a macro-element along an axis; refinements beyond the tree's depth before
+  /// smoothing ("no element is refined beyond the level attained before", Section 5) are made only when
+  /// no point insertion and no refinement within that depth helps, and never beyond this.
+  int max_depth = 20;
+  std::uint64_t max_points = 50'000'000;
+  std::function<void(const struct Smoothing_statistics&)> progress;
+};
+
+struct Smoothing_statistics {
+  std::size_t loops = 0;            // passes of the outer loop, the last of which changes nothing
+  std::size_t points_before = 0;    // points of the forest before smoothing (Table 1's reference)
+  std::size_t points_added = 0;     // all points the smoothing added: inserted and by refinement
+  std::size_t points_inserted = 0;  // edge midpoints inserted without refinement (Figure 16)
+  std::size_t refinements = 0;      // leaves refined across their longest admissible edge
+  std::size_t deeper_refinements = 0;  // of those, refinements past the tree's depth before smoothing
+  std::size_t balance_splits = 0;      // splits made by the 1-irregular step inside the loop
+  std::size_t leaf_decisions = 0;      // leaves whose key was looked up
+  double added_percent() const {
+    return points_before == 0 ? 0.0 : 100.0 * static_cast<double>(points_added) / static_cast<double>(points_before);
+  }
+};
+
+/// Algorithm 3: repeat { make the forest 1-irregular (balance_synchronous); for every leaf that is not
+/// splittable, insert edge midpoints that make it so, else refine it across its longest edge that does
+/// not deepen its tree, else across its longest edge } until a pass changes nothing. Each pass decides
+/// for every leaf on the forest as it was at the start of the pass, so the result does not depend on
+/// the order of the leaves. \throws Limit_error naming max_loops, max_depth or max_points.
+Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+                                            const Smoothing_options& options = {});
+
+struct Tessellation_counts {
+  std::array<std::size_t, 4> cells_by_type{};  // indexed by Cell_type
+  std::size_t leaves = 0;
+  std::size_t leaves_not_well_shaped = 0;
+};
+
+/// The final mesh: the forest's points (physical, exact, in point-number order) and every leaf's cells
+/// (leaves in depth-first order), each with its leaf's region. \throws Internal_error when a point of
+/// the table is in no leaf's point set or a leaf is not splittable (run make_leaves_splittable first).
+Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+                   std::vector<std::string> region_names, Tessellation_counts* counts = nullptr);
+
+}  // namespace metree
