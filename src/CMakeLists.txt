@@ -22,4 +22,5 @@ file(GLOB metree_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*
 add_executable(metree_cli ${metree_cli_sources})
 set_target_properties(metree_cli PROPERTIES OUTPUT_NAME metree RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 find_package(CLI11 REQUIRED)
-target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings CLI11::CLI11)
+find_package(nlohmann_json REQUIRED)  # metree check --json
+target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -29,7 +29,17 @@ struct Output_options {
   bool json = false;
 };
 
+/// `metree check MESH`: what the options set (docs/cli.md).
+struct Check_options {
+  std::string mesh;
+  std::optional<std::string> tolerance;  // exact decimal or p/q
+  bool json = false;
+  bool quiet = false;
+};
+
 int run_fit(const Device_options& device, int max_depth);
 int run_refine(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output);
+/// Exit 0 when the mesh is admissible, 1 when not (docs/cli.md).
+int run_check(const Check_options& options);
 
 }  // namespace metree::cli

@@ -1,5 +1,5 @@
-// The metree command line. Exit statuses (docs/cli.md): 0 success, 2 usage error, 3 invalid input,
-// 4 a limit was reached, 5 an I/O error, 6 an internal error (a bug).
+// The metree command line. Exit statuses (docs/cli.md): 0 success, 1 `check` found the mesh not
+// admissible, 2 usage error, 3 invalid input, 4 a limit was reached, 5 an I/O error, 6 an internal error.
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -18,6 +18,7 @@ namespace {
 constexpr int exit_usage = 2;
 constexpr int exit_invalid_input = 3;
 constexpr int exit_limit = 4;
+constexpr int exit_io = 5;
 constexpr int exit_internal = 6;
 
 void add_device_options(CLI::App& command, metree::cli::Device_options& options) {
@@ -70,6 +71,14 @@ int main(int argc, char** argv) {
   refine->add_flag("--quiet,-q", output.quiet, "no progress on the terminal");
   refine->add_flag("--json", output.json, "print the summary as JSON");
 
+  auto* check = app.add_subcommand("check", "judge any mesh (.msh, .vtu, .node/.ele) exactly: conformity, Delaunay, Theorem 4, Voronoi");
+  Check_options check_options;
+  check->add_option("MESH", check_options.mesh, "the mesh file; a points.csv beside it gives the exact coordinates")->required();
+  check->add_option("--tolerance", check_options.tolerance,
+                    "sphere violations of relative size at most this (exact decimal or p/q) are round-off, not violations");
+  check->add_flag("--json", check_options.json, "print the report as JSON");
+  check->add_flag("--quiet,-q", check_options.quiet, "print only the verdict");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,12 +93,16 @@ int main(int argc, char** argv) {
     }
     if (*fit) return run_fit(fit_device, fit_depth);
     if (*refine) return run_refine(refine_device, overrides, output);
+    if (*check) return run_check(check_options);
   } catch (const Usage_error& e) {
     std::cerr << "metree: " << e.what() << "\n";
     return exit_usage;
   } catch (const metree::Input_error& e) {
     std::cerr << e.what() << "\n";
     return exit_invalid_input;
+  } catch (const metree::Io_error& e) {
+    std::cerr << "metree: " << e.what() << "\n";
+    return exit_io;
   } catch (const metree::Limit_error& e) {
     std::cerr << "metree: limit reached: " << e.what() << "\n";
     return exit_limit;

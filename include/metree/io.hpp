@@ -1,0 +1,97 @@
+#pragma once
+// The io stage (docs/io.md, docs/formats.md): plain meshes (metree/kernel/mesh.hpp) to and from the files
+// that other tools read - Gmsh MSH 4.1 and 2.2 ASCII, VTK XML .vtu (ASCII), TetGen .node/.ele - and
+// metree's own points.csv, which carries the exact coordinates that the decimal formats round.
+//
+// Writers return the file's text; nothing here touches the disk except the *_file functions and the two
+// atomic writers. Readers take every coordinate exactly from its decimal text ("0.1" is 1/10) and turn
+// foreign vertex orders (VTK's wedge, TetGen's tetrahedra) into Gmsh's, so that a positively oriented
+// cell in the file is one in the Mesh. Every reader error is an Input_error
+// `file:line: error[E10xx]: message` (the codes are listed in docs/formats.md); a file that cannot be
+// read or written is an Io_error.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "metree/check.hpp"
+#include "metree/kernel/mesh.hpp"
+
+namespace metree::io {
+
+// --- Faces that the writers tag ------------------------------------------------------------------------
+
+/// A face of exactly one cell (boundary) or of two cells of different regions (interface), by the
+/// vertex sets of check::face_vertices. `face` is the side of the lower region for an interface face.
+struct Tagged_face {
+  check::Face_ref face;
+  check::Face_kind kind;
+  std::uint32_t region = 0;        ///< the cell's region (boundary) or the lower region (interface)
+  std::uint32_t other_region = 0;  ///< the higher region (interface only)
+};
+
+/// The boundary and interface faces, in the order of the cells and their local faces.
+std::vector<Tagged_face> tagged_faces(const Mesh& mesh);
+
+// --- Writers --------------------------------------------------------------------------------------------
+
+enum class Msh_version { v4_1, v2_2 };
+
+/// Gmsh MSH ASCII: nodes 1..N in point order, element tags 1..cells in cell order, one physical volume
+/// per region named after it (tag region + 1), and physical surfaces "boundary:R" and "interface:A:B".
+std::string write_msh(const Mesh& mesh, Msh_version version = Msh_version::v4_1);
+
+/// A point data array of the .vtu, one value per point (for example net_doping, box_volume).
+struct Point_data {
+  std::string name;
+  std::vector<double> values;
+};
+
+/// VTK XML UnstructuredGrid, ASCII: the points in order, cell data `region` (Int32) and field data
+/// `region_names` (String), and the given point data arrays. Throws Internal_error when an array's
+/// length is not the point count.
+std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_data = {});
+
+/// points.csv: `i,x,y,z,x_exact,y_exact,z_exact`, 0-based i, doubles with %.17g, exact values as p/q.
+std::string write_points_csv(const Mesh& mesh);
+
+// --- Readers (the text of one file; `file` names it in messages) --------------------------------------
+
+/// MSH 4.1 or 2.2 ASCII (the version is read from $MeshFormat). Volume elements (types 4, 5, 6, 7) become
+/// cells in the order of their element tags; lower-dimensional elements are skipped. Regions are the
+/// physical volumes in increasing tag order, named by $PhysicalNames ("region <tag>" when unnamed).
+Mesh read_msh(std::string_view text, const std::string& file);
+
+/// VTK XML UnstructuredGrid with ASCII data arrays; VTK cell types 10, 12, 13, 14. Regions from the cell
+/// data array `region` (all 0 without it), names from the field data `region_names` when present.
+Mesh read_vtu(std::string_view text, const std::string& file);
+
+/// TetGen .node and .ele (4 or 10 nodes per tetrahedron; the first 4 are used). The first element
+/// attribute, when present, is the region (regions in increasing attribute order, named "region <a>").
+Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::string_view ele_text,
+                 const std::string& ele_file);
+
+/// The exact columns of a points.csv, in row order.
+std::vector<Rational_point> read_points_csv(std::string_view text, const std::string& file);
+
+// --- Files ---------------------------------------------------------------------------------------------
+
+/// The whole file. Throws Io_error when it cannot be opened or read.
+std::string read_file(const std::filesystem::path& path);
+
+/// Reads a mesh by its extension: .msh, .vtu, .node or .ele (the other of the pair beside it). When a
+/// points.csv sits in the same directory, its exact coordinates replace the file's (E1040 when its rows
+/// do not match the mesh's points).
+Mesh read_mesh_file(const std::filesystem::path& path);
+
+/// Writes `contents` to a temporary file in the same directory, then renames it over `path`: readers see
+/// the old file or the new one, never a part. Throws Io_error; nothing is left behind on failure.
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+/// Writes every file into a new temporary directory beside `dir`, then puts it in `dir`'s place. On any
+/// error the temporary directory is removed and an existing `dir` is untouched (Io_error). On success an
+/// existing `dir` is replaced (moved aside, then removed).
+void write_directory_atomically(const std::filesystem::path& dir, const std::map<std::string, std::string>& files);
+
+}  // namespace metree::io

@@ -1,0 +1,140 @@
+// Reading mesh files by extension, and atomic writes (docs/io.md, "Files"): a temporary name in the
+// target's directory, renamed into place, so that no reader ever sees a part of a file or directory.
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "metree/io.hpp"
+#include "metree/kernel/errors.hpp"
+#include "text.hpp"
+
+namespace metree::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail_io(const std::string& what, const fs::path& path, int error = errno) {
+  throw Io_error("cannot " + what + " '" + path.string() + "': " + std::strerror(error));
+}
+
+/// `path`'s directory ("." for a bare name), where its temporary twin must live for rename to be atomic.
+fs::path directory_of(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
+
+void write_all(int fd, std::string_view contents, const fs::path& path) {
+  while (!contents.empty()) {
+    const ssize_t written = ::write(fd, contents.data(), contents.size());
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) fail_io("write", path);
+    contents.remove_prefix(static_cast<std::size_t>(written));
+  }
+}
+
+/// Writes a new file `path` (it must not exist) without renaming; used inside a temporary directory.
+void write_new_file(const fs::path& path, std::string_view contents) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) fail_io("create", path);
+  try {
+    write_all(fd, contents, path);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0) fail_io("close", path);
+}
+
+bool is_plain_file_name(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos && name.find('\0') == std::string::npos;
+}
+
+}  // namespace
+
+std::string read_file(const fs::path& path) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw Io_error("cannot read '" + path.string() + "': it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail_io("open", path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) fail_io("read", path);
+  return std::move(text).str();
+}
+
+Mesh read_mesh_file(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  Mesh mesh;
+  if (extension == ".msh") {
+    mesh = read_msh(read_file(path), path.string());
+  } else if (extension == ".vtu") {
+    mesh = read_vtu(read_file(path), path.string());
+  } else if (extension == ".node" || extension == ".ele") {
+    const fs::path node = fs::path(path).replace_extension(".node"), ele = fs::path(path).replace_extension(".ele");
+    mesh = read_tetgen(read_file(node), node.string(), read_file(ele), ele.string());
+  } else {
+    detail::fail(path.string(), 1, "E1001", "unknown mesh format " + detail::quoted_token(extension) + "; metree reads .msh, .vtu, .node/.ele");
+  }
+  const fs::path csv = directory_of(path) / "points.csv";
+  if (fs::exists(csv)) {
+    std::vector<Rational_point> exact = read_points_csv(read_file(csv), csv.string());
+    if (exact.size() != mesh.points.size())
+      detail::fail(csv.string(), 1, "E1022", "it has " + std::to_string(exact.size()) + " points, the mesh " + path.string() + " has " +
+                                                std::to_string(mesh.points.size()));
+    mesh.points = std::move(exact);
+  }
+  return mesh;
+}
+
+void write_file_atomically(const fs::path& path, std::string_view contents) {
+  std::string temporary = (directory_of(path) / ("." + path.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) fail_io("create a temporary file for", path);
+  bool is_open = true;
+  try {
+    write_all(fd, contents, temporary);
+    if (::fchmod(fd, 0644) != 0) fail_io("set the permissions of", temporary);
+    is_open = false;
+    if (::close(fd) != 0) fail_io("close", temporary);
+    if (::rename(temporary.c_str(), path.c_str()) != 0) fail_io("rename the temporary file onto", path);
+  } catch (...) {
+    if (is_open) ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
+}
+
+void write_directory_atomically(const fs::path& dir, const std::map<std::string, std::string>& files) {
+  for (const auto& [name, contents] : files)
+    if (!is_plain_file_name(name)) throw Internal_error("write_directory_atomically: '" + name + "' is not a plain file name");
+  const fs::path parent = directory_of(dir);
+  const std::string stem = "." + dir.filename().string();
+  std::string temporary = (parent / (stem + ".XXXXXX")).string();
+  if (::mkdtemp(temporary.data()) == nullptr) fail_io("create a temporary directory for", dir);
+  std::error_code ignored;
+  try {
+    if (::chmod(temporary.c_str(), 0755) != 0) fail_io("set the permissions of", temporary);
+    for (const auto& [name, contents] : files) write_new_file(fs::path(temporary) / name, contents);
+    struct stat existing {};
+    if (::lstat(dir.c_str(), &existing) != 0) {
+      if (errno != ENOENT) fail_io("inspect", dir);
+      if (::rename(temporary.c_str(), dir.c_str()) != 0) fail_io("rename the temporary directory onto", dir);
+      return;
+    }
+    if (!S_ISDIR(existing.st_mode)) throw Io_error("cannot write '" + dir.string() + "': it exists and is not a directory");
+    // Swap the new directory and the old one in one step, then remove the old one.
+    if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) fail_io("replace", dir);
+  } catch (...) {
+    fs::remove_all(temporary, ignored);
+    throw;
+  }
+  fs::remove_all(temporary, ignored);  // now the old directory
+}
+
+}  // namespace metree::io

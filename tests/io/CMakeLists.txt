@@ -1,0 +1,65 @@
+file(GLOB metree_io_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_properties.cpp)
+metree_stage_tests(io ${metree_io_test_sources})
+
+# The real clients (docs/io.md, "Tests"): the sample mesh written by metree, read by meshio and gmsh.
+add_executable(metree_io_write_samples write_samples.cpp)
+target_link_libraries(metree_io_write_samples PRIVATE metree::metree metree_warnings)
+set(samples ${CMAKE_CURRENT_BINARY_DIR}/samples)
+add_test(NAME io.clients.write_samples COMMAND metree_io_write_samples ${samples})
+set_tests_properties(io.clients.write_samples PROPERTIES LABELS io FIXTURES_SETUP io_samples)
+find_program(METREE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME io.clients.meshio COMMAND ${METREE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/meshio_reads.py ${samples})
+find_program(METREE_GMSH gmsh)
+add_test(NAME io.clients.gmsh COMMAND ${CMAKE_COMMAND} -DGMSH=${METREE_GMSH} -DDIR=${samples} -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_loads.cmake)
+set_tests_properties(io.clients.meshio io.clients.gmsh PROPERTIES LABELS io FIXTURES_REQUIRED io_samples)
+
+# metree check on the sample (admissible, exit 0, also through points.csv and as .vtu) and on each
+# hand-made broken mesh (exit 1, the class named).
+set(expect_status ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
+foreach(file mesh-4.1.msh mesh-2.2.msh mesh.vtu)
+  add_test(NAME io.check.sample.${file}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|${samples}/${file}" -DEXPECT_STATUS=0
+                   "-DEXPECT_OUTPUT=: admissible \\(0 violations, 0 round-off\\)" -P ${expect_status})
+  set_tests_properties(io.check.sample.${file} PROPERTIES LABELS "io;cli" FIXTURES_REQUIRED io_samples)
+endforeach()
+foreach(case IN ITEMS "flipped-tetrahedron|conformity: inverted cell: 1" "t-junction|conformity: hanging point: 2"
+                      "moved-vertex|delaunay: point inside circumsphere: [1-9]"
+                      "missing-interface-face|conformity: partly covered face: 2"
+                      "obtuse-interface|theorem 4 \\(interface\\): point inside diametral sphere: [1-9]"
+                      "non-delaunay-pair|delaunay: point inside circumsphere: 2")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 expect)
+  add_test(NAME io.check.broken.${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|${samples}-broken/${name}.msh" -DEXPECT_STATUS=1
+                   "-DEXPECT_OUTPUT=${expect}.*: not admissible" -P ${expect_status})
+  set_tests_properties(io.check.broken.${name} PROPERTIES LABELS "io;cli" FIXTURES_REQUIRED io_samples)
+endforeach()
+# The exit statuses of metree check: a broken file 3 (with its code), a missing one 5, a bad option 2,
+# round-off below --tolerance exit 0 (moved-vertex's violations have relative sizes near 1.3e-6).
+set(broken_vtu ${CMAKE_CURRENT_SOURCE_DIR}/data/bad-cell-type.vtu)
+foreach(case IN ITEMS "bad_file|check|${broken_vtu}|3|error\\[E1007\\]" "missing_file|check|${samples}/none.msh|5|cannot open"
+                      "unknown_format|check|${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt|3|error\\[E1001\\]"
+                      "bad_tolerance|check|${samples}/mesh.vtu|--tolerance|abc|2|--tolerance"
+                      "tolerance_large|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-5|0|admissible \\(0 violations, [1-9][0-9]* round-off\\)"
+                      "tolerance_small|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-7|1|not admissible \\(22 violations"
+                      "json|check|${samples}/mesh-4.1.msh|--json|0|\"admissible\": true"
+                      "quiet|check|${samples}-broken/t-junction.msh|--quiet|1|^[^\n]*t-junction.msh: not admissible \\([0-9]+ violations, 0 round-off\\)\n$")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name)
+  list(POP_BACK fields expect)
+  list(POP_BACK fields status)
+  string(REPLACE ";" "|" arguments "${fields}")
+  add_test(NAME io.check.status.${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DEXPECT_STATUS=${status}
+                   "-DEXPECT_OUTPUT=${expect}" -P ${expect_status})
+  set_tests_properties(io.check.status.${name} PROPERTIES LABELS "io;cli" FIXTURES_REQUIRED io_samples)
+endforeach()
+
+# TetGen, a real client, meshes examples/pyramid.poly; metree check judges it. Pinned: the verdict classes
+# (not the counts), so that a regression in the readers or checkers shows.
+find_program(METREE_TETGEN tetgen)
+add_test(NAME io.clients.tetgen
+         COMMAND ${CMAKE_COMMAND} -DTETGEN=${METREE_TETGEN} -DMETREE=$<TARGET_FILE:metree_cli> -DPOLY=${PROJECT_SOURCE_DIR}/examples/pyramid.poly
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/tetgen -P ${CMAKE_CURRENT_SOURCE_DIR}/tetgen_verdict.cmake)
+set_tests_properties(io.clients.tetgen PROPERTIES LABELS io)

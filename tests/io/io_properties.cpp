@@ -1,0 +1,67 @@
+// Round trips (RapidCheck): write then read gives the same Mesh, exactly, for random small meshes.
+// IO-1  read_msh(write_msh(m, v)) == m for both versions, when the coordinates are dyadic (%.17g exact)
+// IO-2  read_vtu(write_vtu(m)) == m, under the same condition
+// IO-3  with points.csv beside the file, any rational coordinates come back exactly (read_mesh_file)
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "metree/io.hpp"
+
+namespace metree::io {
+namespace {
+
+/// Random cells of every type over random points (validate_mesh holds; conformity is not needed to
+/// round-trip): k/2^m coordinates, or any rationals when `dyadic` is false; every region named.
+rc::Gen<Mesh> random_mesh(bool dyadic) {
+  return rc::gen::exec([dyadic] {
+    Mesh mesh;
+    const auto n = *rc::gen::inRange<std::size_t>(8, 24);
+    for (std::size_t i = 0; i < n; ++i) {
+      Rational_point p;
+      for (auto& x : p)
+        x = dyadic ? make_rational(*rc::gen::inRange(-64, 65), 1L << *rc::gen::inRange(0, 10))
+                   : make_rational(*rc::gen::inRange(-1000, 1001), *rc::gen::inRange(1, 50));
+      mesh.points.push_back(p);
+    }
+    const auto regions = *rc::gen::inRange<std::uint32_t>(1, 5);
+    for (std::uint32_t r = 0; r < regions; ++r)
+      mesh.region_names.push_back(*rc::gen::nonEmpty(rc::gen::container<std::string>(rc::gen::elementOf(std::string("abz_09-.")))));
+    const auto m = *rc::gen::inRange<std::size_t>(1, 12);
+    for (std::size_t c = 0; c < m; ++c) {
+      Cell cell{*rc::gen::elementOf(all_cell_types), {}, *rc::gen::inRange<std::uint32_t>(0, regions)};
+      for (std::size_t v = 0; v < vertex_count(cell.type); ++v) cell.vertices.push_back(*rc::gen::inRange<std::uint32_t>(0, static_cast<std::uint32_t>(n)));
+      mesh.cells.push_back(cell);
+    }
+    return mesh;
+  });
+}
+
+RC_GTEST_PROP(IoProperties, MshRoundTrips, ()) {  // IO-1
+  const Mesh mesh = *random_mesh(true);
+  for (const Cell& c : mesh.cells) RC_CLASSIFY(c.type == Cell_type::pyramid, "has a pyramid");
+  RC_ASSERT(read_msh(write_msh(mesh, Msh_version::v4_1), "a.msh") == mesh);
+  RC_ASSERT(read_msh(write_msh(mesh, Msh_version::v2_2), "a.msh") == mesh);
+}
+
+RC_GTEST_PROP(IoProperties, VtuRoundTrips, ()) {  // IO-2
+  const Mesh mesh = *random_mesh(true);
+  RC_ASSERT(read_vtu(write_vtu(mesh), "a.vtu") == mesh);
+}
+
+RC_GTEST_PROP(IoProperties, PointsCsvMakesAnyRationalExact, ()) {  // IO-3
+  const Mesh mesh = *random_mesh(false);
+  const auto dir = std::filesystem::temp_directory_path() / ("metree-io-" + std::to_string(::getpid()));
+  write_directory_atomically(dir, {{"mesh.msh", write_msh(mesh)}, {"mesh.vtu", write_vtu(mesh)}, {"points.csv", write_points_csv(mesh)}});
+  const Mesh msh = read_mesh_file(dir / "mesh.msh");
+  const Mesh vtu = read_mesh_file(dir / "mesh.vtu");
+  std::filesystem::remove_all(dir);
+  RC_ASSERT(msh == mesh);
+  RC_ASSERT(vtu == mesh);
+}
+
+}  // namespace
+}  // namespace metree::io
