@@ -19,8 +19,13 @@ def volume_blocks(mesh):
     return [(block.type, index) for index, block in enumerate(mesh.cells) if block.type in expected_cells]
 
 
+connectivity = {}
 for name in ["mesh-4.1.msh", "mesh-2.2.msh", "mesh.vtu"]:
     mesh = meshio.read(f"{directory}/{name}")
+    # meshio turns VTK's wedge into Gmsh's prism order: every file must give the same vertex lists.
+    connectivity[name] = {block.type: block.data.tolist() for block in mesh.cells if block.type in expected_cells}
+    if connectivity[name] != connectivity["mesh-4.1.msh"]:
+        fail(f"{name}: cells {connectivity[name]} differ from mesh-4.1.msh's {connectivity['mesh-4.1.msh']}")
     counts = {}
     regions = {}
     data = "gmsh:physical" if name.endswith(".msh") else "region"
