@@ -61,14 +61,14 @@ int run(const std::uint8_t* data, std::size_t size) {
     METREE_FUZZ_CHECK(std::regex_search(error.what(), form), "a reader error reads file:line: error[E10xx]: ...", error.what());
     return 0;
   }
-  if (selector == 3) {
-    Mesh points_only;
-    points_only.points = csv_points;
-    METREE_FUZZ_CHECK(io::read_points_csv(io::write_points_csv(points_only), "points.csv") == csv_points, "points.csv round trip", "");
-    return 0;
-  }
   try {
-    check_written(mesh);
+    if (selector == 3) {
+      Mesh points_only;
+      points_only.points = csv_points;
+      METREE_FUZZ_CHECK(io::read_points_csv(io::write_points_csv(points_only), "points.csv") == csv_points, "points.csv round trip", "");
+    } else {
+      check_written(mesh);
+    }
   } catch (const metree::Input_error& error) {
     // The one documented refusal of the writers: a coordinate beyond the range of doubles ("1e999").
     METREE_FUZZ_CHECK(std::string_view(error.what()).find("cannot be written as a double") != std::string_view::npos,

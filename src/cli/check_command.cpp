@@ -31,6 +31,7 @@ struct Finding {
 struct Region_summary {
   std::size_t cells = 0;
   Rational volume;
+  std::optional<Rational> box_volume;  // the sum of volumes.csv's boxes in the region, when given
 };
 
 /// Sphere tests with a relative size may be round-off; flat cells and faces never are.
@@ -61,6 +62,38 @@ std::vector<Finding> findings(const Mesh& mesh, const check::Check_report& repor
   return all;
 }
 
+std::string exact_text(const Rational& r) { return std::to_string(r.get_d()) + " (" + to_exact_string(r) + ")"; }
+
+/// volumes.csv and edges.csv (issue 6): the boxes of a region must sum to its cells' volume (the
+/// "DeltaVolume" of device simulators; its relative size is |delta| / volume, so --tolerance applies), no
+/// box volume and no coupling may be negative.
+void add_box_data_findings(const Mesh& mesh, const Check_options& options, std::vector<Region_summary>& regions, std::vector<Finding>& all,
+                           const std::optional<Rational>& tolerance) {
+  if (options.volumes) {
+    for (auto& r : regions) r.box_volume = Rational(0);
+    for (const io::Box_volume& box : io::read_volumes_csv(io::read_file(*options.volumes), *options.volumes, mesh)) {
+      *regions.at(box.region).box_volume += box.volume;
+      if (box.volume < 0)
+        all.push_back({"box data: negative box volume", box.region, "point " + std::to_string(box.point) + ": box volume " + exact_text(box.volume), std::nullopt});
+    }
+    for (std::uint32_t r = 0; r < regions.size(); ++r) {
+      const Rational delta = *regions[r].box_volume - regions[r].volume;
+      if (delta == 0) continue;
+      Finding f{"box data: box volumes differ from the cells' volume", r,
+                "DeltaVolume = " + exact_text(delta) + ": the boxes sum to " + exact_text(*regions[r].box_volume) + ", the cells to " + exact_text(regions[r].volume),
+                std::nullopt};
+      if (regions[r].volume != 0) f.relative_size = Rational(abs(delta) / regions[r].volume);
+      f.round_off = tolerance && f.relative_size && *f.relative_size <= *tolerance;
+      all.push_back(std::move(f));
+    }
+  }
+  if (options.edges)
+    for (const io::Edge_coupling& edge : io::read_edges_csv(io::read_file(*options.edges), *options.edges, mesh))
+      if (edge.coupling < 0)
+        all.push_back({"box data: negative coupling", edge.region,
+                       "edge " + std::to_string(edge.i) + "-" + std::to_string(edge.j) + ": coupling " + exact_text(edge.coupling), std::nullopt});
+}
+
 std::string region_label(const Mesh& mesh, std::optional<std::uint32_t> region) {
   return region ? "region '" + region_name(mesh, *region) + "'" : "the whole mesh";
 }
@@ -72,8 +105,6 @@ std::map<std::pair<bool, std::string>, std::vector<const Finding*>> grouped(cons
     if (f.region == region) groups[{f.round_off, f.kind}].push_back(&f);
   return groups;
 }
-
-std::string size_text(const Rational& r) { return std::to_string(r.get_d()) + " (" + to_exact_string(r) + ")"; }
 
 void print_text(const std::string& file, const Mesh& mesh, const check::Check_report& report, const std::vector<Finding>& all,
                 const std::vector<Region_summary>& regions, const std::optional<Rational>& tolerance, bool quiet) {
@@ -95,7 +126,9 @@ void print_text(const std::string& file, const Mesh& mesh, const check::Check_re
       }
     };
     for (std::uint32_t r = 0; r < regions.size(); ++r) {
-      std::cout << region_label(mesh, r) << ": " << regions[r].cells << " cells, volume " << size_text(regions[r].volume) << "\n";
+      std::cout << region_label(mesh, r) << ": " << regions[r].cells << " cells, volume " << exact_text(regions[r].volume);
+      if (regions[r].box_volume) std::cout << ", box volumes " << exact_text(*regions[r].box_volume);
+      std::cout << "\n";
       print_groups(r);
     }
     if (!grouped(all, std::nullopt).empty()) {
@@ -126,6 +159,7 @@ void print_json(const std::string& file, const Mesh& mesh, const check::Check_re
       entry["cells"] = regions[*region].cells;
       entry["volume"] = regions[*region].volume.get_d();
       entry["volume_exact"] = to_exact_string(regions[*region].volume);
+      if (regions[*region].box_volume) entry["box_volume_exact"] = to_exact_string(*regions[*region].box_volume);
     }
     json classes = json::array();
     for (const auto& [key, items] : grouped(all, region)) {
@@ -165,7 +199,7 @@ int run_check(const Check_options& options) {
   const std::optional<Rational> tolerance = parse_tolerance(options.tolerance);
   const Mesh mesh = io::read_mesh_file(options.mesh);
   const check::Check_report report = check::check_mesh(mesh);
-  const std::vector<Finding> all = findings(mesh, report, tolerance);
+  std::vector<Finding> all = findings(mesh, report, tolerance);
 
   std::vector<Region_summary> regions(mesh.region_names.size());
   for (const Cell& cell : mesh.cells) {
@@ -173,6 +207,7 @@ int run_check(const Check_options& options) {
     ++regions[cell.region].cells;
   }
   for (const auto& [region, volume] : report.conformity.region_volumes) regions.at(region).volume = volume;
+  add_box_data_findings(mesh, options, regions, all, tolerance);
 
   if (options.json) print_json(options.mesh, mesh, report, all, regions, tolerance);
   else print_text(options.mesh, mesh, report, all, regions, tolerance, options.quiet);

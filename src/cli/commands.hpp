@@ -33,6 +33,7 @@ struct Output_options {
 struct Check_options {
   std::string mesh;
   std::optional<std::string> tolerance;  // exact decimal or p/q
+  std::optional<std::string> edges, volumes;  // the box-method CSVs of issue 6
   bool json = false;
   bool quiet = false;
 };

@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
   check->add_option("MESH", check_options.mesh, "the mesh file; a points.csv beside it gives the exact coordinates")->required();
   check->add_option("--tolerance", check_options.tolerance,
                     "sphere violations of relative size at most this (exact decimal or p/q) are round-off, not violations");
+  check->add_option("--edges", check_options.edges, "edges.csv (i,j,region,coupling,coupling_exact): report negative couplings");
+  check->add_option("--volumes", check_options.volumes, "volumes.csv (i,region,volume,volume_exact): box volumes per region against the cells'");
   check->add_flag("--json", check_options.json, "print the report as JSON");
   check->add_flag("--quiet,-q", check_options.quiet, "print only the verdict");
 

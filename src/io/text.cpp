@@ -32,6 +32,40 @@ std::string quoted_token(std::string_view token) {
   return s + "'";
 }
 
+void for_each_csv_row(std::string_view text, const std::string& file, std::string_view header, const char* code,
+                      const std::function<void(const std::vector<std::string_view>&, int)>& row) {
+  int line = 0;
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = text.find('\n', begin);
+    std::string_view content = text.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin);
+    begin = end == std::string_view::npos ? text.size() : end + 1;
+    ++line;
+    if (!content.empty() && content.back() == '\r') content.remove_suffix(1);
+    if (line == 1) {
+      if (content != header) fail(file, line, code, "the header must be '" + std::string(header) + "', found " + quoted_token(content));
+      continue;
+    }
+    if (content.empty()) continue;
+    std::vector<std::string_view> fields;
+    for (std::size_t from = 0;;) {
+      const std::size_t comma = content.find(',', from);
+      fields.push_back(content.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from));
+      if (comma == std::string_view::npos) break;
+      from = comma + 1;
+    }
+    row(fields, line);
+  }
+  if (line == 0) fail(file, 1, code, "the file is empty; the header must be '" + std::string(header) + "'");
+}
+
+Rational exact_field(std::string_view field, const std::string& file, int line) {
+  try {
+    return parse_rational(field);
+  } catch (const Input_error&) {
+    fail(file, line, "E1003", "an exact value must be p/q or a decimal, found " + quoted_token(field));
+  }
+}
+
 bool parse_unsigned(std::string_view token, std::uint64_t& value, std::uint64_t max) {
   const char* end = token.data() + token.size();
   const auto [ptr, error] = std::from_chars(token.data(), end, value);

@@ -2,6 +2,8 @@
 // What the io readers share: a token scanner with line numbers, exact numbers from tokens, and the one
 // error form `file:line: error[E10xx]: message` (docs/formats.md lists the codes).
 #include <cstdint>
+#include <functional>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -48,6 +50,14 @@ class Token_scanner {
   int line_;
   int token_line_;
 };
+
+/// Calls `row(fields, line)` for each non-empty line after the header, which must be `header` (`code`
+/// otherwise, or when the text is empty). Fields are split at commas; a trailing '\r' is dropped.
+void for_each_csv_row(std::string_view text, const std::string& file, std::string_view header, const char* code,
+                      const std::function<void(const std::vector<std::string_view>&, int)>& row);
+
+/// An exact CSV field (p/q or a decimal); E1003 otherwise.
+Rational exact_field(std::string_view field, const std::string& file, int line);
 
 /// Parses an unsigned integer token; false when it is not one or exceeds `max`.
 bool parse_unsigned(std::string_view token, std::uint64_t& value, std::uint64_t max = UINT64_MAX);

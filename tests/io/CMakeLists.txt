@@ -44,6 +44,9 @@ foreach(case IN ITEMS "bad_file|check|${broken_vtu}|3|error\\[E1007\\]" "missing
                       "tolerance_large|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-5|0|admissible \\(0 violations, [1-9][0-9]* round-off\\)"
                       "tolerance_small|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-7|1|not admissible \\(22 violations"
                       "json|check|${samples}/mesh-4.1.msh|--json|0|\"admissible\": true"
+                      "box_data|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/volumes.csv|--edges|${samples}-pair/edges.csv|0|volume 1.000000 \\(1\\), box volumes 1.000000 \\(1\\)"
+                      "box_data_bad|check|${samples}-pair-bad/mesh.msh|--volumes|${samples}-pair-bad/volumes.csv|--edges|${samples}-pair-bad/edges.csv|1|box data: box volumes differ from the cells' volume: 1\n    DeltaVolume = -0.125000 \\(-1/8\\).*box data: negative coupling: 1"
+                      "box_data_broken|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/edges.csv|3|error\\[E1030\\]"
                       "quiet|check|${samples}-broken/t-junction.msh|--quiet|1|^[^\n]*t-junction.msh: not admissible \\([0-9]+ violations, 0 round-off\\)\n$")
   string(REPLACE "|" ";" fields "${case}")
   list(POP_FRONT fields name)

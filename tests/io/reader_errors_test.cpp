@@ -106,5 +106,30 @@ TEST(PointsCsv, RefusesBrokenRows) {
   EXPECT_EQ(code("i,x,y,z,x_exact,y_exact,z_exact\n0,0,0,0,1/3,0,0\n"), "accepted");
 }
 
+TEST(BoxData, RefusesBrokenRows) {
+  Mesh mesh;
+  mesh.points.resize(3);
+  mesh.region_names = {"silicon"};
+  auto code = [&](const std::function<void()>& read) {
+    try {
+      read();
+    } catch (const Input_error& e) {
+      const std::string m = e.what();
+      return m.substr(0, m.find(": ")) + " " + m.substr(m.find("error[") + 6, 5);
+    }
+    return std::string("accepted");
+  };
+  const std::string volumes = "i,region,volume,volume_exact\n";
+  const std::string edges = "i,j,region,coupling,coupling_exact\n";
+  EXPECT_EQ(code([&] { read_volumes_csv(volumes + "0,silicon,0.5,1/2\n", "v.csv", mesh); }), "accepted");
+  EXPECT_EQ(code([&] { read_volumes_csv(edges, "v.csv", mesh); }), "v.csv:1 E1030");
+  EXPECT_EQ(code([&] { read_volumes_csv(volumes + "0,silicon,0.5,1/2\n0,metal,1,1\n", "v.csv", mesh); }), "v.csv:3 E1031");
+  EXPECT_EQ(code([&] { read_volumes_csv(volumes + "3,silicon,1,1\n", "v.csv", mesh); }), "v.csv:2 E1031");
+  EXPECT_EQ(code([&] { read_volumes_csv(volumes + "0,silicon,1\n", "v.csv", mesh); }), "v.csv:2 E1031");
+  EXPECT_EQ(code([&] { read_edges_csv(edges + "0,1,silicon,0.25,1/4\n", "e.csv", mesh); }), "accepted");
+  EXPECT_EQ(code([&] { read_edges_csv(edges + "1,0,silicon,0.25,1/4\n", "e.csv", mesh); }), "e.csv:2 E1031");
+  EXPECT_EQ(code([&] { read_edges_csv(edges + "0,1,silicon,0.25,x\n", "e.csv", mesh); }), "e.csv:2 E1003");
+}
+
 }  // namespace
 }  // namespace metree::io

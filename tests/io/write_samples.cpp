@@ -1,7 +1,10 @@
 // Writes the sample mesh (sample_mesh.hpp) as mesh-4.1.msh, mesh-2.2.msh, mesh.vtu and points.csv into
 // DIR, for the real clients of the tests (meshio, gmsh, metree check), and the hand-made broken meshes
-// into DIR-broken, one per class that `metree check` must report (tests/io/CMakeLists.txt).
+// into DIR-broken, one per class that `metree check` must report (tests/io/CMakeLists.txt), and the brick
+// pair with its box data into DIR-pair (right) and DIR-pair-bad (a negative coupling, a missing box).
 #include <iostream>
+#include <set>
+#include <tuple>
 
 #include "metree/io.hpp"
 #include "sample_mesh.hpp"
@@ -62,6 +65,39 @@ Mesh obtuse_interface() {
   return mesh;
 }
 
+/// The 2 x 1 x 1 brick pair of docs/formats.md (silicon, oxide) and its exact box-method data: in a
+/// unit cube every corner's box is 1/8 and every edge's coupling (dual face area / length) is 1/4.
+/// `bad` makes one coupling negative and drops one box, as a broken Voronoi stage might.
+std::map<std::string, std::string> brick_pair(bool bad) {
+  Mesh mesh;
+  mesh.region_names = {"silicon", "oxide"};
+  testing::add_box(mesh, point(0, 0, 0), point(1, 1, 1), 0);
+  testing::add_box(mesh, point(1, 0, 0), point(2, 1, 1), 1);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Rational> volumes;                       // (point, region)
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, Rational> couplings;  // (i, j, region)
+  for (const Cell& cell : mesh.cells) {
+    for (std::uint32_t v : cell.vertices) volumes[{v, cell.region}] += make_rational(1, 8);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (const Local_face& f : cell_faces(cell.type))
+      for (std::size_t k = 0; k < f.size; ++k) {
+        const std::uint32_t a = cell.vertices[f.vertices[k]], b = cell.vertices[f.vertices[(k + 1) % f.size]];
+        edges.insert({std::min(a, b), std::max(a, b)});
+      }
+    for (const auto& [a, b] : edges) couplings[{a, b, cell.region}] += make_rational(1, 4);
+  }
+  if (bad) {
+    couplings.begin()->second = make_rational(-1, 4);
+    volumes.erase(volumes.begin());
+  }
+  std::string volumes_csv = "i,region,volume,volume_exact\n", edges_csv = "i,j,region,coupling,coupling_exact\n";
+  for (const auto& [key, volume] : volumes)
+    volumes_csv += std::to_string(key.first) + "," + mesh.region_names[key.second] + "," + std::to_string(volume.get_d()) + "," + to_exact_string(volume) + "\n";
+  for (const auto& [key, coupling] : couplings)
+    edges_csv += std::to_string(std::get<0>(key)) + "," + std::to_string(std::get<1>(key)) + "," + mesh.region_names[std::get<2>(key)] + "," +
+                 std::to_string(coupling.get_d()) + "," + to_exact_string(coupling) + "\n";
+  return {{"mesh.msh", io::write_msh(mesh)}, {"volumes.csv", volumes_csv}, {"edges.csv", edges_csv}};
+}
+
 std::map<std::string, std::string> broken_meshes() {
   std::map<std::string, std::string> files;
   auto add = [&](const std::string& name, const Mesh& mesh) { files[name + ".msh"] = io::write_msh(mesh); };
@@ -89,5 +125,7 @@ int main(int argc, char** argv) {
                                            {"mesh.vtu", io::write_vtu(mesh, {{"box_volume", x}})},
                                            {"points.csv", io::write_points_csv(mesh)}});
   io::write_directory_atomically(std::string(argv[1]) + "-broken", broken_meshes());
+  io::write_directory_atomically(std::string(argv[1]) + "-pair", brick_pair(false));
+  io::write_directory_atomically(std::string(argv[1]) + "-pair-bad", brick_pair(true));
   return 0;
 }
