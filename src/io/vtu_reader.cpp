@@ -49,9 +49,11 @@ class Xml_scanner {
         for (const auto& s : stack) element.path += s + "/";
         element.path += name;
         element.content_line = line_;
-        const std::size_t end = text_.find('<', position_);
-        element.content = text_.substr(position_, (end == std::string_view::npos ? text_.size() : end) - position_);
-        if (!closed) stack.push_back(name);
+        if (!closed) {  // a self-closing element has no content
+          const std::size_t end = text_.find('<', position_);
+          element.content = text_.substr(position_, (end == std::string_view::npos ? text_.size() : end) - position_);
+          stack.push_back(name);
+        }
         result.push_back(std::move(element));
       }
     }

@@ -2,8 +2,13 @@
 // orders of foreign formats, points.csv, and the tagged faces.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "metree/check.hpp"
 #include "metree/io.hpp"
+#include "metree/kernel/errors.hpp"
 #include "sample_mesh.hpp"
 
 namespace metree::io {
@@ -91,6 +96,29 @@ TEST(Io, PointsCsvCarriesExactValues) {
   const std::string csv = write_points_csv(mesh);
   EXPECT_NE(csv.find("1,0.33333333333333331,0,0,1/3,0,0\n"), std::string::npos) << csv;
   EXPECT_EQ(read_points_csv(csv, "points.csv"), mesh.points);
+}
+
+TEST(Io, PointsCsvBesideTheMeshMustMatchIt) {
+  // A points.csv of another mesh beside a mesh file is refused, not silently half-applied (E1022).
+  const auto dir = std::filesystem::temp_directory_path() / ("metree-io-beside-" + std::to_string(::getpid()));
+  Mesh other;
+  other.points = {point(0, 0, 0)};
+  write_directory_atomically(dir, {{"mesh.vtu", write_vtu(testing::sample_mesh())}, {"points.csv", write_points_csv(other)}});
+  try {
+    read_mesh_file(dir / "mesh.vtu");
+    ADD_FAILURE() << "accepted";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("points.csv:1: error[E1022]"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Io, SelfClosingRegionArrayHasNoValues) {
+  std::string text = write_vtu(testing::sample_mesh());
+  const std::size_t begin = text.find("<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">");
+  const std::size_t end = text.find("</DataArray>", begin) + 12;
+  text.replace(begin, end - begin, "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\"/>");
+  EXPECT_THROW(read_vtu(text, "a.vtu"), Input_error);
 }
 
 }  // namespace
