@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Sets up, builds metree and runs the main job on the bundled examples: until the mesher exists that is
-# fitting each example device with macro-elements (Section 4.2) and refining and balancing its forest
-# (Sections 4.3, 4.4.1), after the split table of Section 3.3.
+# Sets up, builds metree and runs the main job on the bundled examples: fitting each example device with
+# macro-elements (Section 4.2), refining and balancing its forest (Sections 4.3, 4.4.1), making every
+# leaf splittable (Algorithm 3), tessellating it and judging the mesh with the exact checkers, after the
+# split table of Section 3.3. mct.toml stops after balance: its Algorithm 3 does not settle
+# (docs/tessellate.md, "Limits").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -13,6 +15,11 @@ for example in examples/*.toml; do
   echo
   echo "\$ metree fit $example"
   ./build/dev/metree fit "$example"
-  echo "\$ metree refine $example"
-  ./build/dev/metree refine --quiet "$example"
+  if [ "$(basename "$example")" = mct.toml ]; then
+    echo "\$ metree refine --no-smoothing $example"
+    ./build/dev/metree refine --quiet --no-smoothing "$example"
+  else
+    echo "\$ metree refine $example"
+    ./build/dev/metree refine --quiet "$example"
+  fi
 done

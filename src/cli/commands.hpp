@@ -26,6 +26,8 @@ struct Refinement_overrides {
   /// Run the global checkers on the final mesh (--check, --no-check); neither: when it has fewer than
   /// 10^5 points.
   bool check = false, no_check = false;
+  /// Stop after Algorithm 2 (refinement and balance only): for devices whose smoothing is too long.
+  bool no_smoothing = false;
 };
 
 struct Output_options {

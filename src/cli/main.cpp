@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
   refine->add_flag("--check", overrides.check,
                    "run the exact global checkers on the mesh (the default when it has fewer than 100000 points)");
   refine->add_flag("--no-check", overrides.no_check, "do not run the global checkers")->excludes("--check");
+  refine->add_flag("--no-smoothing", overrides.no_smoothing,
+                   "stop after balance (Algorithm 2): no Algorithm 3, no tessellation, no checks");
   refine->add_flag("--quiet,-q", output.quiet, "no progress on the terminal");
   refine->add_flag("--json", output.json, "print the summary as JSON");
 

@@ -119,6 +119,24 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
   const double balance_seconds = clock.lap();
   if (progress) std::cerr << "balance: " << balanced.passes << " passes, " << balanced.splits << " splits\n";
 
+  if (overrides.no_smoothing) {
+    const Forest_counts c = forest.counts();
+    if (output.json)
+      std::cout << "{\"device\": \"" << device.name << "\", \"macro_elements\": " << grid.elements.size()
+                << ", \"leaves\": " << c.leaves << ", \"points\": " << c.points << ", \"refine_splits\": " << refined.splits
+                << ", \"balance_splits\": " << balanced.splits << ", \"smoothing\": \"skipped\"}\n";
+    else
+      std::cout << "device '" << device.name << "': " << grid.elements.size() << " macro-elements\n"
+                << "refinement: " << refined.splits << " splits in " << refined.rounds << " rounds, "
+                << leaves_after_refinement << " leaves\n"
+                << "balance (" << overrides.balance << "): " << balanced.splits << " splits in " << balanced.passes
+                << " passes\n"
+                << "The forest has " << c.leaves << " leaves: " << c.leaves_by_type[0] << " bricks, " << c.leaves_by_type[1]
+                << " prisms and " << c.leaves_by_type[2] << " pyramids; " << c.points << " points\n"
+                << "smoothing and tessellation: skipped (--no-smoothing)\n";
+    return 0;
+  }
+
   Tessellation_cache cache;
   Smoothing_options smoothing_options;
   smoothing_options.max_loops = overrides.max_smoothing_loops;

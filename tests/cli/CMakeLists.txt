@@ -8,10 +8,24 @@ foreach(example IN LISTS metree_examples)
   add_test(NAME cli.fit.${stem} COMMAND metree_cli fit ${example})
   set_tests_properties(cli.fit.${stem} PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "The number of macro-elements is [1-9][0-9]*: ")
-  add_test(NAME cli.refine.${stem} COMMAND metree_cli refine ${example} --quiet)
-  set_tests_properties(cli.refine.${stem} PROPERTIES LABELS cli
-    PASS_REGULAR_EXPRESSION "The forest has [1-9][0-9]* leaves: ")
+  # The whole pipeline to the mesh, judged by the exact checkers; mct.toml (a power device, Fig. 20)
+  # stops after balance: its Algorithm 3 grows without settling (docs/tessellate.md, "Limits").
+  if(stem STREQUAL "mct.toml")
+    add_test(NAME cli.refine.${stem} COMMAND metree_cli refine ${example} --quiet --no-smoothing)
+    set_tests_properties(cli.refine.${stem} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "The forest has [1-9][0-9]* leaves: ")
+  else()
+    add_test(NAME cli.refine.${stem} COMMAND metree_cli refine ${example} --quiet)
+    set_tests_properties(cli.refine.${stem} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "The mesh has [1-9][0-9]* elements: .*check: admissible")
+  endif()
 endforeach()
+# Algorithm 3's loop limit: exit 4, the limit named.
+add_test(NAME cli.limit.smoothing_loops
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
+                 "-DARGS=refine|${PROJECT_SOURCE_DIR}/examples/mct.toml|--max-smoothing-loops|2"
+                 -DEXPECT_STATUS=4 "-DEXPECT_OUTPUT=max_loops = 2" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+set_tests_properties(cli.limit.smoothing_loops PROPERTIES LABELS cli)
 
 # metree refine: its options, its limits (exit 4, the limit named) and its machine-readable summary.
 set(mosfet ${PROJECT_SOURCE_DIR}/examples/mosfet.toml)
