@@ -34,6 +34,17 @@ namespace metree {
 using Leaf_position = std::uint8_t;
 inline constexpr int leaf_position_count = 27;
 constexpr std::array<int, 3> leaf_position_offsets(Leaf_position p) { return {p % 3, (p / 3) % 3, p / 9}; }
+/// The position halfway between two positions, when it is one (every offset sum even).
+constexpr std::optional<Leaf_position> midpoint_position(Leaf_position a, Leaf_position b) {
+  const auto pa = leaf_position_offsets(a), pb = leaf_position_offsets(b);
+  int m = 0;
+  for (int k = 2; k >= 0; --k) {
+    const auto i = static_cast<std::size_t>(k);
+    if ((pa[i] + pb[i]) % 2 != 0) return std::nullopt;
+    m = 3 * m + (pa[i] + pb[i]) / 2;
+  }
+  return static_cast<Leaf_position>(m);
+}
 
 struct Leaf_key {
   /// The leaf's physical half-extents along x, y, z scaled to coprime positive integers: position

@@ -155,11 +155,8 @@ std::vector<std::array<Leaf_position, 2>> Leaf_edge_table::missing_edges(const F
     };
     if (is_edge(s[0], s[1])) continue;
     // Or split at its midpoint (a face centre) into two edges.
-    const auto a = leaf_position_offsets(s[0]), b = leaf_position_offsets(s[1]);
-    if ((a[0] + b[0]) % 2 == 0 && (a[1] + b[1]) % 2 == 0 && (a[2] + b[2]) % 2 == 0) {
-      const auto m = static_cast<Leaf_position>((a[0] + b[0]) / 2 + 3 * ((a[1] + b[1]) / 2) + 9 * ((a[2] + b[2]) / 2));
-      if ((key.points >> m & 1u) != 0 && is_edge(s[0], m) && is_edge(m, s[1])) continue;
-    }
+    const auto m = midpoint_position(s[0], s[1]);
+    if (m && (key.points >> *m & 1u) != 0 && is_edge(s[0], *m) && is_edge(*m, s[1])) continue;
     if (contains(*position_point(leaf.element.box, s[0]), *position_point(leaf.element.box, s[1]))) missing.push_back(s);
   }
   return missing;

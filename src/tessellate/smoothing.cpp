@@ -70,16 +70,9 @@ std::vector<Leaf_position> points_to_insert(const Element& element, const Leaf_k
 std::vector<Leaf_position> face_centres_for(const std::vector<std::array<Leaf_position, 2>>& missing) {
   std::vector<Leaf_position> centres;
   for (const auto& [a, b] : missing) {
-    const auto pa = leaf_position_offsets(a), pb = leaf_position_offsets(b);
-    int centre = 0, scale = 1;
-    bool lattice = true;
-    for (std::size_t k = 0; k < 3; ++k) {
-      lattice = lattice && (pa[k] + pb[k]) % 2 == 0;
-      centre += (pa[k] + pb[k]) / 2 * scale;
-      scale *= 3;
-    }
-    if (!lattice) return {};
-    centres.push_back(static_cast<Leaf_position>(centre));
+    const auto centre = midpoint_position(a, b);
+    if (!centre) return {};
+    centres.push_back(*centre);
   }
   std::sort(centres.begin(), centres.end());
   centres.erase(std::unique(centres.begin(), centres.end()), centres.end());

@@ -11,11 +11,10 @@ using testing::key_points;
 using testing::leaf_mesh;
 using testing::random_leaf_key;
 
-Rational key_volume(const Leaf_key& key, const Mesh& mesh) {
+Rational total_volume(const Mesh& mesh) {
   Rational v = 0;
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) v += check::signed_volume(mesh, c);
   return v;
-  (void)key;
 }
 
 // TESS-1: the stage's Theorem 4 decision (its own Delaunay subdivision) is the checker's, and a leaf
@@ -43,7 +42,7 @@ RC_GTEST_PROP(LeafTessellation, CellsAreAConformingDelaunayMeshOfTheLeaf, ()) {
   if (!conformity.ok()) RC_FAIL(check::describe(mesh, conformity.violations.front()));
   // The hull of S is the leaf, so the Delaunay cells tile it: compare with the convex hull volume
   // through a second route, the Delaunay cells' tetrahedra counted by the checker's signed volumes.
-  RC_ASSERT(sgn(key_volume(key, mesh)) > 0);
+  RC_ASSERT(sgn(total_volume(mesh)) > 0);
 }
 
 // TESS-3: the cache returns what the direct computation does.
