@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "metree/check.hpp"
+#include "metree/kernel/box_data.hpp"
 #include "metree/kernel/mesh.hpp"
 
 namespace metree::io {
@@ -75,19 +76,7 @@ Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::
 /// The exact columns of a points.csv, in row order.
 std::vector<Rational_point> read_points_csv(std::string_view text, const std::string& file);
 
-/// One row of volumes.csv (`i,region,volume,volume_exact`, issue 6): the box of point i in a region.
-struct Box_volume {
-  std::uint32_t point;
-  std::uint32_t region;
-  Rational volume;
-};
-
-/// One row of edges.csv (`i,j,region,coupling,coupling_exact`, i < j): |face of the Voronoi box| / |edge|.
-struct Edge_coupling {
-  std::uint32_t i, j;
-  std::uint32_t region;
-  Rational coupling;
-};
+// Box_volume and Edge_coupling are plain data: metree/kernel/box_data.hpp.
 
 /// The rows of volumes.csv and edges.csv for `mesh` (points by index, regions by name; E1030, E1031).
 std::vector<Box_volume> read_volumes_csv(std::string_view text, const std::string& file, const Mesh& mesh);

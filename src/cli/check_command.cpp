@@ -71,7 +71,7 @@ void add_box_data_findings(const Mesh& mesh, const Check_options& options, std::
                            const std::optional<Rational>& tolerance) {
   if (options.volumes) {
     for (auto& r : regions) r.box_volume = Rational(0);
-    for (const io::Box_volume& box : io::read_volumes_csv(io::read_file(*options.volumes), *options.volumes, mesh)) {
+    for (const Box_volume& box : io::read_volumes_csv(io::read_file(*options.volumes), *options.volumes, mesh)) {
       *regions.at(box.region).box_volume += box.volume;
       if (box.volume < 0)
         all.push_back({"box data: negative box volume", box.region, "point " + std::to_string(box.point) + ": box volume " + exact_text(box.volume), std::nullopt});
@@ -88,7 +88,7 @@ void add_box_data_findings(const Mesh& mesh, const Check_options& options, std::
     }
   }
   if (options.edges)
-    for (const io::Edge_coupling& edge : io::read_edges_csv(io::read_file(*options.edges), *options.edges, mesh))
+    for (const Edge_coupling& edge : io::read_edges_csv(io::read_file(*options.edges), *options.edges, mesh))
       if (edge.coupling < 0)
         all.push_back({"box data: negative coupling", edge.region,
                        "edge " + std::to_string(edge.i) + "-" + std::to_string(edge.j) + ": coupling " + exact_text(edge.coupling), std::nullopt});
