@@ -28,6 +28,28 @@ void add_device_options(CLI::App& command, metree::cli::Device_options& options)
       ->capture_default_str();
 }
 
+
+/// The refinement and smoothing options shared by every command that runs the pipeline (docs/cli.md).
+void add_refinement_options(CLI::App& command, metree::cli::Refinement_overrides& overrides) {
+  command.add_option("--max-size", overrides.max_size, "split while longer than this: h or hx,hy,hz (micrometres, exact)");
+  command.add_option("--min-size", overrides.min_size, "never split into halves shorter than this: h or hx,hy,hz");
+  command.add_option("--max-depth", overrides.max_depth, "the most levels below a macro-element along an axis (default 20)")
+      ->check(CLI::Range(0, metree::max_supported_depth - 2));
+  command.add_option("--max-points", overrides.max_points, "the most points of the forest (default 50000000)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}));
+  command.add_option("--max-asinh-difference", overrides.max_asinh_difference,
+                     "the doping criterion's limit on |asinh(N(p)/2n_i) - asinh(N(q)/2n_i)| along an edge");
+  command.add_flag("--isotropic", overrides.isotropic, "split every element across all three axes (Omega_oct)");
+  command.add_option("--balance", overrides.balance,
+                     "synchronous (order-independent, the default) or algorithm2 (Algorithm 2 as printed, with a work list)")
+      ->check(CLI::IsMember({"synchronous", "algorithm2"}))
+      ->capture_default_str();
+  command.add_option("--max-smoothing-loops", overrides.max_smoothing_loops,
+                     "the most passes of Algorithm 3 (make irregular leaves splittable)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,23 +77,7 @@ int main(int argc, char** argv) {
   Refinement_overrides overrides;
   Output_options output;
   add_device_options(*refine, refine_device);
-  refine->add_option("--max-size", overrides.max_size, "split while longer than this: h or hx,hy,hz (micrometres, exact)");
-  refine->add_option("--min-size", overrides.min_size, "never split into halves shorter than this: h or hx,hy,hz");
-  refine->add_option("--max-depth", overrides.max_depth, "the most levels below a macro-element along an axis (default 20)")
-      ->check(CLI::Range(0, metree::max_supported_depth - 2));
-  refine->add_option("--max-points", overrides.max_points, "the most points of the forest (default 50000000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}));
-  refine->add_option("--max-asinh-difference", overrides.max_asinh_difference,
-                     "the doping criterion's limit on |asinh(N(p)/2n_i) - asinh(N(q)/2n_i)| along an edge");
-  refine->add_flag("--isotropic", overrides.isotropic, "split every element across all three axes (Omega_oct)");
-  refine->add_option("--balance", overrides.balance,
-                     "synchronous (order-independent, the default) or algorithm2 (Algorithm 2 as printed, with a work list)")
-      ->check(CLI::IsMember({"synchronous", "algorithm2"}))
-      ->capture_default_str();
-  refine->add_option("--max-smoothing-loops", overrides.max_smoothing_loops,
-                     "the most passes of Algorithm 3 (make irregular leaves splittable)")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
+  add_refinement_options(*refine, overrides);
   refine->add_flag("--check", overrides.check,
                    "run the exact global checkers on the mesh (the default when it has fewer than 100000 points)");
   refine->add_flag("--no-check", overrides.no_check, "do not run the global checkers")->excludes("--check");
