@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "decode.h"
+#include "decode_forest.h"
 #include "metree/element.hpp"
 #include "metree/balance.hpp"
 #include "metree/forest.hpp"
@@ -39,68 +40,12 @@ using metree::Axis_set;
 using metree::Element;
 using metree::Element_type;
 using metree::Forest;
-using metree::Lattice_box;
-using metree::Lattice_coordinate;
-using metree::Lattice_point;
 using metree::Node_index;
 using metree::fuzz::fail;
 
 constexpr std::size_t max_input_size = 128;
 constexpr int max_requests = 32;
 constexpr int max_level = 6;
-constexpr Lattice_coordinate side = Lattice_coordinate{1} << 20;
-
-Lattice_box cube_at(Lattice_coordinate i, Lattice_coordinate j) {
-  return Lattice_box{Lattice_point{{i * side, j * side, 0}}, Lattice_point{{(i + 1) * side, (j + 1) * side, side}}};
-}
-
-std::vector<Forest::Root> decode_roots(metree::fuzz::Byte_decoder& in) {
-  const int shape = in.consume_integral_in_range<int>(0, 5);
-  const int orientation = in.consume_integral_in_range<int>(0, 23);
-  const int apex = in.consume_integral_in_range<int>(0, 7);
-  const Lattice_box cube = cube_at(0, 0);
-  std::vector<Forest::Root> roots;
-  auto add = [&](Element_type type, int o, std::uint32_t region, Lattice_box box) {
-    roots.push_back({Element{type, static_cast<std::uint8_t>(o), box}, region});
-  };
-  switch (shape) {
-    case 0: add(Element_type::brick, 0, 0, cube); break;
-    case 1: add(Element_type::prism, orientation % 12, 0, cube); break;
-    case 2: add(Element_type::pyramid, orientation, 0, cube); break;
-    case 3:
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) add(Element_type::brick, 0, static_cast<std::uint32_t>(j), cube_at(i, j));
-      break;
-    case 4: {
-      const int o = orientation % 12;
-      add(Element_type::prism, o, 0, cube);
-      // The complementary prism covers the other corners and shares only the diagonal face: sharing
-      // four corners is not enough (prisms v <= u and u + v >= 1 overlap).
-      const auto mask = metree::corner_mask(Element_type::prism, o);
-      const metree::Element first{Element_type::prism, static_cast<std::uint8_t>(o), cube};
-      for (int other = 0; other < 12; ++other) {
-        const auto m = metree::corner_mask(Element_type::prism, other);
-        const metree::Element second{Element_type::prism, static_cast<std::uint8_t>(other), cube};
-        if (other != o && (mask | m) == 0xFF && sgn(metree::polytope(first).intersection(metree::polytope(second)).volume()) == 0) {
-          add(Element_type::prism, other, 1, cube);
-          break;
-        }
-      }
-      break;
-    }
-    default:
-      for (int axis = 0; axis < 3; ++axis) {
-        unsigned mask = 1u << apex;
-        for (int c = 0; c < 8; ++c)
-          if (((c >> axis) & 1) != ((apex >> axis) & 1)) mask |= 1u << c;
-        const auto o = metree::orientation_of(Element_type::pyramid, static_cast<metree::Corner_mask>(mask));
-        METREE_FUZZ_CHECK(o.has_value(), "three pyramids tile a cube", "apex " + std::to_string(apex));
-        add(Element_type::pyramid, *o, 0, cube);
-      }
-      break;
-  }
-  return roots;
-}
 
 void check_one_irregular(const Forest& forest, const char* which) {
   const auto bad = metree::overrefined_leaves(forest);
@@ -161,7 +106,7 @@ void check_size_refinement(const std::vector<Forest::Root>& roots, unsigned byte
 int run(const std::uint8_t* data, std::size_t size) {
   if (size == 0 || size > max_input_size) return -1;
   metree::fuzz::Byte_decoder in(data, size);
-  const auto roots = decode_roots(in);
+  const auto roots = metree::fuzz::decode_roots(in);
   Forest forest(roots);
   for (int step = 0; step < max_requests && !in.is_exhausted(); ++step) {
     const auto leaves = forest.leaves();

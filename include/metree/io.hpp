@@ -57,6 +57,14 @@ std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_dat
 /// points.csv: `i,x,y,z,x_exact,y_exact,z_exact`, 0-based i, doubles with %.17g, exact values as p/q.
 std::string write_points_csv(const Mesh& mesh);
 
+/// volumes.csv: `i,region,volume,volume_exact`, one row per Box_data::volumes entry in its order; the
+/// region by name, the volume as the nearest double with %.17g (it reads back as that double) and as p/q.
+/// Throws Input_error for a point past the mesh's, or a region without a writable name free of commas.
+std::string write_volumes_csv(const Mesh& mesh, const Box_data& data);
+/// edges.csv: `i,j,region,coupling,coupling_exact`, one row per non-zero Box_data::couplings entry in its
+/// order (i < j; degenerate edges have no row). Throws Input_error like write_volumes_csv, and for i >= j.
+std::string write_edges_csv(const Mesh& mesh, const Box_data& data);
+
 // --- Readers (the text of one file; `file` names it in messages) --------------------------------------
 
 /// MSH 4.1 or 2.2 ASCII (the version is read from $MeshFormat). Volume elements (types 4, 5, 6, 7) become

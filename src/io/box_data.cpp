@@ -1,5 +1,9 @@
-// The box-method data of issue 6 (docs/formats.md, "edges.csv", "volumes.csv"), read for metree check.
+// The box-method data of issue 6 (docs/formats.md, "edges.csv", "volumes.csv"): written for the
+// voronoi stage's output, read for metree check.
+#include <sstream>
+
 #include "metree/io.hpp"
+#include "metree/kernel/errors.hpp"
 #include "text.hpp"
 
 namespace metree::io {
@@ -26,7 +30,47 @@ void require_fields(const std::vector<std::string_view>& fields, std::size_t cou
     detail::fail(file, line, "E1031", "a row has " + std::to_string(count) + " fields, this one " + std::to_string(fields.size()));
 }
 
+/// The name written for a region: the mesh's name (the readers look regions up by name), which must be
+/// writable and hold no comma (the CSV fields are not quoted).
+std::string csv_region(const Mesh& mesh, std::uint32_t region) {
+  if (region >= mesh.region_names.size())
+    throw Input_error("region " + std::to_string(region) + " has no name in the mesh (" + std::to_string(mesh.region_names.size()) +
+                      " names): edges.csv and volumes.csv name regions");
+  const std::string& name = mesh.region_names[region];
+  if (!detail::is_writable_name(name) || name.find(',') != std::string::npos)
+    throw Input_error("region name " + detail::quoted_token(name) + " cannot be written to a CSV file: it is empty or holds a ',', a '\"' or a control character");
+  return name;
+}
+
+void require_point(const Mesh& mesh, std::uint32_t point) {
+  if (point >= mesh.points.size())
+    throw Input_error("point " + std::to_string(point) + " is not a point of the mesh (" + std::to_string(mesh.points.size()) + " points)");
+}
+
 }  // namespace
+
+std::string write_volumes_csv(const Mesh& mesh, const Box_data& data) {
+  std::ostringstream out;
+  out << volumes_header << "\n";
+  for (const Box_volume& v : data.volumes) {
+    require_point(mesh, v.point);
+    out << v.point << "," << csv_region(mesh, v.region) << "," << detail::to_double_text(v.volume) << "," << to_exact_string(v.volume) << "\n";
+  }
+  return out.str();
+}
+
+std::string write_edges_csv(const Mesh& mesh, const Box_data& data) {
+  std::ostringstream out;
+  out << edges_header << "\n";
+  for (const Edge_coupling& c : data.couplings) {
+    if (c.coupling == 0) continue;  // degenerate faces have no row (docs/formats.md)
+    require_point(mesh, c.j);
+    if (c.i >= c.j) throw Input_error("edge " + std::to_string(c.i) + "," + std::to_string(c.j) + " is not written with i < j");
+    out << c.i << "," << c.j << "," << csv_region(mesh, c.region) << "," << detail::to_double_text(c.coupling) << ","
+        << to_exact_string(c.coupling) << "\n";
+  }
+  return out.str();
+}
 
 std::vector<Box_volume> read_volumes_csv(std::string_view text, const std::string& file, const Mesh& mesh) {
   std::vector<Box_volume> rows;

@@ -3,76 +3,13 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "forest_generators.hpp"
-#include "metree/balance.hpp"
+#include "../support/pipeline.hpp"
 #include "metree/check.hpp"
-#include "metree/geometry/fit.hpp"
-#include "metree/kernel/errors.hpp"
-#include "metree/tessellate.hpp"
 
 namespace metree {
 namespace {
 
 using namespace metree::testing;
-
-// Grid lines 0, s1, s1 + s2 per axis (the forest cases use at most two cells per axis), each spacing a
-// random rational, shifted by `shift`: the leaves get random exact edge-length ratios.
-Lattice_frame random_frame(const std::array<std::array<int, 2>, 3>& spacing, const Rational& shift) {
-  std::array<std::vector<Rational>, 3> lines;
-  for (std::size_t a = 0; a < 3; ++a) {
-    const Rational s1 = make_rational(spacing[a][0], 4), s2 = make_rational(spacing[a][1], 3);
-    lines[a] = {shift, shift + s1, shift + s1 + s2};
-  }
-  return Lattice_frame(lines, 20);
-}
-
-struct Pipeline_case {
-  Forest_case shape;
-  std::vector<std::pair<std::uint32_t, unsigned>> steps;
-  std::array<std::array<int, 2>, 3> spacing;
-};
-
-rc::Gen<Pipeline_case> pipeline_case() {
-  return rc::gen::build<Pipeline_case>(
-      rc::gen::set(&Pipeline_case::shape, forest_case()), rc::gen::set(&Pipeline_case::steps, random_steps(8)),
-      rc::gen::set(&Pipeline_case::spacing,
-                   rc::gen::container<std::array<std::array<int, 2>, 3>>(
-                       rc::gen::container<std::array<int, 2>>(rc::gen::inRange(1, 13)))));
-}
-
-struct Pipeline_result {
-  Mesh mesh;
-  Smoothing_statistics smoothing;
-  check::Conformity_options volumes;
-  bool limit_reached = false;  // Algorithm 3 stopped at its limits (a documented outcome, exit 4)
-};
-
-Pipeline_result run_pipeline(const Pipeline_case& c, const Rational& shift = 0) {
-  const Lattice_frame frame = random_frame(c.spacing, shift);
-  Forest forest(c.shape.roots);
-  apply_steps(forest, c.steps, 3);
-  balance_synchronous(forest);
-  Tessellation_cache cache;
-  Pipeline_result r;
-  Smoothing_options limits;  // small: Algorithm 3 can grow a forest far (docs/tessellate.md, "Limits")
-  limits.max_loops = 40;
-  limits.max_points = 20'000;
-  try {
-    r.smoothing = make_leaves_splittable(forest, frame, cache, limits);
-  } catch (const Limit_error&) {
-    r.limit_reached = true;
-    return r;
-  }
-  r.mesh = assemble_mesh(forest, frame, cache, {"r0", "r1"});
-  Rational total = 0;
-  for (const auto& root : c.shape.roots) {
-    const Rational v = physical_volume(root.element, frame);
-    r.volumes.region_volumes[root.region] += v;
-    total += v;
-  }
-  r.volumes.domain_volume = total;
-  return r;
-}
 
 // `faces_must_match`: whether two leaves that cover a common face region in different polygons (the
 // checker's partly_covered_face) count; see the OPEN note below.

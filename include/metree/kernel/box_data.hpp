@@ -28,10 +28,21 @@ struct Edge_coupling {
   friend bool operator==(const Edge_coupling&, const Edge_coupling&) = default;
 };
 
+/// Edge ij (i < j) of a cell of `region` whose coupling there is exactly zero: its Voronoi face has no
+/// area in the region (a degenerate face, e.g. cospherical cells around the edge). Not a row of edges.csv.
+struct Degenerate_edge {
+  std::uint32_t i = 0, j = 0;
+  std::uint32_t region = 0;
+
+  friend bool operator==(const Degenerate_edge&, const Degenerate_edge&) = default;
+};
+
 /// All of a mesh's box data, each list sorted: couplings by (i, j, region), volumes by (point, region).
 struct Box_data {
   std::vector<Edge_coupling> couplings;
   std::vector<Box_volume> volumes;
+  /// Sorted by (i, j, region); empty when the data were read from edges.csv, which omits them.
+  std::vector<Degenerate_edge> degenerate_edges;
 
   friend bool operator==(const Box_data&, const Box_data&) = default;
 };

@@ -1,0 +1,1 @@
+target_sources(metree PRIVATE voronoi.cpp)
