@@ -78,6 +78,8 @@ RC_GTEST_PROP(Voronoi, NonConvexDeviceAgainstTheGlobalVoronoiDiagram, ()) {
   const Pipeline_case c = l_shaped_case();
   const Pipeline_result r = run_pipeline(c);
   RC_PRE(!r.limit_reached);
+  RC_CLASSIFY(r.mesh.points.size() > 16, "refined");  // the L alone has 16 points
+  RC_CLASSIFY(r.mesh.points.size() > 100, "more than 100 points");
   const Box_data data = assemble_voronoi_surfaces(r.mesh);
   METREE_RC_NO_FAILURE(closed_box_failure(r.mesh, data));
   METREE_RC_NO_FAILURE(admissibility_failure(data));
