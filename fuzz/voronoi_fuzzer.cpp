@@ -83,7 +83,7 @@ int run(const std::uint8_t* data, std::size_t size) {
   check(testing::admissibility_failure(box), "VOR-4 lambda >= 0, V > 0");
   Mesh merged = mesh;
   for (Cell& cell : merged.cells) cell.region = 0;
-  check(testing::interface_split_failure(mesh, box, assemble_voronoi_surfaces(merged)), "VOR-5 interfaces split exactly");
+  check(testing::interface_split_failure(box, assemble_voronoi_surfaces(merged)), "VOR-5 interfaces split exactly");
   if (mesh.points.size() <= max_global_points) check(testing::global_voronoi_failure(mesh, box), "VOR-6 the global Voronoi diagram");
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <CGAL/enum.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>

@@ -172,7 +172,7 @@ inline std::optional<std::string> admissibility_failure(const Box_data& data) {
 
 /// VOR-5, interfaces: the parts of every box and face in the regions add up to the box and face of the
 /// mesh with all its regions merged into one.
-inline std::optional<std::string> interface_split_failure(const Mesh& mesh, const Box_data& data, const Box_data& merged) {
+inline std::optional<std::string> interface_split_failure(const Box_data& data, const Box_data& merged) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, Rational> couplings, merged_couplings;
   std::map<std::uint32_t, Rational> volumes, merged_volumes;
   for (const Edge_coupling& c : data.couplings) couplings[{c.i, c.j}] += c.coupling;
@@ -184,7 +184,6 @@ inline std::optional<std::string> interface_split_failure(const Mesh& mesh, cons
   std::erase_if(merged_volumes, [](const auto& kv) { return kv.second == 0; });
   if (couplings != merged_couplings) return "the couplings per region do not add up to the merged mesh's";
   if (volumes != merged_volumes) return "the box volumes per region do not add up to the merged mesh's";
-  (void)mesh;
   return std::nullopt;
 }
 

@@ -58,7 +58,7 @@ RC_GTEST_PROP(Voronoi, BoxDataIdentitiesOnMeshedDevices, ()) {
   METREE_RC_NO_FAILURE(admissibility_failure(data));
   Mesh merged = mesh;
   for (Cell& cell : merged.cells) cell.region = 0;
-  METREE_RC_NO_FAILURE(interface_split_failure(mesh, data, assemble_voronoi_surfaces(merged)));
+  METREE_RC_NO_FAILURE(interface_split_failure(data, assemble_voronoi_surfaces(merged)));
   METREE_RC_NO_FAILURE(global_voronoi_failure(mesh, data));
   METREE_RC_NO_FAILURE(leaf_by_leaf_failure(mesh, r->leaf_cell_counts, data));
 }
