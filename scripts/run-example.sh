@@ -3,7 +3,8 @@
 # macro-elements (Section 4.2), refining and balancing its forest (Sections 4.3, 4.4.1), making every
 # leaf splittable (Algorithm 3), tessellating it and judging the mesh with the exact checkers, after the
 # split table of Section 3.3. mct.toml stops after balance: its Algorithm 3 does not settle
-# (docs/tessellate.md, "Limits").
+# (docs/tessellate.md, "Limits"). Last, metree mesh writes the MOSFET's mesh and box-method data into
+# build/mosfet.metree and metree check judges what it wrote.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -23,3 +24,8 @@ for example in examples/*.toml; do
     ./build/dev/metree refine --quiet "$example"
   fi
 done
+echo
+echo "\$ metree mesh examples/mosfet.toml -o build/mosfet.metree"
+./build/dev/metree mesh --quiet examples/mosfet.toml -o build/mosfet.metree
+echo "\$ metree check build/mosfet.metree/mesh.msh --edges build/mosfet.metree/edges.csv --volumes build/mosfet.metree/volumes.csv --quiet"
+./build/dev/metree check build/mosfet.metree/mesh.msh --edges build/mosfet.metree/edges.csv --volumes build/mosfet.metree/volumes.csv --quiet

@@ -10,7 +10,8 @@ packages=(
   librapidcheck-dev libgtest-dev                   # property and unit tests
   clang-14 libclang-rt-14-dev                      # libFuzzer harnesses
   libz3-dev                                        # proofs/well_shaped (Z3, nonlinear real arithmetic)
-  nlohmann-json3-dev                               # metree check --json
+  nlohmann-json3-dev                               # metree check --json, summary.json
+  libssl-dev                                       # libcrypto's SHA-256 of the input (summary.json)
   python3-meshio gmsh tetgen                       # real clients of the io tests (tests/io)
 )
 

@@ -22,5 +22,6 @@ file(GLOB metree_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*
 add_executable(metree_cli ${metree_cli_sources})
 set_target_properties(metree_cli PROPERTIES OUTPUT_NAME metree RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)  # metree check --json
-target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(nlohmann_json REQUIRED)  # metree check --json, summary.json
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # the SHA-256 of the input in summary.json
+target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings CLI11::CLI11 nlohmann_json::nlohmann_json OpenSSL::Crypto)

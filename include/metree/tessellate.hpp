@@ -199,4 +199,19 @@ struct Tessellation_counts {
 Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
                    std::vector<std::string> region_names, Tessellation_counts* counts = nullptr);
 
+/// --tets-only (docs/tessellate.md, "Tetrahedra only"): every pyramid, prism and hexahedron of a mesh
+/// cut into tetrahedra by a rule that depends only on the global vertex numbers, so that two cells
+/// sharing a quadrilateral cut it alike: the pulling triangulation from the cell's smallest-numbered
+/// vertex v (Dompierre et al. 1999, "How to subdivide pyramids, prisms and hexahedra into tetrahedra":
+/// each quadrilateral face split by its diagonal through its smallest-numbered vertex), one tetrahedron
+/// (v, triangle) per triangle of the faces that do not contain v, each face not containing v split
+/// from its own smallest vertex. No Steiner point is ever needed: pulling triangulates every convex
+/// cell (so the hexahedron configurations of Dompierre et al. that need one never arise under the
+/// rule). Cells keep their order (each replaced by its tetrahedra in face order) and region; points
+/// and region names are unchanged. A cospherical cell gives cospherical tetrahedra, so an admissible
+/// mesh stays admissible with the same Voronoi diagram: the added face diagonals and inner edges have
+/// Voronoi faces of zero area. \pre every cell is convex with planar faces (checked: Internal_error
+/// when a tetrahedron comes out flat or inverted).
+Mesh cut_into_tetrahedra(const Mesh& mesh);
+
 }  // namespace metree

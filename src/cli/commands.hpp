@@ -44,8 +44,18 @@ struct Check_options {
   bool quiet = false;
 };
 
+/// `metree mesh FILE`: what its own options set (docs/cli.md).
+struct Mesh_options {
+  std::optional<std::string> output;  // -o DIR; default: the file's stem + ".metree" in the current directory
+  std::string msh_version = "4.1";    // or "2.2"
+  bool tets_only = false;
+};
+
 int run_fit(const Device_options& device, int max_depth);
 int run_refine(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output);
+/// Writes the mesh directory; a mesh that fails the checkers is an Internal_error and nothing is written.
+int run_mesh(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output,
+             const Mesh_options& options);
 /// Exit 0 when the mesh is admissible, 1 when not (docs/cli.md).
 int run_check(const Check_options& options);
 

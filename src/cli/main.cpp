@@ -50,6 +50,24 @@ void add_refinement_options(CLI::App& command, metree::cli::Refinement_overrides
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
 }
 
+/// What every command that runs the pipeline (refine, mesh) reads from its command line.
+struct Pipeline_options {
+  metree::cli::Device_options device;
+  metree::cli::Refinement_overrides overrides;
+  metree::cli::Output_options output;
+};
+
+/// The device, refinement, checker and output options shared by those commands (docs/cli.md).
+void add_pipeline_options(CLI::App& command, Pipeline_options& options) {
+  add_device_options(command, options.device);
+  add_refinement_options(command, options.overrides);
+  command.add_flag("--check", options.overrides.check,
+                   "run the exact global checkers on the mesh (the default when it has fewer than 100000 points)");
+  command.add_flag("--no-check", options.overrides.no_check, "do not run the global checkers")->excludes("--check");
+  command.add_flag("--quiet,-q", options.output.quiet, "no progress on the terminal");
+  command.add_flag("--json", options.output.json, "print the summary as JSON");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,18 +91,21 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, metree::max_supported_depth));
 
   auto* refine = app.add_subcommand("refine", "fit, refine by the criteria (Section 4.3) and balance (Algorithm 2)");
-  Device_options refine_device;
-  Refinement_overrides overrides;
-  Output_options output;
-  add_device_options(*refine, refine_device);
-  add_refinement_options(*refine, overrides);
-  refine->add_flag("--check", overrides.check,
-                   "run the exact global checkers on the mesh (the default when it has fewer than 100000 points)");
-  refine->add_flag("--no-check", overrides.no_check, "do not run the global checkers")->excludes("--check");
-  refine->add_flag("--no-smoothing", overrides.no_smoothing,
+  Pipeline_options refine_options;
+  add_pipeline_options(*refine, refine_options);
+  refine->add_flag("--no-smoothing", refine_options.overrides.no_smoothing,
                    "stop after balance (Algorithm 2): no Algorithm 3, no tessellation, no checks");
-  refine->add_flag("--quiet,-q", output.quiet, "no progress on the terminal");
-  refine->add_flag("--json", output.json, "print the summary as JSON");
+
+  auto* mesh = app.add_subcommand("mesh", "the whole pipeline, checked, written into DIR: mesh.msh, mesh.vtu, CSVs, summary.json");
+  Pipeline_options mesh_pipeline;
+  Mesh_options mesh_options;
+  add_pipeline_options(*mesh, mesh_pipeline);
+  mesh->add_option("-o,--output", mesh_options.output, "the output directory (default: the file's stem + .metree, here)");
+  mesh->add_option("--msh-version", mesh_options.msh_version, "the MSH version of mesh.msh: 4.1 or 2.2")
+      ->check(CLI::IsMember({"4.1", "2.2"}))
+      ->capture_default_str();
+  mesh->add_flag("--tets-only", mesh_options.tets_only,
+                 "cut every pyramid, prism and hexahedron into tetrahedra (each quadrilateral by its diagonal through its smallest-numbered vertex)");
 
   auto* check = app.add_subcommand("check", "judge any mesh (.msh, .vtu, .node/.ele) exactly: conformity, Delaunay, Theorem 4, Voronoi");
   Check_options check_options;
@@ -109,7 +130,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*fit) return run_fit(fit_device, fit_depth);
-    if (*refine) return run_refine(refine_device, overrides, output);
+    if (*refine) return run_refine(refine_options.device, refine_options.overrides, refine_options.output);
+    if (*mesh) return run_mesh(mesh_pipeline.device, mesh_pipeline.overrides, mesh_pipeline.output, mesh_options);
     if (*check) return run_check(check_options);
   } catch (const Usage_error& e) {
     std::cerr << "metree: " << e.what() << "\n";

@@ -138,4 +138,33 @@ Pipeline_result run_pipeline(const Device_options& options, const Refinement_ove
   return r;
 }
 
+std::optional<check::Check_report> run_checks(const Mesh& mesh, const Pipeline_result& p, const Refinement_overrides& overrides,
+                                              bool progress) {
+  if (!overrides.check && (overrides.no_check || mesh.points.size() >= 100'000)) return std::nullopt;
+  if (progress) std::cerr << "check: " << mesh.points.size() << " points, " << mesh.cells.size() << " cells\n";
+  return check::check_mesh(mesh, p.expected_volumes());
+}
+
+std::string verdict_text(const check::Check_report& report) {
+  const auto verdict = [](bool ok, std::size_t n) { return ok ? std::string("ok") : std::to_string(n) + " violations"; };
+  return std::string(report.admissible() ? "admissible" : "NOT admissible") + " (conformity " +
+         verdict(report.conformity.ok(), report.conformity.violations.size()) + ", Delaunay " +
+         verdict(report.delaunay.ok(), report.delaunay.violations.size()) + ", Theorem 4 " +
+         verdict(report.theorem_4.ok(), report.theorem_4.violations.size()) + ", Voronoi vertices " +
+         verdict(report.voronoi.ok(), report.voronoi.violations.size()) + ")";
+}
+
+void require_admissible(const Mesh& mesh, const check::Check_report& report) {
+  if (report.admissible()) return;
+  std::size_t shown = 0;
+  const auto show = [&](const std::string& line) {
+    if (shown++ < 10) std::cerr << "metree: " << line << "\n";
+  };
+  for (const auto& v : report.conformity.violations) show(check::describe(mesh, v));
+  for (const auto& v : report.delaunay.violations) show(check::describe(mesh, v));
+  for (const auto& v : report.theorem_4.violations) show(check::describe(mesh, v));
+  for (const auto& v : report.voronoi.violations) show(check::describe(mesh, v));
+  throw Internal_error("the mesh failed the exact checkers (a bug in metree, or an erratum of the paper)");
+}
+
 }  // namespace metree::cli

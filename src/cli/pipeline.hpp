@@ -62,4 +62,17 @@ struct Pipeline_result {
 /// (Input_error, Limit_error, Internal_error) and Usage_error for bad override values.
 Pipeline_result run_pipeline(const Device_options& options, const Refinement_overrides& overrides, bool progress);
 
+/// The exact global checkers on `mesh` (check::check_mesh against p's expected volumes) when --check is
+/// given, or neither --check nor --no-check and the mesh has fewer than 10^5 points; nothing otherwise.
+std::optional<check::Check_report> run_checks(const Mesh& mesh, const Pipeline_result& p, const Refinement_overrides& overrides,
+                                              bool progress);
+
+/// "admissible (conformity ok, Delaunay ok, Theorem 4 ok, Voronoi vertices ok)", or "NOT admissible (...)"
+/// with the violation counts.
+std::string verdict_text(const check::Check_report& report);
+
+/// Lists the first violations on stderr and throws Internal_error (exit 6) when the report is not
+/// admissible: metree's own mesh failed its checkers, a bug or an erratum of the paper.
+void require_admissible(const Mesh& mesh, const check::Check_report& report);
+
 }  // namespace metree::cli

@@ -48,14 +48,8 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
                tessellate_seconds = p.seconds.tessellate;
   Stopwatch clock;
 
-  const bool run_checks = overrides.check || (!overrides.no_check && mesh.points.size() < 100'000);
-  std::optional<check::Check_report> report;
-  if (run_checks) {
-    if (progress) std::cerr << "check: " << mesh.points.size() << " points, " << mesh.cells.size() << " cells\n";
-    report = check::check_mesh(mesh, p.expected_volumes());
-  }
+  const std::optional<check::Check_report> report = run_checks(mesh, p, overrides, progress);
   const double check_seconds = clock.lap();
-  const auto verdict = [&](bool ok, std::size_t n) { return ok ? std::string("ok") : std::to_string(n) + " violations"; };
 
   if (output.json) {
     std::cout << std::setprecision(6) << "{\"device\": \"" << device.name << "\", \"macro_elements\": " << grid.elements.size()
@@ -108,11 +102,7 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
               << std::setprecision(0) << leaves_per_second << " leaves per second)\n"
               << std::setprecision(3);
     if (report)
-      std::cout << "check: " << (report->admissible() ? "admissible" : "NOT admissible") << " (conformity "
-                << verdict(report->conformity.ok(), report->conformity.violations.size()) << ", Delaunay "
-                << verdict(report->delaunay.ok(), report->delaunay.violations.size()) << ", Theorem 4 "
-                << verdict(report->theorem_4.ok(), report->theorem_4.violations.size()) << ", Voronoi vertices "
-                << verdict(report->voronoi.ok(), report->voronoi.violations.size()) << ")\n";
+      std::cout << "check: " << verdict_text(*report) << "\n";
     else
       std::cout << "check: skipped (--check runs it)\n";
     std::cout << "memory: " << counts.bytes_per_leaf << " bytes per leaf, " << counts.bytes_per_point << " bytes per point\n"
@@ -120,17 +110,7 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
               << ", balance " << balance_seconds << ", smoothing " << smoothing_seconds << ", tessellate "
               << tessellate_seconds << ", check " << check_seconds << "\n";
   }
-  if (report && !report->admissible()) {
-    std::size_t shown = 0;
-    const auto show = [&](const std::string& line) {
-      if (shown++ < 10) std::cerr << "metree: " << line << "\n";
-    };
-    for (const auto& v : report->conformity.violations) show(check::describe(mesh, v));
-    for (const auto& v : report->delaunay.violations) show(check::describe(mesh, v));
-    for (const auto& v : report->theorem_4.violations) show(check::describe(mesh, v));
-    for (const auto& v : report->voronoi.violations) show(check::describe(mesh, v));
-    throw Internal_error("the mesh failed the exact checkers (a bug in metree, or an erratum of the paper)");
-  }
+  if (report) require_admissible(mesh, *report);
   return 0;
 }
 

@@ -81,3 +81,84 @@ add_test(NAME cli.version COMMAND metree_cli --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^metree [0-9]+\\.[0-9]+\\.[0-9]+")
 set_tests_properties(cli.usage.no_command cli.usage.unknown_topic cli.explain.refinement cli.version
                      PROPERTIES LABELS cli)
+
+# metree mesh (docs/cli.md): runs on small examples into fixture directories, then each claim is its own
+# test on them: every file written, byte-identical from run to run, read by meshio (both MSH versions,
+# VTU) and Gmsh, judged admissible by metree check with the box data, --tets-only with the same box
+# data, --json; failing runs (exit 3, exit 4) leave no directory and an existing one as it was.
+set(mesh_test ${CMAKE_CURRENT_SOURCE_DIR}/mesh_test.cmake)
+set(mesh_out ${CMAKE_CURRENT_BINARY_DIR}/mesh)
+set(mesh_files "mesh.msh|mesh.vtu|points.csv|summary.json")
+set(examples ${PROJECT_SOURCE_DIR}/examples)
+foreach(case IN ITEMS "pyramid|${examples}/pyramid.toml" "pyramid_again|${examples}/pyramid.toml"
+                      "pyramid_2.2|${examples}/pyramid.toml|--msh-version|2.2"
+                      "pyramid_tets|${examples}/pyramid.toml|--tets-only"
+                      "trench|${examples}/trench.toml" "trench_tets|${examples}/trench.toml|--tets-only"
+                      "mosfet|${examples}/mosfet.toml|--max-asinh-difference|100")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name)
+  string(REPLACE ";" "|" arguments "mesh;${fields};--quiet")
+  add_test(NAME cli.mesh.run.${name}
+           COMMAND ${CMAKE_COMMAND} -DMODE=run -DMETREE=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DDIR=${mesh_out}/${name}
+                   "-DFILES=${mesh_files}" -P ${mesh_test})
+  set_tests_properties(cli.mesh.run.${name} PROPERTIES LABELS cli FIXTURES_SETUP mesh_${name})
+endforeach()
+
+add_test(NAME cli.mesh.identical
+         COMMAND ${CMAKE_COMMAND} -DMODE=identical -DDIR=${mesh_out}/pyramid -DOTHER=${mesh_out}/pyramid_again -P ${mesh_test})
+set_tests_properties(cli.mesh.identical PROPERTIES LABELS cli FIXTURES_REQUIRED "mesh_pyramid;mesh_pyramid_again")
+
+find_program(METREE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(METREE_GMSH gmsh)
+foreach(case IN ITEMS "pyramid" "pyramid_2.2" "pyramid_tets" "trench_tets" "mosfet|net_doping")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name)
+  add_test(NAME cli.mesh.meshio.${name} COMMAND ${METREE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reads.py ${mesh_out}/${name} ${fields})
+  set_tests_properties(cli.mesh.meshio.${name} PROPERTIES LABELS cli FIXTURES_REQUIRED mesh_${name})
+endforeach()
+foreach(name IN ITEMS pyramid pyramid_2.2 pyramid_tets)
+  add_test(NAME cli.mesh.gmsh.${name} COMMAND ${CMAKE_COMMAND} -DMODE=gmsh -DGMSH=${METREE_GMSH} -DDIR=${mesh_out}/${name} -P ${mesh_test})
+  set_tests_properties(cli.mesh.gmsh.${name} PROPERTIES LABELS cli FIXTURES_REQUIRED mesh_${name})
+endforeach()
+foreach(name IN ITEMS pyramid pyramid_2.2 pyramid_tets trench trench_tets mosfet)
+  set(dir ${mesh_out}/${name})
+  add_test(NAME cli.mesh.check.${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
+                   "-DARGS=check|${dir}/mesh.msh|--quiet" -DEXPECT_STATUS=0
+                   "-DEXPECT_OUTPUT=mesh.msh: admissible \\(0 violations, 0 round-off\\)" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+  set_tests_properties(cli.mesh.check.${name} PROPERTIES LABELS cli FIXTURES_REQUIRED mesh_${name})
+endforeach()
+# --tets-only changes no box-method data: the added diagonals have zero coupling, so edges.csv and
+# volumes.csv are the mixed mesh's, byte for byte.
+foreach(example IN ITEMS pyramid trench)
+  foreach(file IN ITEMS points.csv)
+    add_test(NAME cli.mesh.tets_only_box_data.${example}.${file}
+             COMMAND ${CMAKE_COMMAND} -DMODE=same_file -DDIR=${mesh_out}/${example} -DOTHER=${mesh_out}/${example}_tets -DFILE=${file}
+                     -P ${mesh_test})
+    set_tests_properties(cli.mesh.tets_only_box_data.${example}.${file} PROPERTIES LABELS cli
+                         FIXTURES_REQUIRED "mesh_${example};mesh_${example}_tets")
+  endforeach()
+endforeach()
+
+add_test(NAME cli.mesh.json
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
+                 "-DARGS=mesh|${examples}/locos.toml|--json|-o|${mesh_out}/locos_json" -DEXPECT_STATUS=0
+                 "-DEXPECT_OUTPUT=^{\n  \"metree_version\": \"[0-9.]+\",\n  \"input\": {\n    \"file\": \"[^\"]*locos.toml\",\n    \"sha256\": \"[0-9a-f]+\".*\"counts\": {\n    \"points\": [1-9][0-9]*,.*\"check\": {\n    \"run\": true,\n    \"admissible\": true,.*\"run\": {\n    \"seconds\""
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+set_tests_properties(cli.mesh.json PROPERTIES LABELS cli)
+
+# Failing runs: bad input (exit 3) and a limit (exit 4) leave no directory and an existing one as it was.
+set(bad_input ${PROJECT_SOURCE_DIR}/tests/data/bad/face-collinear.toml)
+foreach(case IN ITEMS "bad_input|mesh|${bad_input}|3|error\\[E[0-9]+\\]" "limit|mesh|${examples}/trench.toml|--max-points|300|4|max_points 300 reached")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name)
+  list(POP_BACK fields expect)
+  list(POP_BACK fields status)
+  string(REPLACE ";" "|" arguments "${fields}")
+  foreach(existing IN ITEMS 0 1)
+    add_test(NAME cli.mesh.fails.${name}.existing_${existing}
+             COMMAND ${CMAKE_COMMAND} -DMODE=fails -DMETREE=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DEXISTING=${existing}
+                     -DDIR=${mesh_out}/failed_${name}_${existing} -DEXPECT_STATUS=${status} "-DEXPECT_OUTPUT=${expect}" -P ${mesh_test})
+    set_tests_properties(cli.mesh.fails.${name}.existing_${existing} PROPERTIES LABELS cli)
+  endforeach()
+endforeach()
