@@ -13,6 +13,7 @@
 #include "metree/io.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/version.hpp"
+#include "metree/voronoi.hpp"
 #include "pipeline.hpp"
 #include "sha256.hpp"
 
@@ -35,6 +36,16 @@ std::vector<double> net_doping_at_points(const Mesh& mesh, const Doping_field& d
   std::vector<double> values(mesh.points.size(), 0.0);
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
+  return values;
+}
+
+/// Each point's whole Voronoi box: the sum over its regions, exactly, then the nearest double.
+std::vector<double> box_volume_at_points(const Mesh& mesh, const Box_data& data) {
+  std::vector<Rational> sums(mesh.points.size(), Rational(0));
+  for (const Box_volume& v : data.volumes) sums.at(v.point) += v.volume;
+  std::vector<double> values;
+  values.reserve(sums.size());
+  for (const Rational& v : sums) values.push_back(v.get_d());
   return values;
 }
 
@@ -93,7 +104,13 @@ int run_mesh(const Device_options& device_options, const Refinement_overrides& o
   if (report) require_admissible(mesh, *report);
   if (progress && report) std::cerr << "check: " << verdict_text(*report) << " (" << check_seconds << " s)\n";
 
-  std::vector<io::Point_data> point_data;
+  const Box_data box_data = assemble_voronoi_surfaces(mesh);
+  const double voronoi_seconds = clock.lap();
+  if (progress)
+    std::cerr << "voronoi: " << box_data.couplings.size() << " couplings, " << box_data.volumes.size() << " box volumes ("
+              << voronoi_seconds << " s)\n";
+
+  std::vector<io::Point_data> point_data{{"box_volume", box_volume_at_points(mesh, box_data)}};
   if (!p.inputs.doping.empty()) {
     const Doping_field doping(p.inputs.doping, p.inputs.refinement.intrinsic_density, p.region_names);
     point_data.push_back({"net_doping", net_doping_at_points(mesh, doping)});
@@ -102,6 +119,8 @@ int run_mesh(const Device_options& device_options, const Refinement_overrides& o
   files["mesh.msh"] = io::write_msh(mesh, options.msh_version == "2.2" ? io::Msh_version::v2_2 : io::Msh_version::v4_1);
   files["mesh.vtu"] = io::write_vtu(mesh, point_data);
   files["points.csv"] = io::write_points_csv(mesh);
+  files["edges.csv"] = io::write_edges_csv(mesh, box_data);
+  files["volumes.csv"] = io::write_volumes_csv(mesh, box_data);
   const double files_seconds = clock.lap();
 
   std::array<std::size_t, 3> macro{};
@@ -157,6 +176,7 @@ int run_mesh(const Device_options& device_options, const Refinement_overrides& o
                       {"tessellate", p.seconds.tessellate},
                       {"tets_only", tets_only_seconds},
                       {"check", check_seconds},
+                      {"voronoi", voronoi_seconds},
                       {"files", files_seconds}}},
                     {"peak_memory_bytes", peak_memory_bytes()}};
   const std::string summary_text = summary.dump(2) + "\n";

@@ -88,7 +88,7 @@ set_tests_properties(cli.usage.no_command cli.usage.unknown_topic cli.explain.re
 # data, --json; failing runs (exit 3, exit 4) leave no directory and an existing one as it was.
 set(mesh_test ${CMAKE_CURRENT_SOURCE_DIR}/mesh_test.cmake)
 set(mesh_out ${CMAKE_CURRENT_BINARY_DIR}/mesh)
-set(mesh_files "mesh.msh|mesh.vtu|points.csv|summary.json")
+set(mesh_files "edges.csv|mesh.msh|mesh.vtu|points.csv|summary.json|volumes.csv")
 set(examples ${PROJECT_SOURCE_DIR}/examples)
 foreach(case IN ITEMS "pyramid|${examples}/pyramid.toml" "pyramid_again|${examples}/pyramid.toml"
                       "pyramid_2.2|${examples}/pyramid.toml|--msh-version|2.2"
@@ -110,7 +110,8 @@ set_tests_properties(cli.mesh.identical PROPERTIES LABELS cli FIXTURES_REQUIRED 
 
 find_program(METREE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(METREE_GMSH gmsh)
-foreach(case IN ITEMS "pyramid" "pyramid_2.2" "pyramid_tets" "trench_tets" "mosfet|net_doping")
+foreach(case IN ITEMS "pyramid|box_volume" "pyramid_2.2|box_volume" "pyramid_tets|box_volume" "trench_tets|box_volume"
+                      "mosfet|box_volume|net_doping")
   string(REPLACE "|" ";" fields "${case}")
   list(POP_FRONT fields name)
   add_test(NAME cli.mesh.meshio.${name} COMMAND ${METREE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reads.py ${mesh_out}/${name} ${fields})
@@ -124,14 +125,14 @@ foreach(name IN ITEMS pyramid pyramid_2.2 pyramid_tets trench trench_tets mosfet
   set(dir ${mesh_out}/${name})
   add_test(NAME cli.mesh.check.${name}
            COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
-                   "-DARGS=check|${dir}/mesh.msh|--quiet" -DEXPECT_STATUS=0
+                   "-DARGS=check|${dir}/mesh.msh|--edges|${dir}/edges.csv|--volumes|${dir}/volumes.csv|--quiet" -DEXPECT_STATUS=0
                    "-DEXPECT_OUTPUT=mesh.msh: admissible \\(0 violations, 0 round-off\\)" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
   set_tests_properties(cli.mesh.check.${name} PROPERTIES LABELS cli FIXTURES_REQUIRED mesh_${name})
 endforeach()
 # --tets-only changes no box-method data: the added diagonals have zero coupling, so edges.csv and
 # volumes.csv are the mixed mesh's, byte for byte.
 foreach(example IN ITEMS pyramid trench)
-  foreach(file IN ITEMS points.csv)
+  foreach(file IN ITEMS edges.csv volumes.csv points.csv)
     add_test(NAME cli.mesh.tets_only_box_data.${example}.${file}
              COMMAND ${CMAKE_COMMAND} -DMODE=same_file -DDIR=${mesh_out}/${example} -DOTHER=${mesh_out}/${example}_tets -DFILE=${file}
                      -P ${mesh_test})
