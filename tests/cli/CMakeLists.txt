@@ -100,7 +100,7 @@ foreach(case IN ITEMS "pyramid|${examples}/pyramid.toml" "pyramid_again|${exampl
   string(REPLACE ";" "|" arguments "mesh;${fields};--quiet")
   add_test(NAME cli.mesh.run.${name}
            COMMAND ${CMAKE_COMMAND} -DMODE=run -DMETREE=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DDIR=${mesh_out}/${name}
-                   "-DFILES=${mesh_files}" -P ${mesh_test})
+                   "-DFILES=${mesh_files}" -DEXISTING=$<STREQUAL:${name},pyramid_again> -P ${mesh_test})
   set_tests_properties(cli.mesh.run.${name} PROPERTIES LABELS cli FIXTURES_SETUP mesh_${name})
 endforeach()
 
@@ -163,3 +163,7 @@ foreach(case IN ITEMS "bad_input|mesh|${bad_input}|3|error\\[E[0-9]+\\]" "limit|
     set_tests_properties(cli.mesh.fails.${name}.existing_${existing} PROPERTIES LABELS cli)
   endforeach()
 endforeach()
+add_test(NAME cli.usage.mesh_msh_version
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=mesh|${examples}/pyramid.toml|--msh-version|3|-o|${mesh_out}/usage"
+                 -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=--msh-version: 3 not in" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+set_tests_properties(cli.usage.mesh_msh_version PROPERTIES LABELS cli)

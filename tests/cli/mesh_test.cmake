@@ -1,5 +1,6 @@
 # The tests of `metree mesh` (tests/cli/CMakeLists.txt), by MODE:
-#   run        runs METREE with ARGS (separated by |) and -o DIR into a fresh DIR: exit 0 and exactly FILES
+#   run        runs METREE with ARGS (separated by |) and -o DIR into a fresh DIR (with EXISTING: over an
+#              earlier directory, which it replaces): exit 0 and exactly FILES, no temporary directory left
 #   identical  every file of DIR and OTHER is byte-identical, summary.json apart from its "run" key
 #   same_file  DIR/FILE and OTHER/FILE are byte-identical
 #   fails      METREE with ARGS -o DIR exits EXPECT_STATUS (output matching EXPECT_OUTPUT) and leaves no
@@ -37,7 +38,11 @@ endfunction()
 
 if(MODE STREQUAL "run")
   file(REMOVE_RECURSE ${DIR})
+  if(EXISTING)  # an earlier run's directory, replaced as a whole
+    file(WRITE ${DIR}/keep.txt "an earlier run's file\n")
+  endif()
   run_metree(0)
+  require_no_temporary()
   list_directory(${DIR} written)
   string(REPLACE "|" ";" expected "${FILES}")
   list(SORT expected)
