@@ -10,6 +10,7 @@ packages=(
   librapidcheck-dev libgtest-dev                   # property and unit tests
   clang-14 libclang-rt-14-dev                      # libFuzzer harnesses
   libz3-dev                                        # proofs/well_shaped (Z3, nonlinear real arithmetic)
+  libeigen3-dev                                    # the box-method solver (src/solve): sparse LDLT
   nlohmann-json3-dev                               # metree check --json
   python3-meshio gmsh tetgen                       # real clients of the io tests (tests/io)
 )

@@ -12,7 +12,7 @@ configure_file(${PROJECT_SOURCE_DIR}/include/metree/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/metree/version.hpp @ONLY)
 
 # The stages, in pipeline order; a stage folder exists once its work has started.
-foreach(stage kernel element geometry forest balance tessellate voronoi io check)
+foreach(stage kernel element geometry forest balance tessellate voronoi io check solve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -2,6 +2,7 @@
 // The subcommands of the metree command line (main.cpp parses, these run).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "metree/geometry/fit.hpp"
 #include "metree/geometry/refinement_input.hpp"
@@ -44,9 +45,19 @@ struct Check_options {
   bool quiet = false;
 };
 
+/// `metree solve FILE`: what its own options set (docs/cli.md).
+struct Solve_command_options {
+  std::vector<std::string> contacts;  // NAME=V, V an exact decimal or p/q (volts)
+  std::optional<std::string> output;  // i,potential CSV
+  std::size_t max_unknowns = 1'000'000;
+  bool json = false;
+  bool quiet = false;
+};
+
 int run_fit(const Device_options& device, int max_depth);
 int run_refine(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output);
 /// Exit 0 when the mesh is admissible, 1 when not (docs/cli.md).
 int run_check(const Check_options& options);
+int run_solve(const Device_options& device, const Refinement_overrides& overrides, const Solve_command_options& options);
 
 }  // namespace metree::cli

@@ -96,6 +96,21 @@ int main(int argc, char** argv) {
   check->add_flag("--json", check_options.json, "print the report as JSON");
   check->add_flag("--quiet,-q", check_options.quiet, "print only the verdict");
 
+  auto* solve = app.add_subcommand("solve", "solve the Laplace equation with Dirichlet contacts on the box-method matrix (docs/solve.md)");
+  Device_options solve_device;
+  Refinement_overrides solve_overrides;
+  Solve_command_options solve_options;
+  add_device_options(*solve, solve_device);
+  add_refinement_options(*solve, solve_overrides);
+  solve->add_option("--contact", solve_options.contacts, "NAME=V: contact NAME at V volts (exact decimal or p/q), once per contact; others at 0")
+      ->allow_extra_args(false);
+  solve->add_option("-o,--output", solve_options.output, "write the potentials as i,potential CSV (atomically)");
+  solve->add_option("--max-unknowns", solve_options.max_unknowns, "the most free points the direct solver takes")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100'000'000}));
+  solve->add_flag("--json", solve_options.json, "print the result as JSON");
+  solve->add_flag("--quiet,-q", solve_options.quiet, "no progress on the terminal");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -111,6 +126,7 @@ int main(int argc, char** argv) {
     if (*fit) return run_fit(fit_device, fit_depth);
     if (*refine) return run_refine(refine_device, overrides, output);
     if (*check) return run_check(check_options);
+    if (*solve) return run_solve(solve_device, solve_overrides, solve_options);
   } catch (const Usage_error& e) {
     std::cerr << "metree: " << e.what() << "\n";
     return exit_usage;

@@ -159,7 +159,56 @@ class Reader : public detail::Toml_reader {
                                               std::to_string(first.location.line) + " (region '" + named[r].name + "')");
     }
     has_region_key_ = k[1] != nullptr;
+    if (k[4] && k[4]->is_array() && k[4]->as_array()->is_array_of_tables()) d.contacts = contacts(*k[4]->as_array());
     return d;
+  }
+
+  // The [[contact]] tables (docs/geometry.md, "Contacts"): every problem is reported, and only the
+  // contacts read completely and validly are returned.
+  std::vector<Contact> contacts(const toml::array& tables) {
+    std::vector<Contact> result;
+    std::map<std::string, int> first_line;
+    for (std::size_t c = 0; c < tables.size(); ++c) {
+      const toml::table& t = *tables.get(c)->as_table();
+      Contact contact;
+      contact.location = location(t);
+      std::string label = "contact " + std::to_string(c);
+      if (const auto* name = t.get("name"); name != nullptr && name->is_string() && !name->as_string()->get().empty())
+        label = "contact '" + name->as_string()->get() + "'";
+      const auto k = keys(t, {"name", "box"}, label);
+      bool ok = true;
+      if (!k[0]) {
+        error(contact.location, "E0103", "missing key 'name' in " + label);
+        ok = false;
+      } else if (auto s = string(*k[0], label + " name")) {
+        contact.name = *s;
+        if (!is_valid_name(*s)) {
+          error(location(*k[0]), "E1101", "contact name does not match [A-Za-z0-9_.-]+ (" + label + ")");
+          ok = false;
+        } else if (const auto [it, inserted] = first_line.insert({*s, contact.location.line}); !inserted) {
+          error(contact.location, "E1102", "duplicate contact name, first defined at line " + std::to_string(it->second) +
+                                               " (" + label + ")");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+      std::optional<Region_shape> shape;
+      if (k[1]) shape = box(*k[1], label); else missing(t, "box", label);
+      if (!shape) continue;
+      const auto& b = std::get<Box_shape>(*shape);
+      for (std::size_t axis = 0; axis < 3; ++axis)
+        if (b.min[axis] > b.max[axis]) {
+          error(contact.location, "E1103", "contact box is empty: min > max along " + std::string(1, "xyz"[axis]) + " (" +
+                                               label + ", min " + to_exact_string(b.min[axis]) + ", max " +
+                                               to_exact_string(b.max[axis]) + ")");
+          ok = false;
+        }
+      contact.min = b.min;
+      contact.max = b.max;
+      if (ok) result.push_back(std::move(contact));
+    }
+    return result;
   }
 
   // Reads one [[region]]; returns whether it could be read completely (it is then validated).

@@ -81,3 +81,40 @@ add_test(NAME cli.version COMMAND metree_cli --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^metree [0-9]+\\.[0-9]+\\.[0-9]+")
 set_tests_properties(cli.usage.no_command cli.usage.unknown_topic cli.explain.refinement cli.version
                      PROPERTIES LABELS cli)
+
+# metree solve (docs/solve.md): on the resistor the box method is exact for its linear solution, so the
+# current is area / length = 1/4 to round-off; the M-matrix verdict is decided exactly.
+set(resistor ${PROJECT_SOURCE_DIR}/examples/resistor.toml)
+add_test(NAME cli.solve.resistor COMMAND metree_cli solve ${resistor} --contact cathode=1 --quiet
+         -o ${CMAKE_CURRENT_BINARY_DIR}/resistor-potentials.csv)
+set_tests_properties(cli.solve.resistor PROPERTIES LABELS "cli;solve" PASS_REGULAR_EXPRESSION
+  "contact 'anode': [1-9][0-9]* points, 0 V \\(default\\), current -0\\.(25[^0-9]|2500000000|2499999999).*contact 'cathode': [1-9][0-9]* points, 1 V, current 0\\.(25[^0-9]|2500000000|2499999999).*M-matrix: yes.*potentials written to")
+add_test(NAME cli.solve.json COMMAND metree_cli solve ${resistor} --contact anode=-1/2 --contact cathode=0.5 --json)
+set_tests_properties(cli.solve.json PROPERTIES LABELS "cli;solve" PASS_REGULAR_EXPRESSION
+  "\"current\":0\\.(25|2500000000[0-9]*|2499999999[0-9]*),\"name\":\"cathode\".*\"m_matrix\":{\"free_rows\":[1-9][0-9]*,\"holds\":true")
+# Each case: the kind (usage: exit 2, refuse: exit 3), the name, the arguments after `solve`, the output expected.
+foreach(case IN ITEMS "usage|bad_contact|${resistor}|--contact|cathode|NAME=V"
+                      "usage|bad_voltage|${resistor}|--contact|cathode=one|not an exact number"
+                      "usage|twice|${resistor}|--contact|cathode=1|--contact|cathode=2|given twice"
+                      "refuse|unknown_contact|${resistor}|--contact|gate=1|error\\[E1206\\]: --contact gate: the device has no contact 'gate' \\(its contacts: anode, cathode\\)"
+                      "refuse|contact_inside|${PROJECT_SOURCE_DIR}/tests/data/solve/contact-inside.toml|contact-inside.toml:10: error\\[E1201\\]: contact 'probe'"
+                      "refuse|floating_region|${PROJECT_SOURCE_DIR}/tests/data/solve/floating-island.toml|error\\[E1203\\]: no contact reaches the part of the device in region\\(s\\) 'island'")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields kind name)
+  list(POP_BACK fields expect)
+  string(REPLACE ";" "|" args "${fields}")
+  if(kind STREQUAL "usage")
+    set(status 2)
+  else()
+    set(status 3)
+  endif()
+  add_test(NAME cli.${kind}.solve_${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=solve|${args}"
+                   -DEXPECT_STATUS=${status} "-DEXPECT_OUTPUT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+  set_tests_properties(cli.${kind}.solve_${name} PROPERTIES LABELS "cli;solve")
+endforeach()
+add_test(NAME cli.limit.solve_unknowns
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=solve|${resistor}|--max-unknowns|1"
+                 -DEXPECT_STATUS=4 "-DEXPECT_OUTPUT=max_unknowns = 1 \\(raise it with --max-unknowns\\)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+set_tests_properties(cli.limit.solve_unknowns PROPERTIES LABELS "cli;solve")

@@ -46,10 +46,19 @@ struct Region {
   Source_location location;  // of the [[region]] table
 };
 
+/// `[[contact]]`: a named closed box that selects the device's boundary vertices inside it (the solver's
+/// Dirichlet conditions, docs/solve.md). The box may be flat (min = max on an axis) to pick one face.
+struct Contact {
+  std::string name;  // unique among the contacts, [A-Za-z0-9_.-]+
+  Rational_point min, max;  // min <= max on every axis
+  Source_location location;  // of the [[contact]] table
+};
+
 struct Device {
   std::string name;
   std::vector<Region> regions;
   Source_location location;
+  std::vector<Contact> contacts;  // in file order; empty for TetGen .poly files
 };
 
 /// One problem found in an input: `file:line: error[CODE]: message`.
