@@ -14,12 +14,9 @@
 #include "metree/kernel/decimal.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/solve.hpp"
+#include "metree/voronoi.hpp"
 #include "pipeline.hpp"
 #include "usage_error.hpp"
-#if __has_include("metree/voronoi.hpp")
-#include "metree/voronoi.hpp"
-#define METREE_HAS_VORONOI 1
-#endif
 
 namespace metree::cli {
 namespace {
@@ -51,15 +48,6 @@ std::string to_text(double x) {
 
 std::string where(const Source_location& location) { return location.file + ":" + std::to_string(location.line); }
 
-Box_data box_data_of(const Mesh& mesh) {
-#ifdef METREE_HAS_VORONOI
-  return assemble_voronoi_surfaces(mesh);
-#else
-  (void)mesh;
-  throw Internal_error("metree solve needs the voronoi stage (issue 6), which this build does not have yet");
-#endif
-}
-
 }  // namespace
 
 int run_solve(const Device_options& device_options, const Refinement_overrides& overrides, const Solve_command_options& options) {
@@ -83,7 +71,7 @@ int run_solve(const Device_options& device_options, const Refinement_overrides& 
 
   const Mesh& mesh = *p.mesh;
   Stopwatch clock;
-  const Box_data data = box_data_of(mesh);
+  const Box_data data = assemble_voronoi_surfaces(mesh);
   const double voronoi_seconds = clock.lap();
   solve::Solve_options solve_options;
   solve_options.max_unknowns = options.max_unknowns;

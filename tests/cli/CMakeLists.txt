@@ -118,3 +118,7 @@ add_test(NAME cli.limit.solve_unknowns
                  -DEXPECT_STATUS=4 "-DEXPECT_OUTPUT=max_unknowns = 1 \\(raise it with --max-unknowns\\)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
 set_tests_properties(cli.limit.solve_unknowns PROPERTIES LABELS "cli;solve")
+# The MOSFET with its four contacts (examples/mosfet.toml): mixed cells, interfaces, the exact verdict.
+add_test(NAME cli.solve.mosfet COMMAND metree_cli solve ${mosfet} --contact drain=1 --contact gate=1 --quiet)
+set_tests_properties(cli.solve.mosfet PROPERTIES LABELS "cli;solve" PASS_REGULAR_EXPRESSION
+  "contact 'gate': [1-9][0-9]* points, 1 V, current .*contact 'substrate': [1-9][0-9]* points, 0 V \\(default\\).*M-matrix: yes")

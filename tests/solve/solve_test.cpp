@@ -45,21 +45,10 @@ RC_GTEST_PROP(Solve, LinearSolutionAndConductanceAreExact, ()) {
 // potential is f to machine precision (the box method reproduces linear functions exactly).
 RC_GTEST_PROP(Solve, PatchTestReproducesLinearFunctions, ()) {
   const Brick_case c = *brick_case(2, 4);
-  const auto coefficient = rc::gen::inRange(-5, 6);
-  const std::array<double, 4> f{double(*coefficient), double(*coefficient), double(*coefficient), double(*coefficient)};
-  const auto value = [&](const Rational_point& p) {
-    return f[0] + f[1] * to_double(p[0]) + f[2] * to_double(p[1]) + f[3] * to_double(p[2]);
-  };
-  solve::Dirichlet_values fixed(c.mesh.points.size());
-  for (const auto p : solve::boundary_points(c.mesh)) fixed[p] = value(c.mesh.points[p]);
-  const auto a = solve::assemble_box_matrix(c.mesh.points.size(), c.data);
-  const solve::Dirichlet_solution s = solve::solve_dirichlet(a, fixed);
-  RC_ASSERT(s.unknowns >= 1u);
-  double scale = 1;
-  for (const auto& p : c.mesh.points) scale = std::max(scale, std::abs(value(p)));
-  for (std::size_t i = 0; i < c.mesh.points.size(); ++i)
-    RC_ASSERT(std::abs(s.potentials[i] - value(c.mesh.points[i])) <= 1e-12 * scale);
-  RC_CLASSIFY(s.unknowns > 1, "several interior points");
+  const auto r = patch_test(c.mesh, solve::assemble_box_matrix(c.mesh.points.size(), c.data), *linear_function());
+  RC_ASSERT(r.unknowns >= 1u);
+  RC_ASSERT(r.error <= 1e-12);
+  RC_CLASSIFY(r.unknowns > 1, "several interior points");
 }
 
 // The boundary of a 2 x 2 x 2 brick grid is all 27 points but the centre.
