@@ -67,7 +67,7 @@ using Dirichlet_values = std::vector<std::optional<double>>;
 struct Dirichlet_solution {
   std::vector<double> potentials;  ///< per point
   std::vector<double> flux;        ///< (A u)_i per point: the net flux out of box i (zero at free points up to round-off)
-  double residual = 0;             ///< max_free |(A u)_i| / max_free sum_j |A_ij u_j| (0 when u = 0)
+  double residual = 0;             ///< max_free |(A u)_i| / max_free sum_j lambda_ij (|u_i| + |u_j|) (0 when u = 0)
   std::size_t unknowns = 0;
 };
 

@@ -4,6 +4,7 @@
 #include <rapidcheck.h>
 
 #include <cmath>
+#include <ostream>
 
 #include "../check/check_generators.hpp"
 #include "brick_box_data.hpp"
@@ -29,6 +30,18 @@ inline rc::Gen<Brick_case> brick_case(int min_cells, int max_cells) {
     c.data = brick_box_data(c.mesh);
     return c;
   });
+}
+
+/// RapidCheck prints a shrunk case with this: the grid lines per axis and each brick's region.
+inline void showValue(const Brick_case& c, std::ostream& os) {
+  for (std::size_t a = 0; a < 3; ++a) {
+    os << "xyz"[a] << " lines:";
+    for (const auto& x : c.lines[a]) os << " " << to_exact_string(x);
+    os << "\n";
+  }
+  os << "regions:";
+  for (const auto& cell : c.mesh.cells) os << " " << cell.region;
+  os << "\n";
 }
 
 inline double to_double(const Rational& x) { return x.get_d(); }
