@@ -58,7 +58,7 @@ RC_GTEST_PROP(Voronoi, BoxDataIdentitiesOnMeshedDevices, ()) {
   METREE_RC_NO_FAILURE(admissibility_failure(data));
   Mesh merged = mesh;
   for (Cell& cell : merged.cells) cell.region = 0;
-  METREE_RC_NO_FAILURE(interface_split_failure(mesh, data, assemble_voronoi_surfaces(merged)));
+  METREE_RC_NO_FAILURE(interface_split_failure(data, assemble_voronoi_surfaces(merged)));
   METREE_RC_NO_FAILURE(global_voronoi_failure(mesh, data));
   METREE_RC_NO_FAILURE(leaf_by_leaf_failure(mesh, r->leaf_cell_counts, data));
 }
@@ -78,6 +78,8 @@ RC_GTEST_PROP(Voronoi, NonConvexDeviceAgainstTheGlobalVoronoiDiagram, ()) {
   const Pipeline_case c = l_shaped_case();
   const Pipeline_result r = run_pipeline(c);
   RC_PRE(!r.limit_reached);
+  RC_CLASSIFY(r.mesh.points.size() > 16, "refined");  // the L alone has 16 points
+  RC_CLASSIFY(r.mesh.points.size() > 100, "more than 100 points");
   const Box_data data = assemble_voronoi_surfaces(r.mesh);
   METREE_RC_NO_FAILURE(closed_box_failure(r.mesh, data));
   METREE_RC_NO_FAILURE(admissibility_failure(data));
