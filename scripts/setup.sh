@@ -12,6 +12,7 @@ packages=(
   libz3-dev                                        # proofs/well_shaped (Z3, nonlinear real arithmetic)
   nlohmann-json3-dev                               # metree check --json, summary.json
   libssl-dev                                       # libcrypto's SHA-256 of the input (summary.json)
+  libeigen3-dev                                    # the box-method solver (src/solve): sparse LDLT
   python3-meshio gmsh tetgen                       # real clients of the io tests (tests/io)
 )
 

@@ -2,6 +2,7 @@
 // The subcommands of the metree command line (main.cpp parses, these run).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "metree/geometry/fit.hpp"
 #include "metree/geometry/refinement_input.hpp"
@@ -51,6 +52,15 @@ struct Mesh_options {
   bool tets_only = false;
 };
 
+/// `metree solve FILE`: what its own options set (docs/cli.md).
+struct Solve_command_options {
+  std::vector<std::string> contacts;  // NAME=V, V an exact decimal or p/q (volts)
+  std::optional<std::string> output;  // i,potential CSV
+  std::size_t max_unknowns = 1'000'000;
+  bool json = false;
+  bool quiet = false;
+};
+
 int run_fit(const Device_options& device, int max_depth);
 int run_refine(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output);
 /// Writes the mesh directory; a mesh that fails the checkers is an Internal_error and nothing is written.
@@ -58,5 +68,6 @@ int run_mesh(const Device_options& device, const Refinement_overrides& overrides
              const Mesh_options& options);
 /// Exit 0 when the mesh is admissible, 1 when not (docs/cli.md).
 int run_check(const Check_options& options);
+int run_solve(const Device_options& device, const Refinement_overrides& overrides, const Solve_command_options& options);
 
 }  // namespace metree::cli
