@@ -12,6 +12,7 @@ option(METREE_BUILD_PROOFS "Build the exhaustive proof programs in proofs/" ON)
 option(METREE_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang with -fsanitize=fuzzer)" OFF)
 option(METREE_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
 option(METREE_BUILD_BENCH "Build the balance benchmark against p4est in bench/ (needs libp4est-dev)" OFF)
+option(METREE_PRECOMPILED_HEADERS "Precompile the kernel (CGAL, GMP) and test-framework headers: about half the build time" ON)
 
 include(cmake/metree_options.cmake)
 

@@ -5,7 +5,7 @@
 # With METREE_BUILD_FUZZERS (clang only): <stage>_fuzzer, the libFuzzer binary, with AddressSanitizer
 # and UBSan; the library is then compiled with coverage instrumentation (-fsanitize=fuzzer-no-link) and
 # the same sanitizers, so libFuzzer is guided by the library's branches, not just the harness's.
-set(metree_fuzz_stages element kernel geometry forest check io voronoi)
+set(metree_fuzz_stages element kernel geometry forest tessellate voronoi check io)
 
 if(METREE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -17,6 +17,11 @@ if(METREE_BUILD_FUZZERS)
   # tree) also links the sanitizer runtimes, which define the coverage callbacks as no-ops.
   target_compile_options(metree PRIVATE -fsanitize=fuzzer-no-link ${metree_fuzz_sanitizers})
   target_link_options(metree INTERFACE -fsanitize=address,undefined)
+endif()
+
+# `metree_fuzzers` builds the libFuzzer binaries alone (what fuzz/run.sh runs), not the CLI and replays.
+if(METREE_BUILD_FUZZERS)
+  add_custom_target(metree_fuzzers)
 endif()
 
 foreach(stage IN LISTS metree_fuzz_stages)
@@ -34,5 +39,6 @@ foreach(stage IN LISTS metree_fuzz_stages)
     target_link_libraries(${stage}_fuzzer PRIVATE metree::metree metree_warnings)
     target_compile_options(${stage}_fuzzer PRIVATE -fsanitize=fuzzer ${metree_fuzz_sanitizers})
     target_link_options(${stage}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+    add_dependencies(metree_fuzzers ${stage}_fuzzer)
   endif()
 endforeach()

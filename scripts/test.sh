@@ -14,7 +14,7 @@ cmake --build --preset "$preset"
 seconds=${METREE_FUZZ_SECONDS:-30}
 if [ "$seconds" != 0 ] && command -v clang++-14 >/dev/null; then
   cmake --preset fuzz >/dev/null
-  cmake --build --preset fuzz
+  cmake --build --preset fuzz --target metree_fuzzers
   bash fuzz/run.sh build/fuzz "$seconds"
 fi
 

@@ -25,3 +25,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)  # metree check --json, summary.json
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # the SHA-256 of the input in summary.json
 target_link_libraries(metree_cli PRIVATE metree::metree metree_warnings CLI11::CLI11 nlohmann_json::nlohmann_json OpenSSL::Crypto)
+
+# The exact kernel pulls in CGAL and GMP, most of each file's compile time: precompile it once.
+if(METREE_PRECOMPILED_HEADERS)
+  target_precompile_headers(metree PRIVATE <metree/kernel.hpp> <algorithm> <map> <string> <vector>)
+endif()

@@ -5,10 +5,23 @@ include(GoogleTest)
 # One test executable per pipeline stage, labelled with the stage (ctest -L element).
 # RapidCheck reads its settings from RC_PARAMS (METREE_RC_PARAMS below). The seed is new on every run,
 # so each run explores new cases; a failure prints the seed and a `reproduce` string to replay it.
+#
+# The test executables share one precompiled header (METREE_PRECOMPILED_HEADERS): GoogleTest, RapidCheck
+# and the exact kernel (CGAL, GMP) take about ten seconds of every test file's compile time otherwise.
+add_library(metree_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/pch.cpp)
+target_link_libraries(metree_test_pch PRIVATE metree::metree metree_warnings GTest::gtest rapidcheck rapidcheck_gtest)
+if(METREE_PRECOMPILED_HEADERS)
+  target_precompile_headers(metree_test_pch PRIVATE <gtest/gtest.h> <rapidcheck.h> <rapidcheck/gtest.h>
+                            <metree/kernel.hpp>)
+endif()
+
 function(metree_stage_tests stage)
   add_executable(metree_${stage}_tests ${ARGN})
   target_link_libraries(metree_${stage}_tests PRIVATE metree::metree metree_warnings
                         GTest::gtest_main rapidcheck rapidcheck_gtest)
+  if(METREE_PRECOMPILED_HEADERS)
+    target_precompile_headers(metree_${stage}_tests REUSE_FROM metree_test_pch)
+  endif()
   gtest_discover_tests(metree_${stage}_tests
     TEST_PREFIX "${stage}."
     PROPERTIES LABELS "${stage}" ENVIRONMENT "RC_PARAMS=${METREE_RC_PARAMS}"

@@ -42,7 +42,7 @@ RC_GTEST_PROP(Symmetry, GroupLaws, ()) {
 // SYM-2: every action is a group action: (a o b)(x) = a(b(x)) on corners, axes and lattice points.
 RC_GTEST_PROP(Symmetry, ActionsAreHomomorphisms, ()) {
   const auto a = *testing::cube_symmetry(), b = *testing::cube_symmetry();
-  const int corner = *rc::gen::inRange(0, 8);
+  const int corner = *testing::uniform_in_range(0, 8);
   RC_ASSERT(a.compose(b).apply_to_corner(corner) == a.apply_to_corner(b.apply_to_corner(corner)));
   const Axis_set axes = *testing::nonempty_axis_set();
   RC_ASSERT(a.compose(b).push_axes(axes) == a.push_axes(b.push_axes(axes)));
@@ -57,7 +57,7 @@ RC_GTEST_PROP(Symmetry, ActionsAreHomomorphisms, ()) {
 RC_GTEST_PROP(Symmetry, LatticeActionMatchesCornerAction, ()) {
   const auto a = *testing::cube_symmetry();
   const Lattice_box box = *testing::lattice_box();
-  const int corner = *rc::gen::inRange(0, 8);
+  const int corner = *testing::uniform_in_range(0, 8);
   const Element image = transformed(Element{Element_type::brick, 0, box}, a);
   RC_ASSERT(a.apply_to_lattice(box.corner(corner)) == image.box.corner(a.apply_to_corner(corner)));
 }

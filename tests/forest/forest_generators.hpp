@@ -11,6 +11,7 @@
 
 #include "metree/element.hpp"
 #include "metree/forest.hpp"
+#include "../support/generators.hpp"
 
 namespace metree::testing {
 
@@ -58,7 +59,7 @@ struct Forest_case {
 /// One of: a single brick, prism or pyramid (any orientation); a 2x2x1 block of bricks; a cube cut into
 /// two prisms along a diagonal plane; a cube cut into three pyramids around one corner.
 inline rc::Gen<Forest_case> forest_case() {
-  return rc::gen::mapcat(rc::gen::inRange(0, 6), [](int shape) {
+  return rc::gen::mapcat(uniform_in_range(0, 6), [](int shape) {
     return rc::gen::apply(
         [shape](int orientation, int apex) {
           Forest_case c;
@@ -98,7 +99,7 @@ inline rc::Gen<Forest_case> forest_case() {
           }
           return c;
         },
-        rc::gen::inRange(0, 24), rc::gen::inRange(0, 8));
+        uniform_in_range(0, 24), uniform_in_range(0, 8));
   });
 }
 
@@ -140,7 +141,7 @@ inline std::vector<std::pair<Element, std::uint32_t>> sorted_leaves(const Forest
 inline rc::Gen<std::vector<std::pair<std::uint32_t, unsigned>>> random_steps(int max_steps = 16) {
   return rc::gen::mapcat(rc::gen::inRange(0, max_steps + 1), [](int count) {
     return rc::gen::container<std::vector<std::pair<std::uint32_t, unsigned>>>(
-        static_cast<std::size_t>(count), rc::gen::pair(rc::gen::inRange<std::uint32_t>(0, 64), rc::gen::inRange(1u, 8u)));
+        static_cast<std::size_t>(count), rc::gen::pair(uniform_in_range<std::uint32_t>(0, 64), uniform_in_range(1u, 8u)));
   });
 }
 

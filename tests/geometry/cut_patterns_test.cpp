@@ -274,7 +274,7 @@ RC_GTEST_PROP(CutPatterns, ComplementTogetherTilesTheCell, ()) {
 
 // Atom sets from regions: any union of atoms given by random points lands in the atoms of those points.
 RC_GTEST_PROP(CutPatterns, AtomOfFindsTheContainingAtom, ()) {
-  const int a = *rc::gen::inRange(0, 24);
+  const int a = *testing::uniform_in_range(0, 24);
   const auto& v = atom_vertices(a);
   // A random strictly positive convex combination of the vertices is strictly inside the atom.
   std::array<Rational, 4> weight;

@@ -12,16 +12,25 @@
 
 namespace metree::testing {
 
+/// A value in [lo, hi), uniform at every size, shrinking towards lo. For categorical choices (a shape,
+/// an orientation, a symmetry, an axis set): rc::gen::inRange scales its range with the size, so below
+/// size 100 its last value never appears - the three-pyramid forests and the axis set {x,y,z} were
+/// never generated that way.
+template <class T>
+rc::Gen<T> uniform_in_range(T lo, T hi) {
+  return rc::gen::resize(100, rc::gen::inRange(lo, hi));
+}
+
 inline rc::Gen<Element_type> element_type() {
   return rc::gen::element(Element_type::brick, Element_type::prism, Element_type::pyramid);
 }
 
 inline rc::Gen<Axis_set> nonempty_axis_set() {
-  return rc::gen::map(rc::gen::inRange(1u, 8u), [](unsigned bits) { return Axis_set(bits); });
+  return rc::gen::map(uniform_in_range(1u, 8u), [](unsigned bits) { return Axis_set(bits); });
 }
 
 inline rc::Gen<Cube_symmetry> cube_symmetry() {
-  return rc::gen::map(rc::gen::inRange(0, cube_symmetry_count), [](int i) { return Cube_symmetry::from_index(i); });
+  return rc::gen::map(uniform_in_range(0, cube_symmetry_count), [](int i) { return Cube_symmetry::from_index(i); });
 }
 
 /// A lattice box whose extents are m * 2^k (m in 1..15, k in min_exponent..40), so that it can be
@@ -48,8 +57,7 @@ inline rc::Gen<Element> element(int min_exponent = 6) {
         [type](int orientation, Lattice_box box) {
           return Element{type, static_cast<std::uint8_t>(orientation), box};
         },
-        // Uniform over the orientations at every size, shrinking towards orientation 0.
-        rc::gen::resize(100, rc::gen::inRange(0, orientation_count(type))), lattice_box(min_exponent));
+        uniform_in_range(0, orientation_count(type)), lattice_box(min_exponent));
   });
 }
 

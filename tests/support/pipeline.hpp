@@ -49,14 +49,13 @@ struct Pipeline_result {
   std::vector<std::size_t> leaf_cell_counts;
 };
 
-inline Pipeline_result run_pipeline(const Pipeline_case& c, const Rational& shift = 0) {
-  const Lattice_frame frame = random_frame(c.spacing, shift);
-  Forest forest(c.shape.roots);
-  apply_steps(forest, c.steps, 3);
+/// Balance, Algorithm 3 and the mesh on a refined forest over `roots` (small limits: Algorithm 3 can
+/// grow a forest far, docs/tessellate.md, "Limits").
+inline Pipeline_result tessellate(Forest& forest, const Lattice_frame& frame, const std::vector<Forest::Root>& roots) {
   balance_synchronous(forest);
   Tessellation_cache cache;
   Pipeline_result r;
-  Smoothing_options limits;  // small: Algorithm 3 can grow a forest far (docs/tessellate.md, "Limits")
+  Smoothing_options limits;
   limits.max_loops = 40;
   limits.max_points = 20'000;
   try {
@@ -68,13 +67,19 @@ inline Pipeline_result run_pipeline(const Pipeline_case& c, const Rational& shif
   r.mesh = assemble_mesh(forest, frame, cache, {"r0", "r1"});
   for (const Node_index leaf : forest.leaves()) r.leaf_cell_counts.push_back(cache.get(leaf_key(forest, frame, leaf)).cells.size());
   Rational total = 0;
-  for (const auto& root : c.shape.roots) {
+  for (const auto& root : roots) {
     const Rational v = physical_volume(root.element, frame);
     r.volumes.region_volumes[root.region] += v;
     total += v;
   }
   r.volumes.domain_volume = total;
   return r;
+}
+
+inline Pipeline_result run_pipeline(const Pipeline_case& c, const Rational& shift = 0) {
+  Forest forest(c.shape.roots);
+  apply_steps(forest, c.steps, 3);
+  return tessellate(forest, random_frame(c.spacing, shift), c.shape.roots);
 }
 
 }  // namespace metree::testing

@@ -2,6 +2,7 @@
 // Random leaf keys and the leaf as a plain mesh, for the tessellate tests.
 #include <rapidcheck.h>
 
+#include "../support/generators.hpp"
 #include "metree/check.hpp"
 #include "metree/tessellate.hpp"
 
@@ -39,8 +40,8 @@ inline Mesh leaf_mesh(const Leaf_key& key, const Leaf_tessellation& t) {
 /// subset of its edge midpoints and face centres (corners always; a brick never has its centre).
 inline rc::Gen<Leaf_key> random_leaf_key() {
   return rc::gen::exec([] {
-    const auto type = all_element_types[*rc::gen::inRange<std::size_t>(0, 3)];
-    const int orientation = *rc::gen::inRange(0, orientation_count(type));
+    const auto type = all_element_types[*uniform_in_range<std::size_t>(0, 3)];
+    const int orientation = *uniform_in_range(0, orientation_count(type));
     Leaf_key key;
     for (auto& h : key.half_extents) h = *rc::gen::inRange<std::int64_t>(1, 9);
     const std::uint32_t closed = element_positions(type, orientation);

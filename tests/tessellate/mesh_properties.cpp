@@ -3,6 +3,11 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
 #include "../support/pipeline.hpp"
 #include "metree/check.hpp"
 
@@ -68,6 +73,116 @@ RC_GTEST_PROP(Tessellation, TranslationInvariantAndDeterministic, ()) {
   RC_ASSERT(a.mesh.points.size() == b.mesh.points.size());
   for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
     for (std::size_t k = 0; k < 3; ++k) RC_ASSERT(a.mesh.points[i][k] + shift == b.mesh.points[i][k]);
+}
+
+// The mesh of `c` and the mesh of its image under the cube symmetry `s`: the roots, the refinements
+// and the grid spacings all mapped by s, with a map from the first mesh's points to the second's.
+struct Mirrored_meshes {
+  Pipeline_result original, image;
+  std::function<Rational_point(const Rational_point&)> map;
+};
+
+Mirrored_meshes mirrored_meshes(const Pipeline_case& c, Cube_symmetry s) {
+  const Lattice_frame frame = random_frame(c.spacing, 0);
+  Forest forest(c.shape.roots);
+  const std::vector<Applied_request> requests = apply_steps(forest, c.steps, 3);
+
+  // s maps the lattice box [0, n * side] of the roots to [-n * side, 0] along a flipped axis: shift it back.
+  std::array<Lattice_coordinate, 3> cells{};
+  for (const auto& root : c.shape.roots)
+    for (int a = 0; a < 3; ++a) cells[a] = std::max(cells[a], root.element.box.max[a] / forest_cube_side);
+  const auto image_of = [&](const Element& e) {
+    Element t = transformed(e, s);
+    for (int i = 0; i < 3; ++i)
+      if (s.flips(i)) {
+        t.box.min[i] += cells[s.source_axis(i)] * forest_cube_side;
+        t.box.max[i] += cells[s.source_axis(i)] * forest_cube_side;
+      }
+    return t;
+  };
+  std::vector<Forest::Root> roots;
+  for (const auto& root : c.shape.roots) roots.push_back({image_of(root.element), root.region});
+  Forest image(roots);
+  for (const Applied_request& request : requests) {
+    const Element target = image_of(request.element);
+    const auto leaves = image.leaves();
+    const auto leaf = std::find_if(leaves.begin(), leaves.end(), [&](Node_index n) { return image.node(n).element == target; });
+    RC_ASSERT(leaf != leaves.end());
+    image.refine(*leaf, s.push_axes(request.axes));
+  }
+
+  // New axis i has the lines of old axis p(i), in reverse order of the used cells where it is flipped.
+  std::array<std::vector<Rational>, 3> lines;
+  std::array<Rational, 3> length;
+  for (int i = 0; i < 3; ++i) {
+    const int p = s.source_axis(i);
+    std::vector<Rational> old_lines{frame.physical(p, 0), frame.physical(p, forest_cube_side), frame.physical(p, 2 * forest_cube_side)};
+    length[i] = old_lines[static_cast<std::size_t>(cells[p])];
+    lines[i] = old_lines;
+    if (s.flips(i))
+      for (std::size_t k = 0; k <= static_cast<std::size_t>(cells[p]); ++k) lines[i][k] = length[i] - old_lines[static_cast<std::size_t>(cells[p]) - k];
+  }
+  const Lattice_frame image_frame(lines, 20);
+
+  Mirrored_meshes m{tessellate(forest, frame, c.shape.roots), tessellate(image, image_frame, roots), {}};
+  m.map = [s, length](const Rational_point& x) {
+    Rational_point y;
+    for (int i = 0; i < 3; ++i) {
+      const Rational& v = x[static_cast<std::size_t>(s.source_axis(i))];
+      y[static_cast<std::size_t>(i)] = s.flips(i) ? length[static_cast<std::size_t>(i)] - v : v;
+    }
+    return y;
+  };
+  return m;
+}
+
+// A cell's circumcentre (exact): its vertices are cospherical, any four of them not coplanar fix it.
+Rational_point circumcentre(const Mesh& mesh, const Cell& cell) {
+  const auto point = [&](std::size_t k) {
+    const auto& x = mesh.points[cell.vertices[k]];
+    return Point_3(x[0], x[1], x[2]);
+  };
+  const std::size_t n = cell.vertices.size();
+  for (std::size_t a = 1; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (std::size_t d = b + 1; d < n; ++d)
+        if (CGAL::orientation(point(0), point(a), point(b), point(d)) != CGAL::COPLANAR) {
+          const Point_3 c = CGAL::circumcenter(point(0), point(a), point(b), point(d));
+          return {c.x(), c.y(), c.z()};
+        }
+  RC_FAIL("a flat cell");
+}
+
+// The mesh up to the cutting of cospherical cells, which follows the point numbers and so is not
+// symmetric: for every circumcentre and region, the set of the points of the cells around it.
+std::set<std::pair<std::pair<Rational_point, std::uint32_t>, std::set<Rational_point>>> cospherical_groups(
+    const Mesh& mesh, const std::function<Rational_point(const Rational_point&)>& map) {
+  std::map<std::pair<Rational_point, std::uint32_t>, std::set<Rational_point>> groups;
+  for (const Cell& cell : mesh.cells) {
+    auto& group = groups[{map(circumcentre(mesh, cell)), cell.region}];
+    for (const std::uint32_t v : cell.vertices) group.insert(map(mesh.points[v]));
+  }
+  return {groups.begin(), groups.end()};
+}
+
+// Invariance under the 48 cube symmetries: the image of a configuration (roots, refinements and grid
+// spacings mapped by the symmetry) gets the image mesh - the same points (Algorithm 3 names only
+// symmetric sets of points, docs/tessellate.md) and the same Delaunay cells. Only the cuts of
+// cospherical cells may differ: they follow the point numbering.
+RC_GTEST_PROP(Tessellation, InvariantUnderTheCubeSymmetries, ()) {
+  const Pipeline_case c = *pipeline_case();
+  const Cube_symmetry s = *cube_symmetry();
+  RC_TAG(c.shape.shape);
+  const Mirrored_meshes m = mirrored_meshes(c, s);
+  RC_ASSERT(m.original.limit_reached == m.image.limit_reached);
+  RC_PRE(!m.original.limit_reached);
+  std::set<Rational_point> mapped, image;
+  for (const auto& x : m.original.mesh.points) mapped.insert(m.map(x));
+  for (const auto& x : m.image.mesh.points) image.insert(x);
+  RC_ASSERT(mapped == image);
+  const auto identity = [](const Rational_point& x) { return x; };
+  RC_ASSERT(cospherical_groups(m.original.mesh, m.map) == cospherical_groups(m.image.mesh, identity));
+  RC_ASSERT(m.original.smoothing.loops == m.image.smoothing.loops);
 }
 
 }  // namespace
