@@ -94,7 +94,7 @@ Region box_region(const std::string& name, Rational_point lo, Rational_point hi)
   return Region{name, "Silicon", Box_shape{lo, hi}, {"code", 1, 1}};
 }
 
-Device device_of(std::vector<Region> regions) { return Device{"d", std::move(regions), {"code", 1, 1}}; }
+Device device_of(std::vector<Region> regions) { return Device{"d", std::move(regions), {"code", 1, 1}, {}}; }
 
 std::vector<std::string> codes(const std::vector<Diagnostic>& ds) {
   std::vector<std::string> c;
