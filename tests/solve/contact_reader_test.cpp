@@ -13,9 +13,17 @@ material = "Silicon"
 box = { min = [0, 0, 0], max = [4, 1, 1] }
 )";
 
+// The brick with `contacts` after it. Appended to a named string: gcc 12 warns (-Warray-bounds, a false
+// positive) on std::string(brick) + "..." once the precompiled header inlines differently.
+std::string with_contacts(const std::string& contacts) {
+  std::string text(brick);
+  text.append(contacts);
+  return text;
+}
+
 std::string errors_of(const std::string& contacts) {
   try {
-    read_device_toml(std::string(brick) + contacts, "d.toml");
+    read_device_toml(with_contacts(contacts), "d.toml");
   } catch (const Device_error& e) {
     return e.what();
   }
@@ -23,13 +31,13 @@ std::string errors_of(const std::string& contacts) {
 }
 
 TEST(ContactReader, ReadsNamesAndExactBoxes) {
-  const Device d = read_device_toml(std::string(brick) + R"([[contact]]
+  const Device d = read_device_toml(with_contacts(R"([[contact]]
 name = "anode"
 box = { min = [0, 0, 0], max = [0, 1, 1] }
 [[contact]]
 name = "cathode"
 box = { min = [4, "1/3", 0.1], max = [4, 1, 1] }
-)",
+)"),
                                     "d.toml");
   ASSERT_EQ(d.contacts.size(), 2u);
   EXPECT_EQ(d.contacts[0].name, "anode");
