@@ -57,7 +57,11 @@ for stage in element kernel geometry forest tessellate voronoi check io; do
   speed=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   coverage=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9]+[a-zA-Z]*')
   echo "   exit $status, ${runs:-?} runs, ${speed:-?} execs/s, ${coverage:-no coverage line}, corpus now $(ls "$corpus" | wc -l) files"
-  if [ "$status" -ne 0 ] || [ -n "$(ls -A "$artifacts")" ]; then
+  # A slow unit (libFuzzer's -report_slow_units, 10 s) is reported, not a finding: the exact pipeline
+  # under ASan is slow on some inputs; a hang is still caught by -timeout.
+  slow=$(ls "$artifacts" | grep -c '^slow-unit-')
+  [ "$slow" -gt 0 ] && echo "   note: $slow slow unit(s) kept in $artifacts (not a finding)"
+  if [ "$status" -ne 0 ] || [ -n "$(ls -A "$artifacts" | grep -v '^slow-unit-')" ]; then
     found=1
     [ "$status" -ge 124 ] && [ "$status" -le 137 ] && echo "   the fuzzer did not stop in time (timeout status $status)"
     echo "   FINDING: artifacts in $artifacts:"

@@ -51,8 +51,8 @@ metree::Mesh tessellate(const metree::Forest& balanced, const metree::Lattice_fr
   metree::Forest forest = balanced;
   metree::Tessellation_cache cache;
   metree::Smoothing_options limits;
-  limits.max_loops = 20;
-  limits.max_points = 4'000;
+  limits.max_loops = 12;  // small: under ASan an input must stay well below the 20 s timeout
+  limits.max_points = 2'000;
   try {
     stats = metree::make_leaves_splittable(forest, frame, cache, limits);
   } catch (const metree::Limit_error&) {
