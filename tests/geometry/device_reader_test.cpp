@@ -108,7 +108,7 @@ TEST(Reader, FloatsAreSlicedCorrectlyAfterAByteOrderMarkTabsAndCarriageReturns) 
 // the reader refuses them where TOML does not allow them anyway, and keeps them in strings and comments.
 TEST(Reader, NonAsciiOutsideStringsAndCommentsIsASyntaxError) {
   const std::string ok = "# lengths in \xC2\xB5m\nname = \"d\" # \xC3\xA9\n[[region]]\nname = 'r'\nmaterial = \"m\"\n"
-                         "box = { min = [0, 0, 0], max = [1, 1, 1] }\n[[contact]]\nnote = \"\"\"\xC3\xA9\\\n  x \xC3\xA9 \\\" \xC3\xA9\"\"\"\n";
+                         "box = { min = [0, 0, 0], max = [1, 1, 1] }\n[[doping]]\nnote = \"\"\"\xC3\xA9\\\n  x \xC3\xA9 \\\" \xC3\xA9\"\"\"\n";
   EXPECT_EQ(read_device_toml(ok, "t.toml").regions.size(), 1u);
   for (const std::string& text : {std::string("name = \"d\"\n[[re\xD1\x8A]]\n"), std::string("name = \"d\" \xC3\xA9\n"),
                                   std::string("name = \"\"\"x\\ \xC3\xA9\"\"\"\n"),
@@ -131,9 +131,11 @@ TEST(Reader, SyntaxErrorsHaveLineAndColumn) {
 
 TEST(Reader, ReservedTablesOfLaterStagesAreAccepted) {
   const auto d = read_device_toml(box_device("[0, 0, 0]", "[1, 1, 1]") +
-                                      "[refinement]\nmax_depth = 12\n[[doping]]\nkind = \"gauss\"\n[[contact]]\nname = \"gate\"\n",
+                                      "[refinement]\nmax_depth = 12\n[[doping]]\nkind = \"gauss\"\n[[contact]]\nname = \"gate\"\n"
+                                      "box = { min = [0, 0, 1], max = [1, 1, 1] }\n",
                                   "t.toml");
   EXPECT_EQ(d.regions.size(), 1u);
+  EXPECT_EQ(d.contacts.size(), 1u);  // contacts are read (docs/geometry.md), the other tables by later stages
   // Top-level keys must come before the first [[region]] header (TOML).
   EXPECT_TRUE(has_code(refusal("refinement = 3\n" + box_device("[0, 0, 0]", "[1, 1, 1]")), "E0104"));
   EXPECT_TRUE(has_code(refusal("doping = 3\n" + box_device("[0, 0, 0]", "[1, 1, 1]")), "E0104"));
