@@ -40,9 +40,12 @@ Mesh read(int selector, std::string_view text, std::vector<metree::Rational_poin
     case 0: return io::read_msh(text, "fuzz.msh");
     case 1: return io::read_vtu(text, "fuzz.vtu");
     case 2: {
+      // node@ele, or node@ele@face with a .face file
       const std::size_t at = text.find('@');
-      const std::string_view node = text.substr(0, at), ele = at == std::string_view::npos ? std::string_view() : text.substr(at + 1);
-      return io::read_tetgen(node, "fuzz.node", ele, "fuzz.ele");
+      const std::string_view node = text.substr(0, at), rest = at == std::string_view::npos ? std::string_view() : text.substr(at + 1);
+      const std::size_t at_face = rest.find('@');
+      if (at_face == std::string_view::npos) return io::read_tetgen(node, "fuzz.node", rest, "fuzz.ele");
+      return io::read_tetgen(node, "fuzz.node", rest.substr(0, at_face), "fuzz.ele", rest.substr(at_face + 1), "fuzz.face");
     }
     default: csv_points = io::read_points_csv(text, "points.csv"); return {};
   }
@@ -57,7 +60,7 @@ int run(const std::uint8_t* data, std::size_t size) {
   try {
     mesh = read(selector, text, csv_points);
   } catch (const metree::Input_error& error) {
-    static const std::regex form(R"(^fuzz\.(msh|vtu|node|ele):[0-9]+: error\[E10[0-9][0-9]\]: |^points\.csv:[0-9]+: error\[E10[0-9][0-9]\]: )");
+    static const std::regex form(R"(^fuzz\.(msh|vtu|node|ele|face):[0-9]+: error\[E10[0-9][0-9]\]: |^points\.csv:[0-9]+: error\[E10[0-9][0-9]\]: )");
     METREE_FUZZ_CHECK(std::regex_search(error.what(), form), "a reader error reads file:line: error[E10xx]: ...", error.what());
     return 0;
   }

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "metree/kernel/box_data.hpp"
 #include "metree/kernel/mesh.hpp"
 #include "metree/kernel/number.hpp"
 
@@ -103,8 +104,9 @@ struct Theorem_4_report {
 /// them (the smallest sphere through them). Nothing when the face is flat or not concyclic.
 std::optional<Sphere> diametral_sphere(const Mesh& mesh, Face_ref face);
 
-/// The faces of exactly one cell (boundary) and those shared by two cells of different regions
-/// (interface) whose diametral sphere holds a mesh point strictly inside.
+/// The faces of exactly one cell (boundary) and those shared by two cells of different regions, or
+/// declared with a non-zero marker in Mesh::surfaces (interface), whose diametral sphere holds a mesh
+/// point strictly inside.
 Theorem_4_report theorem_4_violations(const Mesh& mesh);
 
 /// Theorem 4 for one point set S spanning 3-D space: the Delaunay polygons of S on each facet of its
@@ -132,6 +134,7 @@ enum class Conformity_problem {
   face_orientation_mismatch,  ///< two cells share a face but do not run through it in opposite directions
   hanging_point,           ///< mesh point `point` lies in the closed cell without being one of its vertices
   partly_covered_face,     ///< two faces that are each a face of one cell overlap in a plane (a quadrilateral against two triangles, two different diagonals, ...)
+  missing_declared_face,   ///< Mesh::surfaces[declared_face] (a TetGen .face row) is no face of any cell
   region_volume_mismatch,  ///< the cells of `region` do not sum to the expected volume
   domain_volume_mismatch,  ///< all cells do not sum to the expected domain volume
 };
@@ -143,6 +146,7 @@ struct Conformity_violation {
   std::optional<std::uint32_t> point;
   std::optional<std::uint32_t> other_point;
   std::optional<std::uint32_t> region;
+  std::optional<std::uint32_t> declared_face;  ///< an index into Mesh::surfaces
   Rational expected;  ///< volume mismatches only
   Rational actual;
 };
@@ -183,6 +187,34 @@ struct Voronoi_report {
 };
 
 Voronoi_report voronoi_vertices_outside(const Mesh& mesh);
+
+// --- Box-method data (Section 4.5), to judge supplied edges.csv / volumes.csv -----------------------
+
+/// The box-method data the checker derives itself, cell by cell from each cell's circumsphere: box
+/// volumes per point and region, couplings per edge and region (signed pieces, as the box method
+/// integrates them). Cells without a circumsphere contribute nothing and are listed; with any of them
+/// the data are not those of the mesh.
+struct Reference_box_data {
+  Box_data data;
+  std::vector<std::uint32_t> cells_without_circumsphere;
+};
+Reference_box_data reference_box_data(const Mesh& mesh);
+
+/// One entry where supplied box data differ from the reference: a coupling of edge (i, j) or the box
+/// volume of point i (then j == i), in `region`. A row missing from the supplied data counts as 0.
+struct Box_data_difference {
+  enum class Kind { coupling, volume } kind;
+  std::uint32_t region;
+  std::uint32_t i, j;
+  Rational supplied, reference;
+  Rational relative_size;  ///< |supplied - reference| / |reference|, or 1 when the reference is 0
+};
+
+/// Every differing entry, couplings first (by i, j, region), then volumes (by point, region). Only the
+/// kinds asked for are compared (a user may supply only one of the two files).
+std::vector<Box_data_difference> box_data_differences(const Box_data& reference, std::span<const Edge_coupling> couplings,
+                                                      std::span<const Box_volume> volumes, bool compare_couplings,
+                                                      bool compare_volumes);
 
 // --- All together -------------------------------------------------------------------------------------
 

@@ -78,8 +78,10 @@ Mesh read_vtu(std::string_view text, const std::string& file);
 
 /// TetGen .node and .ele (4 or 10 nodes per tetrahedron; the first 4 are used). The first element
 /// attribute, when present, is the region (regions in increasing attribute order, named "region <a>").
+/// With a .face file (`face_file` not empty), its triangles and markers become Mesh::surfaces; the two
+/// adjacent-tetrahedron columns that `-nn` adds are read and ignored.
 Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::string_view ele_text,
-                 const std::string& ele_file);
+                 const std::string& ele_file, std::string_view face_text = {}, const std::string& face_file = {});
 
 /// The exact columns of a points.csv, in row order.
 std::vector<Rational_point> read_points_csv(std::string_view text, const std::string& file);

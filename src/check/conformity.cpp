@@ -8,6 +8,7 @@
 //  - the exact volumes sum to the expected domain and region volumes, when given.
 #include <algorithm>
 #include <numeric>
+#include <set>
 
 #include "box_tree.hpp"
 #include "exact.hpp"
@@ -237,6 +238,21 @@ void check_partly_covered_faces(const Mesh& mesh, const std::vector<detail::Face
   }
 }
 
+/// Every face the file declares (Mesh::surfaces) must be a face of a cell: otherwise the mesh does not
+/// keep a facet its own file says it keeps.
+void check_declared_faces(const Mesh& mesh, const std::vector<detail::Face_group>& groups, Conformity_report& report) {
+  std::set<std::vector<std::uint32_t>> faces;
+  for (const detail::Face_group& group : groups) faces.insert(group.sorted_vertices);
+  for (std::uint32_t f = 0; f < mesh.surfaces.size(); ++f) {
+    std::vector<std::uint32_t> sorted = mesh.surfaces[f].vertices;
+    std::sort(sorted.begin(), sorted.end());
+    if (faces.count(sorted)) continue;
+    Conformity_violation v = violation(Conformity_problem::missing_declared_face);
+    v.declared_face = f;
+    report.violations.push_back(v);
+  }
+}
+
 void check_volumes(const Conformity_options& options, Conformity_report& report) {
   for (const auto& [region, expected] : options.region_volumes) {
     const auto found = report.region_volumes.find(region);
@@ -268,6 +284,7 @@ Conformity_report conformity_violations(const Mesh& mesh, const Conformity_optio
   check_shared_faces(mesh, groups, report);
   check_hanging_points(mesh, valid, report);
   check_partly_covered_faces(mesh, groups, valid, report);
+  check_declared_faces(mesh, groups, report);
   check_volumes(options, report);
   return report;
 }

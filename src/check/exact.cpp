@@ -30,6 +30,16 @@ void validate_mesh(const Mesh& mesh) {
       throw Input_error(where + ": region " + std::to_string(cell.region) + " out of range (the mesh names " +
                         std::to_string(mesh.region_names.size()) + " regions)");
   }
+  for (std::size_t f = 0; f < mesh.surfaces.size(); ++f) {
+    const Surface_face& face = mesh.surfaces[f];
+    const std::string where = "declared face " + std::to_string(f);
+    if (face.vertices.size() != 3 && face.vertices.size() != 4)
+      throw Input_error(where + ": a face has 3 or 4 vertices, not " + std::to_string(face.vertices.size()));
+    for (std::uint32_t v : face.vertices)
+      if (v >= mesh.points.size())
+        throw Input_error(where + ": vertex index " + std::to_string(v) + " out of range (the mesh has " +
+                          std::to_string(mesh.points.size()) + " points)");
+  }
 }
 
 std::vector<std::uint32_t> face_vertices(const Mesh& mesh, Face_ref face) {

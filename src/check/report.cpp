@@ -43,6 +43,7 @@ std::string to_string(Conformity_problem problem) {
     case Conformity_problem::face_orientation_mismatch: return "face orientation mismatch";
     case Conformity_problem::hanging_point: return "hanging point";
     case Conformity_problem::partly_covered_face: return "partly covered face";
+    case Conformity_problem::missing_declared_face: return "declared face missing";
     case Conformity_problem::region_volume_mismatch: return "region volume mismatch";
     case Conformity_problem::domain_volume_mismatch: return "domain volume mismatch";
   }
@@ -89,6 +90,12 @@ std::string describe(const Mesh& mesh, const Theorem_4_violation& v) {
 
 std::string describe(const Mesh& mesh, const Conformity_violation& v) {
   std::string text = to_string(v.problem);
+  if (v.declared_face) {
+    text += ": declared face " + std::to_string(*v.declared_face) + " {";
+    const std::vector<std::uint32_t>& vertices = mesh.surfaces[*v.declared_face].vertices;
+    for (std::size_t i = 0; i < vertices.size(); ++i) text += (i ? " " : "") + std::to_string(vertices[i]);
+    text += "} is no face of any cell";
+  }
   if (!v.faces.empty()) {
     for (std::size_t i = 0; i < v.faces.size(); ++i) text += (i ? ", " : ": ") + face_text(mesh, v.faces[i]);
   } else {

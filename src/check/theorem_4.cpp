@@ -68,13 +68,22 @@ Theorem_4_report theorem_4_violations(const Mesh& mesh) {
   for (const Rational_point& p : mesh.points) boxes.push_back(detail::Box{p, p});
   const detail::Box_tree points(std::move(boxes));
 
+  // Declared faces with a marker are interfaces even inside one region (Mesh::surfaces).
+  std::set<std::vector<std::uint32_t>> declared;
+  for (const Surface_face& face : mesh.surfaces) {
+    if (face.marker == 0) continue;
+    std::vector<std::uint32_t> sorted = face.vertices;
+    std::sort(sorted.begin(), sorted.end());
+    declared.insert(std::move(sorted));
+  }
   for (const detail::Face_group& group : detail::group_faces(mesh)) {
     Face_kind kind;
     std::optional<Face_ref> other;
     if (group.faces.size() == 1) {
       kind = Face_kind::boundary;
       ++report.boundary_faces;
-    } else if (group.faces.size() == 2 && mesh.cells[group.faces[0].cell].region != mesh.cells[group.faces[1].cell].region) {
+    } else if (group.faces.size() == 2 && (mesh.cells[group.faces[0].cell].region != mesh.cells[group.faces[1].cell].region ||
+                                           declared.count(group.sorted_vertices))) {
       kind = Face_kind::interface;
       other = group.faces[1];
       ++report.interface_faces;

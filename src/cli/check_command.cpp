@@ -32,6 +32,14 @@ struct Region_summary {
   std::size_t cells = 0;
   Rational volume;
   std::optional<Rational> box_volume;  // the sum of volumes.csv's boxes in the region, when given
+  // The largest relative disagreement of the supplied couplings / box volumes with the checker's own.
+  std::optional<Rational> largest_coupling_difference, largest_volume_difference;
+};
+
+/// Whether supplied box data could be compared with the checker's own: not when a cell has no sphere.
+struct Box_data_summary {
+  bool compared = false;
+  std::size_t cells_without_circumsphere = 0;
 };
 
 /// Sphere tests with a relative size may be round-off; flat cells and faces never are.
@@ -66,12 +74,17 @@ std::string exact_text(const Rational& r) { return std::to_string(r.get_d()) + "
 
 /// volumes.csv and edges.csv (issue 6): the boxes of a region must sum to its cells' volume (the
 /// "DeltaVolume" of device simulators; its relative size is |delta| / volume, so --tolerance applies), no
-/// box volume and no coupling may be negative.
+/// box volume and no coupling may be negative, and every value must equal the checker's own box data of
+/// the mesh (check::reference_box_data), largest disagreement first.
 void add_box_data_findings(const Mesh& mesh, const Check_options& options, std::vector<Region_summary>& regions, std::vector<Finding>& all,
-                           const std::optional<Rational>& tolerance) {
+                           const std::optional<Rational>& tolerance, Box_data_summary& summary) {
+  if (!options.volumes && !options.edges) return;
+  std::vector<Box_volume> volumes;
+  std::vector<Edge_coupling> couplings;
   if (options.volumes) {
+    volumes = io::read_volumes_csv(io::read_file(*options.volumes), *options.volumes, mesh);
     for (auto& r : regions) r.box_volume = Rational(0);
-    for (const Box_volume& box : io::read_volumes_csv(io::read_file(*options.volumes), *options.volumes, mesh)) {
+    for (const Box_volume& box : volumes) {
       *regions.at(box.region).box_volume += box.volume;
       if (box.volume < 0)
         all.push_back({"box data: negative box volume", box.region, "point " + std::to_string(box.point) + ": box volume " + exact_text(box.volume), std::nullopt});
@@ -87,11 +100,32 @@ void add_box_data_findings(const Mesh& mesh, const Check_options& options, std::
       all.push_back(std::move(f));
     }
   }
-  if (options.edges)
-    for (const Edge_coupling& edge : io::read_edges_csv(io::read_file(*options.edges), *options.edges, mesh))
+  if (options.edges) {
+    couplings = io::read_edges_csv(io::read_file(*options.edges), *options.edges, mesh);
+    for (const Edge_coupling& edge : couplings)
       if (edge.coupling < 0)
         all.push_back({"box data: negative coupling", edge.region,
                        "edge " + std::to_string(edge.i) + "-" + std::to_string(edge.j) + ": coupling " + exact_text(edge.coupling), std::nullopt});
+  }
+
+  const check::Reference_box_data reference = check::reference_box_data(mesh);
+  summary.cells_without_circumsphere = reference.cells_without_circumsphere.size();
+  if (!reference.cells_without_circumsphere.empty()) return;  // no box data to compare with (Delaunay lists those cells)
+  summary.compared = true;
+  std::vector<check::Box_data_difference> differences =
+      check::box_data_differences(reference.data, couplings, volumes, options.edges.has_value(), options.volumes.has_value());
+  std::stable_sort(differences.begin(), differences.end(), [](const auto& a, const auto& b) { return a.relative_size > b.relative_size; });
+  for (const check::Box_data_difference& d : differences) {
+    const bool coupling = d.kind == check::Box_data_difference::Kind::coupling;
+    auto& largest = coupling ? regions.at(d.region).largest_coupling_difference : regions.at(d.region).largest_volume_difference;
+    if (!largest) largest = d.relative_size;
+    Finding f{coupling ? "box data: coupling differs from the mesh's own" : "box data: box volume differs from the mesh's own", d.region,
+              (coupling ? "edge " + std::to_string(d.i) + "-" + std::to_string(d.j) + ": coupling " : "point " + std::to_string(d.i) + ": box volume ") +
+                  exact_text(d.supplied) + ", the mesh's own " + exact_text(d.reference),
+              d.relative_size};
+    f.round_off = tolerance && *f.relative_size <= *tolerance;
+    all.push_back(std::move(f));
+  }
 }
 
 std::string region_label(const Mesh& mesh, std::optional<std::uint32_t> region) {
@@ -107,7 +141,8 @@ std::map<std::pair<bool, std::string>, std::vector<const Finding*>> grouped(cons
 }
 
 void print_text(const std::string& file, const Mesh& mesh, const check::Check_report& report, const std::vector<Finding>& all,
-                const std::vector<Region_summary>& regions, const std::optional<Rational>& tolerance, bool quiet) {
+                const std::vector<Region_summary>& regions, const std::optional<Rational>& tolerance, const Box_data_summary& box_data,
+                bool quiet) {
   std::size_t real = 0, round_off = 0;
   for (const Finding& f : all) (f.round_off ? round_off : real) += 1;
   if (!quiet) {
@@ -118,6 +153,8 @@ void print_text(const std::string& file, const Mesh& mesh, const check::Check_re
               << types[Cell_type::hexahedron] << " hexahedra), " << regions.size() << " regions, " << report.theorem_4.boundary_faces
               << " boundary and " << report.theorem_4.interface_faces << " interface faces\n";
     if (tolerance) std::cout << "tolerance " << to_exact_string(*tolerance) << ": sphere violations of relative size at most this are round-off\n";
+    if (box_data.cells_without_circumsphere > 0)
+      std::cout << "box data not compared with the mesh's own: " << box_data.cells_without_circumsphere << " cells have no circumsphere\n";
     auto print_groups = [&](std::optional<std::uint32_t> region) {
       for (const auto& [key, items] : grouped(all, region)) {
         std::cout << "  " << (key.first ? "round-off " : "") << key.second << ": " << items.size() << "\n";
@@ -128,6 +165,11 @@ void print_text(const std::string& file, const Mesh& mesh, const check::Check_re
     for (std::uint32_t r = 0; r < regions.size(); ++r) {
       std::cout << region_label(mesh, r) << ": " << regions[r].cells << " cells, volume " << exact_text(regions[r].volume);
       if (regions[r].box_volume) std::cout << ", box volumes " << exact_text(*regions[r].box_volume);
+      if (box_data.compared) {
+        auto largest = [](const std::optional<Rational>& d) { return d ? exact_text(*d) : std::string("none"); };
+        if (regions[r].box_volume) std::cout << ", largest box volume disagreement " << largest(regions[r].largest_volume_difference);
+        std::cout << ", largest coupling disagreement " << largest(regions[r].largest_coupling_difference);
+      }
       std::cout << "\n";
       print_groups(r);
     }
@@ -140,7 +182,7 @@ void print_text(const std::string& file, const Mesh& mesh, const check::Check_re
 }
 
 void print_json(const std::string& file, const Mesh& mesh, const check::Check_report& report, const std::vector<Finding>& all,
-                const std::vector<Region_summary>& regions, const std::optional<Rational>& tolerance) {
+                const std::vector<Region_summary>& regions, const std::optional<Rational>& tolerance, const Box_data_summary& box_data) {
   using nlohmann::json;
   std::size_t real = 0;
   for (const Finding& f : all) real += f.round_off ? 0 : 1;
@@ -152,7 +194,9 @@ void print_json(const std::string& file, const Mesh& mesh, const check::Check_re
            {"tolerance", tolerance ? json(to_exact_string(*tolerance)) : json(nullptr)},
            {"admissible", real == 0},
            {"violations", real},
-           {"round_off", all.size() - real}};
+           {"round_off", all.size() - real},
+           {"box_data_compared", box_data.compared},
+           {"cells_without_circumsphere", box_data.cells_without_circumsphere}};
   auto region_json = [&](std::optional<std::uint32_t> region) {
     json entry{{"name", region ? json(region_name(mesh, *region)) : json(nullptr)}};
     if (region) {
@@ -160,6 +204,12 @@ void print_json(const std::string& file, const Mesh& mesh, const check::Check_re
       entry["volume"] = regions[*region].volume.get_d();
       entry["volume_exact"] = to_exact_string(regions[*region].volume);
       if (regions[*region].box_volume) entry["box_volume_exact"] = to_exact_string(*regions[*region].box_volume);
+      // Relative: |supplied - own| / |own| of the worst entry; null when none differs.
+      auto largest = [](const std::optional<Rational>& d) { return d ? json(to_exact_string(*d)) : json(nullptr); };
+      if (box_data.compared) {
+        entry["largest_coupling_difference"] = largest(regions[*region].largest_coupling_difference);
+        entry["largest_volume_difference"] = largest(regions[*region].largest_volume_difference);
+      }
     }
     json classes = json::array();
     for (const auto& [key, items] : grouped(all, region)) {
@@ -207,10 +257,11 @@ int run_check(const Check_options& options) {
     ++regions[cell.region].cells;
   }
   for (const auto& [region, volume] : report.conformity.region_volumes) regions.at(region).volume = volume;
-  add_box_data_findings(mesh, options, regions, all, tolerance);
+  Box_data_summary box_data;
+  add_box_data_findings(mesh, options, regions, all, tolerance, box_data);
 
-  if (options.json) print_json(options.mesh, mesh, report, all, regions, tolerance);
-  else print_text(options.mesh, mesh, report, all, regions, tolerance, options.quiet);
+  if (options.json) print_json(options.mesh, mesh, report, all, regions, tolerance, box_data);
+  else print_text(options.mesh, mesh, report, all, regions, tolerance, box_data, options.quiet);
   for (const Finding& f : all)
     if (!f.round_off) return exit_not_admissible;
   return 0;

@@ -77,7 +77,9 @@ Mesh read_mesh_file(const fs::path& path) {
     mesh = read_vtu(read_file(path), path.string());
   } else if (extension == ".node" || extension == ".ele") {
     const fs::path node = fs::path(path).replace_extension(".node"), ele = fs::path(path).replace_extension(".ele");
-    mesh = read_tetgen(read_file(node), node.string(), read_file(ele), ele.string());
+    const fs::path face = fs::path(path).replace_extension(".face");
+    if (fs::exists(face)) mesh = read_tetgen(read_file(node), node.string(), read_file(ele), ele.string(), read_file(face), face.string());
+    else mesh = read_tetgen(read_file(node), node.string(), read_file(ele), ele.string());
   } else {
     detail::fail(path.string(), 1, "E1001", "unknown mesh format " + detail::quoted_token(extension) + "; metree reads .msh, .vtu, .node/.ele");
   }

@@ -6,7 +6,44 @@
 
 namespace metree::io {
 
-Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::string_view ele_text, const std::string& ele_file) {
+namespace {
+
+/// The rows of a .face file: `<face> <a> <b> <c> [marker] [adjacent tetrahedron x 2]` under the header
+/// `<faces> <marker flag>`. The point numbers are those of the .node file (from `first`).
+void read_faces(std::string_view text, const std::string& file, std::int64_t first, std::uint64_t points, Mesh& mesh) {
+  constexpr std::uint64_t max_count = 0xffffffffu;
+  detail::Token_scanner faces(text, file, true);
+  const std::uint64_t n = faces.unsigned_integer("the number of faces", max_count);
+  const std::uint64_t markers = faces.unsigned_integer("the boundary marker flag (0 or 1)", 1);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    faces.integer("a face number");
+    const int line = faces.line();
+    Surface_face face;
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t v = faces.integer("a point number");
+      if (v < first || v - first >= static_cast<std::int64_t>(points))
+        faces.fail("E1006", "face " + std::to_string(i) + " uses point " + std::to_string(v) + ", which the .node file does not define");
+      face.vertices.push_back(static_cast<std::uint32_t>(v - first));
+    }
+    if (markers) face.marker = faces.integer("a boundary marker");
+    // -nn adds the two adjacent tetrahedra on the same line: read them so that they are not taken
+    // for the next face.
+    if (!faces.at_end() && faces.peek_line() == line) {
+      faces.integer("an adjacent tetrahedron");
+      faces.integer("an adjacent tetrahedron");
+    }
+    mesh.surfaces.push_back(std::move(face));
+  }
+  if (!faces.at_end()) {
+    faces.next("the end of the file");  // the line of the first extra token, for the message
+    faces.fail("E1009", "more than the " + std::to_string(n) + " faces the header declares");
+  }
+}
+
+}  // namespace
+
+Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::string_view ele_text, const std::string& ele_file,
+                 std::string_view face_text, const std::string& face_file) {
   constexpr std::uint64_t max_count = 0xffffffffu;
   Mesh mesh;
   detail::Token_scanner nodes(node_text, node_file, true);
@@ -62,6 +99,7 @@ Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::
   }
   if (mesh.cells.empty()) elements.fail("E1014", "the mesh has no tetrahedra");
   mesh.region_names = regions.assign(mesh.cells, keys);
+  if (!face_file.empty()) read_faces(face_text, face_file, first, n, mesh);
   return mesh;
 }
 

@@ -26,6 +26,8 @@ class Token_scanner {
       : text_(text), file_(std::move(file)), hash_comments_(hash_comments), line_(first_line), token_line_(first_line) {}
 
   bool at_end();
+  /// The line the next token starts on (after at_end() returned false).
+  int peek_line() const { return line_; }
   /// The next token; E1002 at the end of the text, saying that `what` was expected.
   std::string_view next(const char* what);
   /// The rest of the current line, trimmed (for $PhysicalNames); E1002 when it is empty.

@@ -156,6 +156,30 @@ TEST(Checkers, ObtuseInterfaceFaceIsFoundAndNotAsABoundaryFace) {
   // In one region the face is interior and Theorem 4 does not ask about it.
   mesh.cells[1].region = 0;
   EXPECT_EQ(theorem_4_violations(mesh).interface_faces, 0u);
+  // ... unless the file declares it with a marker (a TetGen .face row): then it is an interface again;
+  // a declared face with marker 0 is only listed.
+  const std::uint32_t a = testing::point_index(mesh, point(0, 0, 0)), b = testing::point_index(mesh, point(4, 0, 0)),
+                      c = testing::point_index(mesh, point(2, 1, 0));
+  mesh.surfaces = {Surface_face{{c, a, b}, 0}};
+  EXPECT_EQ(theorem_4_violations(mesh).interface_faces, 0u);
+  mesh.surfaces[0].marker = 5;
+  const Theorem_4_report declared = theorem_4_violations(mesh);
+  EXPECT_EQ(declared.interface_faces, 1u);
+  EXPECT_EQ(declared.violations.size(), report.violations.size());
+  EXPECT_TRUE(conformity_violations(mesh).ok());
+}
+
+TEST(Checkers, DeclaredFaceThatNoCellHasIsNotConforming) {
+  Mesh mesh = testing::cube_as_hexahedron();
+  mesh.surfaces = {Surface_face{{0, 1, 2, 3}, 1}, Surface_face{{0, 1, 2}, 1}};  // the bottom face; half of it
+  const Conformity_report report = conformity_violations(mesh);
+  ASSERT_EQ(report.violations.size(), 1u);
+  EXPECT_EQ(report.violations[0].problem, Conformity_problem::missing_declared_face);
+  EXPECT_EQ(report.violations[0].declared_face, 1u);
+  EXPECT_NE(describe(mesh, report.violations[0]).find("declared face 1 {0 1 2} is no face of any cell"), std::string::npos)
+      << describe(mesh, report.violations[0]);
+  mesh.surfaces[1].vertices = {0, 1, 99};
+  EXPECT_THROW(validate_mesh(mesh), Input_error);
 }
 
 TEST(Checkers, VoronoiVertexInAnotherRegion) {

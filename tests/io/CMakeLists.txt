@@ -44,8 +44,10 @@ foreach(case IN ITEMS "bad_file|check|${broken_vtu}|3|error\\[E1007\\]" "missing
                       "tolerance_large|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-5|0|admissible \\(0 violations, [1-9][0-9]* round-off\\)"
                       "tolerance_small|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-7|1|not admissible \\(22 violations"
                       "json|check|${samples}/mesh-4.1.msh|--json|0|\"admissible\": true"
-                      "box_data|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/volumes.csv|--edges|${samples}-pair/edges.csv|0|volume 1.000000 \\(1\\), box volumes 1.000000 \\(1\\)"
-                      "box_data_bad|check|${samples}-pair-bad/mesh.msh|--volumes|${samples}-pair-bad/volumes.csv|--edges|${samples}-pair-bad/edges.csv|1|box data: box volumes differ from the cells' volume: 1\n    DeltaVolume = -0.125000 \\(-1/8\\).*box data: negative coupling: 1"
+                      "box_data|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/volumes.csv|--edges|${samples}-pair/edges.csv|0|volume 1.000000 \\(1\\), box volumes 1.000000 \\(1\\), largest box volume disagreement none, largest coupling disagreement none"
+                      "box_data_bad|check|${samples}-pair-bad/mesh.msh|--volumes|${samples}-pair-bad/volumes.csv|--edges|${samples}-pair-bad/edges.csv|1|largest box volume disagreement 1.000000 \\(1\\), largest coupling disagreement 2.000000 \\(2\\)\n.*box data: box volume differs from the mesh's own: 1\n    point 0: box volume 0.000000 \\(0\\), the mesh's own 0.125000 \\(1/8\\)\n.*box data: box volumes differ from the cells' volume: 1\n    DeltaVolume = -0.125000 \\(-1/8\\).*box data: coupling differs from the mesh's own: 1\n    edge 0-1: coupling -0.250000 \\(-1/4\\), the mesh's own 0.250000 \\(1/4\\).*box data: negative coupling: 1"
+                      "box_data_rounded|check|${samples}-pair-rounded/mesh.msh|--edges|${samples}-pair-rounded/edges.csv|1|largest coupling disagreement 0.000000 \\(1/2500000\\)\n.*box data: coupling differs from the mesh's own: 12\n.*not admissible \\(24 violations"
+                      "box_data_round_off|check|${samples}-pair-rounded/mesh.msh|--edges|${samples}-pair-rounded/edges.csv|--tolerance|1e-6|0|round-off box data: coupling differs from the mesh's own: 12\n.*: admissible \\(0 violations, 24 round-off\\)"
                       "box_data_broken|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/edges.csv|3|error\\[E1030\\]"
                       "quiet|check|${samples}-broken/t-junction.msh|--quiet|1|^[^\n]*t-junction.msh: not admissible \\([0-9]+ violations, 0 round-off\\)\n$")
   string(REPLACE "|" ";" fields "${case}")
@@ -60,9 +62,21 @@ foreach(case IN ITEMS "bad_file|check|${broken_vtu}|3|error\\[E1007\\]" "missing
 endforeach()
 
 # TetGen, a real client, meshes examples/pyramid.poly; metree check judges it. Pinned: the verdict classes
-# (not the counts), so that a regression in the readers or checkers shows.
+# (not the counts), so that a regression in the readers or checkers shows (tetgen_verdict.cmake says why
+# these). Without -A TetGen writes no regions: the interfaces are then known only from its .face file,
+# and the same interface violations must still be found; with the .face file removed they are not.
 find_program(METREE_TETGEN tetgen)
-add_test(NAME io.clients.tetgen
-         COMMAND ${CMAKE_COMMAND} -DTETGEN=${METREE_TETGEN} -DMETREE=$<TARGET_FILE:metree_cli> -DPOLY=${PROJECT_SOURCE_DIR}/examples/pyramid.poly
-                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/tetgen -P ${CMAKE_CURRENT_SOURCE_DIR}/tetgen_verdict.cmake)
-set_tests_properties(io.clients.tetgen PROPERTIES LABELS io)
+foreach(case IN ITEMS "regions|-pq1.2AaY|keep|theorem 4 (interface): point inside diametral sphere+voronoi: vertex outside its region"
+                      "faces_only|-pq1.2aY|keep|theorem 4 (interface): point inside diametral sphere"
+                      "no_faces|-pq1.2aY|remove|")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 switches)
+  list(GET fields 2 face_file)
+  list(GET fields 3 pinned)
+  add_test(NAME io.clients.tetgen.${name}
+           COMMAND ${CMAKE_COMMAND} -DTETGEN=${METREE_TETGEN} -DMETREE=$<TARGET_FILE:metree_cli> -DPOLY=${PROJECT_SOURCE_DIR}/examples/pyramid.poly
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/tetgen-${name} -DSWITCHES=${switches} -DFACE_FILE=${face_file} "-DPINNED=${pinned}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tetgen_verdict.cmake)
+  set_tests_properties(io.clients.tetgen.${name} PROPERTIES LABELS io)
+endforeach()

@@ -89,6 +89,21 @@ TEST(Io, TetgenNodeAndEleWithRegions) {
   EXPECT_TRUE(check::is_conforming(mesh));
 }
 
+// A .face file: its triangles become Mesh::surfaces with their markers, renumbered from the .node's first
+// number; the two adjacent-tetrahedron columns of `tetgen -nn` are skipped, with or without markers.
+TEST(Io, TetgenFacesAreDeclaredSurfaces) {
+  const std::string node = "5 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 0 0 -1\n";
+  const std::string ele = "2 4 0\n1 1 2 3 4\n2 1 3 2 5\n";
+  const Mesh mesh = read_tetgen(node, "a.node", ele, "a.ele", "3 1\n1 1 2 3 7 1 2\n2 1 2 4 0 1 -1\n3 2 3 4 -3\n", "a.face");
+  ASSERT_EQ(mesh.surfaces.size(), 3u);
+  EXPECT_EQ(mesh.surfaces[0], (Surface_face{{0, 1, 2}, 7}));
+  EXPECT_EQ(mesh.surfaces[1], (Surface_face{{0, 1, 3}, 0}));
+  EXPECT_EQ(mesh.surfaces[2], (Surface_face{{1, 2, 3}, -3}));
+  const Mesh unmarked = read_tetgen(node, "a.node", ele, "a.ele", "2 0\n1 1 2 3 1 2\n2 1 2 4 1 -1\n", "a.face");
+  EXPECT_EQ(unmarked.surfaces[1], (Surface_face{{0, 1, 3}, 0}));
+  EXPECT_TRUE(read_tetgen(node, "a.node", ele, "a.ele").surfaces.empty());
+}
+
 TEST(Io, PointsCsvCarriesExactValues) {
   Mesh mesh;
   testing::add_tetrahedron(mesh, point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(0, 0, 1));

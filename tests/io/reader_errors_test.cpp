@@ -30,6 +30,7 @@ std::string vtu(const std::string& points, const std::string& connectivity, cons
 const std::string tet_points = "0 0 0 1 0 0 0 1 0 0 0 1";
 Mesh tetgen(const std::string& node, const std::string& ele) { return read_tetgen(node, "t.node", ele, "t.ele"); }
 const std::string tet_node = "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n";
+Mesh tetgen_faces(const std::string& face) { return read_tetgen(tet_node, "t.node", "1 4 0\n1 1 2 3 4\n", "t.ele", face, "t.face"); }
 
 const std::vector<Broken>& broken_files() {
   static const std::vector<Broken> files{
@@ -67,6 +68,10 @@ const std::vector<Broken>& broken_files() {
       {"tetgen_unknown_point", "E1006", "t.ele:2", [] { return tetgen(tet_node, "1 4 0\n1 1 2 3 5\n"); }},
       {"tetgen_extra", "E1009", "t.ele:3", [] { return tetgen(tet_node, "1 4 0\n1 1 2 3 4\n2 1 2 3 4\n"); }},
       {"tetgen_no_tetrahedra", "E1014", "t.ele:1", [] { return tetgen(tet_node, "0 4 0\n"); }},
+      {"tetgen_face_point", "E1006", "t.face:3", [] { return tetgen_faces("2 1\n1 1 2 3 1\n2 1 2 5 1\n"); }},
+      {"tetgen_face_extra", "E1009", "t.face:3", [] { return tetgen_faces("1 0\n1 1 2 3\n2 1 2 4\n"); }},
+      {"tetgen_face_truncated", "E1002", "t.face:3", [] { return tetgen_faces("2 1\n1 1 2 3 1\n"); }},
+      {"tetgen_face_marker_flag", "E1002", "t.face:1", [] { return tetgen_faces("1 2\n1 1 2 3\n"); }},
   };
   return files;
 }

@@ -1,8 +1,10 @@
-# Runs TETGEN -pq1.2AaY on POLY in DIR, then METREE check --json on its output, and compares the classes
-# of the violations with the pinned ones: TetGen's constrained Delaunay mesh of the pyramid device has
-# interface faces whose diametral sphere holds the tip's apex, and so Voronoi vertices across the
-# interface; no conformity problem (TetGen's tetrahedra are positively oriented as read).
-set(pinned "theorem 4 (interface): point inside diametral sphere;voronoi: vertex outside its region")
+# Runs TETGEN SWITCHES on POLY in DIR (FACE_FILE "remove" deletes the .face file it writes), then METREE
+# check --json on its output, and compares the classes of the violations with PINNED (a +-separated list,
+# empty for an admissible mesh): TetGen's constrained Delaunay mesh of the pyramid device has interface faces whose
+# diametral sphere holds the tip's apex, and so Voronoi vertices across the interface when the regions
+# are known (-A); no conformity problem (TetGen's tetrahedra are positively oriented as read, and every
+# .face triangle is a face of a tetrahedron).
+string(REPLACE "+" ";" pinned "${PINNED}")
 if(NOT TETGEN)
   message(FATAL_ERROR "tetgen not found (scripts/setup.sh installs it)")
 endif()
@@ -10,13 +12,24 @@ file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 file(COPY ${POLY} DESTINATION ${DIR})
 get_filename_component(stem ${POLY} NAME_WE)
-execute_process(COMMAND ${TETGEN} -pq1.2AaY ${stem}.poly WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${TETGEN} ${SWITCHES} ${stem}.poly WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "tetgen failed (${status}):\n${out}\n${err}")
 endif()
+if(NOT EXISTS ${DIR}/${stem}.1.face)
+  message(FATAL_ERROR "tetgen ${SWITCHES} wrote no ${stem}.1.face")
+endif()
+if(FACE_FILE STREQUAL "remove")
+  file(REMOVE ${DIR}/${stem}.1.face)
+endif()
+if(pinned STREQUAL "")
+  set(expected_status 0)
+else()
+  set(expected_status 1)
+endif()
 execute_process(COMMAND ${METREE} check ${DIR}/${stem}.1.ele --json RESULT_VARIABLE status OUTPUT_VARIABLE report ERROR_VARIABLE err)
-if(NOT status EQUAL 1)
-  message(FATAL_ERROR "metree check exited ${status}, expected 1 (not admissible):\n${report}\n${err}")
+if(NOT status EQUAL expected_status)
+  message(FATAL_ERROR "metree check exited ${status}, expected ${expected_status}:\n${report}\n${err}")
 endif()
 set(classes)
 string(JSON regions LENGTH "${report}" regions)
@@ -37,4 +50,4 @@ list(SORT classes)
 if(NOT "${classes}" STREQUAL "${pinned}")
   message(FATAL_ERROR "metree check on TetGen's mesh found the classes\n  ${classes}\nexpected\n  ${pinned}\n${report}")
 endif()
-message(STATUS "TetGen's ${stem}.1.ele: not admissible, classes ${classes}")
+message(STATUS "TetGen's ${stem}.1.ele (${SWITCHES}, .face: ${FACE_FILE}): exit ${status}, classes ${classes}")

@@ -1,7 +1,8 @@
 // Writes the sample mesh (sample_mesh.hpp) as mesh-4.1.msh, mesh-2.2.msh, mesh.vtu and points.csv into
 // DIR, for the real clients of the tests (meshio, gmsh, metree check), and the hand-made broken meshes
 // into DIR-broken, one per class that `metree check` must report (tests/io/CMakeLists.txt), and the brick
-// pair with its box data into DIR-pair (right) and DIR-pair-bad (a negative coupling, a missing box).
+// pair with its box data into DIR-pair (right), DIR-pair-bad (a negative coupling, a missing box) and
+// DIR-pair-rounded (couplings off by decimal round-off).
 #include <iostream>
 #include <set>
 #include <tuple>
@@ -67,8 +68,12 @@ Mesh obtuse_interface() {
 
 /// The 2 x 1 x 1 brick pair of docs/formats.md (silicon, oxide) and its exact box-method data: in a
 /// unit cube every corner's box is 1/8 and every edge's coupling (dual face area / length) is 1/4.
-/// `bad` makes one coupling negative and drops one box, as a broken Voronoi stage might.
-std::map<std::string, std::string> brick_pair(bool bad) {
+/// `bad` makes one coupling negative and drops one box, as a broken Voronoi stage might; `rounded`
+/// writes every coupling as the decimal 0.2500001 in both columns, as a foreign tool's round-off might
+/// (relative size 4 10^-7, the --tolerance tests).
+enum class Pair_data { right, bad, rounded };
+std::map<std::string, std::string> brick_pair(Pair_data variant) {
+  const bool bad = variant == Pair_data::bad;
   Mesh mesh;
   mesh.region_names = {"silicon", "oxide"};
   testing::add_box(mesh, point(0, 0, 0), point(1, 1, 1), 0);
@@ -94,7 +99,8 @@ std::map<std::string, std::string> brick_pair(bool bad) {
     volumes_csv += std::to_string(key.first) + "," + mesh.region_names[key.second] + "," + std::to_string(volume.get_d()) + "," + to_exact_string(volume) + "\n";
   for (const auto& [key, coupling] : couplings)
     edges_csv += std::to_string(std::get<0>(key)) + "," + std::to_string(std::get<1>(key)) + "," + mesh.region_names[std::get<2>(key)] + "," +
-                 std::to_string(coupling.get_d()) + "," + to_exact_string(coupling) + "\n";
+                 (variant == Pair_data::rounded ? std::string("0.2500001,0.2500001") : std::to_string(coupling.get_d()) + "," + to_exact_string(coupling)) +
+                 "\n";
   return {{"mesh.msh", io::write_msh(mesh)}, {"volumes.csv", volumes_csv}, {"edges.csv", edges_csv}};
 }
 
@@ -125,7 +131,8 @@ int main(int argc, char** argv) {
                                            {"mesh.vtu", io::write_vtu(mesh, {{"box_volume", x}})},
                                            {"points.csv", io::write_points_csv(mesh)}});
   io::write_directory_atomically(std::string(argv[1]) + "-broken", broken_meshes());
-  io::write_directory_atomically(std::string(argv[1]) + "-pair", brick_pair(false));
-  io::write_directory_atomically(std::string(argv[1]) + "-pair-bad", brick_pair(true));
+  io::write_directory_atomically(std::string(argv[1]) + "-pair", brick_pair(Pair_data::right));
+  io::write_directory_atomically(std::string(argv[1]) + "-pair-bad", brick_pair(Pair_data::bad));
+  io::write_directory_atomically(std::string(argv[1]) + "-pair-rounded", brick_pair(Pair_data::rounded));
   return 0;
 }

@@ -216,4 +216,20 @@ inline std::optional<std::string> leaf_by_leaf_failure(const Mesh& mesh, const s
   return std::nullopt;
 }
 
+/// VOR-9: the checker's own box data (check::reference_box_data: tetrahedra p_i, m_e, c_F, c_K and
+/// shoelace polygons, written apart from src/voronoi) equal the stage's, degenerate edges included.
+inline std::optional<std::string> reference_failure(const Mesh& mesh, const Box_data& data) {
+  const check::Reference_box_data reference = check::reference_box_data(mesh);
+  if (!reference.cells_without_circumsphere.empty()) return "the checker finds cells without a circumsphere";
+  const auto differences = check::box_data_differences(reference.data, data.couplings, data.volumes, true, true);
+  if (!differences.empty()) {
+    const auto& d = differences.front();
+    return std::string(d.kind == check::Box_data_difference::Kind::coupling ? "coupling of edge " : "box volume of point ") +
+           std::to_string(d.i) + "-" + std::to_string(d.j) + ": the stage's " + to_exact_string(d.supplied) + ", the checker's " +
+           to_exact_string(d.reference);
+  }
+  if (reference.data.degenerate_edges != data.degenerate_edges) return "the degenerate edges differ from the checker's";
+  return std::nullopt;
+}
+
 }  // namespace metree::testing

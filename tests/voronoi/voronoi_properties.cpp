@@ -46,7 +46,8 @@ std::optional<Pipeline_result> random_mesh() {
 //   VOR-6 the couplings are the global Voronoi diagram of all mesh points (CGAL, exact) cut to each
 //         region, and every global Delaunay edge whose face has area in the device is a mesh edge;
 //   VOR-7 leaf by leaf (Section 4.5): each leaf's own data, the leaf taken as a grid per se, are
-//         admissible, and the leaves' data sum to the mesh's.
+//         admissible, and the leaves' data sum to the mesh's;
+//   VOR-9 the checker's own box data (check::reference_box_data, a formulation of its own) are these.
 RC_GTEST_PROP(Voronoi, BoxDataIdentitiesOnMeshedDevices, ()) {
   const auto r = random_mesh();
   RC_PRE(r.has_value());
@@ -61,6 +62,7 @@ RC_GTEST_PROP(Voronoi, BoxDataIdentitiesOnMeshedDevices, ()) {
   METREE_RC_NO_FAILURE(interface_split_failure(data, assemble_voronoi_surfaces(merged)));
   METREE_RC_NO_FAILURE(global_voronoi_failure(mesh, data));
   METREE_RC_NO_FAILURE(leaf_by_leaf_failure(mesh, r->leaf_cell_counts, data));
+  METREE_RC_NO_FAILURE(reference_failure(mesh, data));
 }
 
 /// Three of the 2 x 2 x 1 bricks: an L, the simplest non-convex device (a re-entrant edge along z).

@@ -41,10 +41,21 @@ struct Cell {
   friend bool operator==(const Cell&, const Cell&) = default;
 };
 
+/// A face that the mesh file itself declares (TetGen's .face): its vertices (3) and the file's marker.
+/// The checkers require every declared face to be a face of a cell, and treat a declared face with a
+/// non-zero marker between two cells of one region as an interface: a facet of the input that the
+/// mesher had to keep, such as a material boundary of a TetGen run without region attributes.
+struct Surface_face {
+  std::vector<std::uint32_t> vertices;
+  std::int64_t marker = 0;
+  friend bool operator==(const Surface_face&, const Surface_face&) = default;
+};
+
 struct Mesh {
   std::vector<Rational_point> points;
   std::vector<Cell> cells;
   std::vector<std::string> region_names;
+  std::vector<Surface_face> surfaces;  ///< declared faces; empty for most formats
 
   friend bool operator==(const Mesh&, const Mesh&) = default;
 };
