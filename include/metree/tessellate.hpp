@@ -125,10 +125,6 @@ std::uint32_t element_positions(Element_type type, int orientation);
 std::uint32_t edge_midpoint_positions(Element_type type, int orientation);
 /// The positions that are centres of the element's quadrilateral faces.
 std::uint32_t face_centre_positions(Element_type type, int orientation);
-/// The segments across the element's faces that a neighbour refined across the face has as leaf edges:
-/// between the midpoints of opposite edges of a quadrilateral, and from the hypotenuse midpoint to the
-/// leg midpoints of a right triangle; those whose end points are among `points`.
-std::vector<std::array<Leaf_position, 2>> face_segments(Element_type type, int orientation, std::uint32_t points);
 /// The lattice point at position p of a box; nothing when the box extent along an axis is odd and p
 /// asks for the middle.
 std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_position p);
@@ -137,13 +133,22 @@ std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_positio
 /// forest's point table. \throws Internal_error when a point of the table lies strictly inside the leaf.
 Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf);
 
-/// Every leaf edge of the forest, for the face-to-face test: a segment across a leaf's face (see
-/// face_segments) that is an edge of another leaf must be an edge of the leaf's subdivision.
+/// Every edge of every leaf's hull polygons (Leaf_tessellation::hull_edges, in lattice points), for
+/// the face-to-face test: a segment across a leaf's face - between two of its points on one face, not
+/// along one of its edges - that is such an edge of another leaf must be one of this leaf's too, whole
+/// or split at its midpoint. Otherwise the two leaves cover their common face region with different
+/// polygons: a diamond against two rectangles, two different diagonals of a square, a square against
+/// two triangles.
 class Leaf_edge_table {
  public:
-  explicit Leaf_edge_table(const Forest& forest);
+  Leaf_edge_table(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache);
   bool contains(const Lattice_point& a, const Lattice_point& b) const;
-  /// The face segments of the leaf that are other leaves' edges but not edges of its subdivision t.
+  /// Where two leaf edges cross: the common midpoint, not a point of the table, of two non-parallel
+  /// leaf edges (two neighbours split a common face region across different axes, a "+" of edges with
+  /// no point at its centre). Sorted. Each must become a point before the leaves can meet face to face.
+  const std::vector<Lattice_point>& crossings() const { return crossings_; }
+  /// The segments across the leaf's faces that are other leaves' hull edges but not edges of its
+  /// subdivision t (sorted pairs of positions).
   std::vector<std::array<Leaf_position, 2>> missing_edges(const Forest_node& leaf, const Leaf_key& key,
                                                           const Leaf_tessellation& t) const;
 
@@ -152,6 +157,7 @@ class Leaf_edge_table {
     std::size_t operator()(const std::pair<Lattice_point, Lattice_point>& e) const noexcept;
   };
   std::unordered_set<std::pair<Lattice_point, Lattice_point>, Hash> edges_;
+  std::vector<Lattice_point> crossings_;
 };
 
 struct Smoothing_options {

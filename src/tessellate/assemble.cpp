@@ -17,7 +17,10 @@ Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellatio
   }
   Tessellation_counts local;
   std::vector<bool> used(forest.point_count(), false);
-  const Leaf_edge_table edges(forest);
+  const Leaf_edge_table edges(forest, frame, cache);
+  if (!edges.crossings().empty())
+    throw Internal_error("tessellate: the leaf edges cross at " + to_string(edges.crossings().front()) +
+                         ", which is no point (Algorithm 3 did not run?)");
   for (const auto leaf : forest.leaves()) {
     const Forest_node& node = forest.node(leaf);
     const Leaf_key key = leaf_key(forest, frame, leaf);

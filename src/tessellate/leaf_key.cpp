@@ -1,5 +1,9 @@
 // The leaf's view for tessellation: lattice positions, the point pattern and the exact extent ratios.
 #include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <tuple>
 
 #include "metree/element/element.hpp"
 #include "metree/kernel/errors.hpp"
@@ -21,12 +25,9 @@ Leaf_position position_of(const Lattice_point& p) {
 struct Position_tables {
   // [type][orientation]
   std::array<std::array<std::uint32_t, 24>, 3> closed{}, edge_midpoints{}, interior{}, face_centres{};
-  // Candidate segments per face: {a, b, and the positions that must exist for the segment to be required}.
-  struct Segment {
-    Leaf_position a, b;
-    std::uint32_t needs;
-  };
-  std::array<std::array<std::vector<Segment>, 24>, 3> segments;
+  // Pairs of positions on one face of the element but not on one edge of it: the segments that run
+  // across a face (a neighbour's subdivision may have them as edges).
+  std::array<std::array<std::vector<std::array<Leaf_position, 2>>, 24>, 3> across;
 };
 
 Leaf_position middle(const Lattice_point& a, const Lattice_point& b) {
@@ -35,33 +36,50 @@ Leaf_position middle(const Lattice_point& a, const Lattice_point& b) {
   return position_of(m);
 }
 
-// Quadrilaterals: the two segments joining midpoints of opposite edges. Right triangles: the segments
-// from the hypotenuse midpoint to the leg midpoints, needed when all three midpoints exist (a
-// neighbour refined across the triangle cuts it along them).
-void add_face_segments(const Element& e, std::vector<Position_tables::Segment>& out, std::uint32_t& centres) {
+// The centres of the element's quadrilateral faces.
+std::uint32_t quadrilateral_centres(const Element& e) {
+  std::uint32_t centres = 0;
   const Element_topology& top = topology(e.type);
   for (int f = 0; f < top.face_count; ++f) {
     const auto v = face_vertices(e, f);
-    if (v.size() == 4) {
-      const Leaf_position m[4] = {middle(v[0], v[1]), middle(v[1], v[2]), middle(v[2], v[3]), middle(v[3], v[0])};
-      centres |= 1u << middle(v[0], v[2]);
-      for (int k = 0; k < 2; ++k)
-        out.push_back({m[k], m[k + 2], (1u << m[k]) | (1u << m[k + 2])});
-      continue;
-    }
-    for (int r = 0; r < 3; ++r) {  // the right angle at v[r]
-      const auto& R = v[static_cast<std::size_t>(r)];
-      const auto& A = v[static_cast<std::size_t>((r + 1) % 3)];
-      const auto& B = v[static_cast<std::size_t>((r + 2) % 3)];
-      Lattice_coordinate dot = 0;
-      for (int axis = 0; axis < 3; ++axis) dot += (A[axis] - R[axis]) * (B[axis] - R[axis]);
-      if (dot != 0) continue;
-      const Leaf_position h = middle(A, B), ma = middle(R, A), mb = middle(R, B);
-      const std::uint32_t all = (1u << h) | (1u << ma) | (1u << mb);
-      out.push_back({h, ma, all});
-      out.push_back({h, mb, all});
-    }
+    if (v.size() == 4) centres |= 1u << middle(v[0], v[2]);
   }
+  return centres;
+}
+
+// The position pairs on a common face and on no common edge, each (smaller, larger), sorted.
+std::vector<std::array<Leaf_position, 2>> across_faces(const Element& e, std::uint32_t closed) {
+  const auto on_line = [](const Lattice_point& a, const Lattice_point& b, const Lattice_point& p) {
+    const Lattice_coordinate d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, q[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+    return d[1] * q[2] == d[2] * q[1] && d[2] * q[0] == d[0] * q[2] && d[0] * q[1] == d[1] * q[0];
+  };
+  const auto corners = vertices(e);
+  const Element_topology& top = topology(e.type);
+  std::set<std::array<Leaf_position, 2>> pairs;
+  for (int f = 0; f < top.face_count; ++f) {
+    const auto v = face_vertices(e, f);
+    const Lattice_coordinate u[3] = {v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
+    const Lattice_coordinate w[3] = {v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
+    const Lattice_coordinate n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    std::vector<Leaf_position> on_face;  // the closed element meets the face's plane in the face
+    for (Leaf_position p = 0; p < leaf_position_count; ++p) {
+      if ((closed >> p & 1u) == 0) continue;
+      const auto o = leaf_position_offsets(p);
+      if (n[0] * (o[0] - v[0][0]) + n[1] * (o[1] - v[0][1]) + n[2] * (o[2] - v[0][2]) == 0) on_face.push_back(p);
+    }
+    for (std::size_t i = 0; i < on_face.size(); ++i)
+      for (std::size_t j = i + 1; j < on_face.size(); ++j) {
+        const auto a = leaf_position_offsets(on_face[i]), b = leaf_position_offsets(on_face[j]);
+        const Lattice_point pa{{a[0], a[1], a[2]}}, pb{{b[0], b[1], b[2]}};
+        bool on_one_edge = false;
+        for (int k = 0; k < top.edge_count && !on_one_edge; ++k) {
+          const auto& [x, y] = top.edges[static_cast<std::size_t>(k)];
+          on_one_edge = on_line(corners[x], corners[y], pa) && on_line(corners[x], corners[y], pb);
+        }
+        if (!on_one_edge) pairs.insert({on_face[i], on_face[j]});
+      }
+  }
+  return {pairs.begin(), pairs.end()};
 }
 
 Position_tables make_tables() {
@@ -85,7 +103,8 @@ Position_tables make_tables() {
         for (int axis = 0; axis < 3; ++axis) m[axis] = (corners[a][axis] + corners[b][axis]) / 2;
         t.edge_midpoints[ti][oi] |= 1u << position_of(m);
       }
-      add_face_segments(e, t.segments[ti][oi], t.face_centres[ti][oi]);
+      t.face_centres[ti][oi] = quadrilateral_centres(e);
+      t.across[ti][oi] = across_faces(e, t.closed[ti][oi]);
     }
   }
   return t;
@@ -118,28 +137,37 @@ std::uint32_t face_centre_positions(Element_type type, int orientation) {
   return tables().face_centres[static_cast<std::size_t>(type)][static_cast<std::size_t>(orientation)];
 }
 
-std::vector<std::array<Leaf_position, 2>> face_segments(Element_type type, int orientation, std::uint32_t points) {
-  std::vector<std::array<Leaf_position, 2>> result;
-  for (const auto& s : tables().segments[static_cast<std::size_t>(type)][static_cast<std::size_t>(orientation)])
-    if ((points & s.needs) == s.needs) result.push_back({std::min(s.a, s.b), std::max(s.a, s.b)});
-  return result;
-}
-
 std::size_t Leaf_edge_table::Hash::operator()(const std::pair<Lattice_point, Lattice_point>& e) const noexcept {
   const Lattice_point_hash h;
   return h(e.first) * 31 + h(e.second);
 }
 
-Leaf_edge_table::Leaf_edge_table(const Forest& forest) {
+Leaf_edge_table::Leaf_edge_table(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache) {
+  // Midpoints of leaf edges that are no points, with the edges' primitive directions: where two
+  // non-parallel leaf edges have the same one, they cross there.
+  std::map<Lattice_point, std::set<std::array<Lattice_coordinate, 3>>> open_midpoints;
   for (const auto leaf : forest.leaves()) {
     const Element& e = forest.node(leaf).element;
+    for (const auto& [a, b] : cache.get(leaf_key(forest, frame, leaf)).hull_edges)
+      edges_.insert(std::minmax(*position_point(e.box, a), *position_point(e.box, b)));
     const auto v = vertices(e);
     const Element_topology& top = topology(e.type);
     for (int k = 0; k < top.edge_count; ++k) {
-      const auto& [a, b] = top.edges[static_cast<std::size_t>(k)];
-      edges_.insert(std::minmax(v[a], v[b]));
+      const Lattice_point& p = v[top.edges[static_cast<std::size_t>(k)][0]];
+      const Lattice_point& q = v[top.edges[static_cast<std::size_t>(k)][1]];
+      std::array<Lattice_coordinate, 3> d{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+      if ((d[0] | d[1] | d[2]) & 1) continue;  // no lattice midpoint: at the lattice's resolution
+      const Lattice_point m{{p[0] + d[0] / 2, p[1] + d[1] / 2, p[2] + d[2] / 2}};
+      if (forest.contains_point(m)) continue;
+      const Lattice_coordinate g = std::gcd(std::gcd(d[0], d[1]), d[2]);
+      for (auto& x : d) x /= g;
+      if (std::make_tuple(d[0], d[1], d[2]) < std::make_tuple(Lattice_coordinate{0}, Lattice_coordinate{0}, Lattice_coordinate{0}))
+        for (auto& x : d) x = -x;
+      open_midpoints[m].insert(d);
     }
   }
+  for (const auto& [m, directions] : open_midpoints)
+    if (directions.size() > 1) crossings_.push_back(m);
 }
 
 bool Leaf_edge_table::contains(const Lattice_point& a, const Lattice_point& b) const {
@@ -148,16 +176,17 @@ bool Leaf_edge_table::contains(const Lattice_point& a, const Lattice_point& b) c
 
 std::vector<std::array<Leaf_position, 2>> Leaf_edge_table::missing_edges(const Forest_node& leaf, const Leaf_key& key,
                                                                          const Leaf_tessellation& t) const {
+  const auto is_edge = [&](Leaf_position a, Leaf_position b) {
+    return std::binary_search(t.hull_edges.begin(), t.hull_edges.end(), std::array{std::min(a, b), std::max(a, b)});
+  };
   std::vector<std::array<Leaf_position, 2>> missing;
-  for (const auto& s : face_segments(leaf.element.type, leaf.element.orientation, key.points)) {
-    const auto is_edge = [&](Leaf_position a, Leaf_position b) {
-      return std::binary_search(t.hull_edges.begin(), t.hull_edges.end(), std::array{std::min(a, b), std::max(a, b)});
-    };
-    if (is_edge(s[0], s[1])) continue;
-    // Or split at its midpoint (a face centre) into two edges.
-    const auto m = midpoint_position(s[0], s[1]);
-    if (m && (key.points >> *m & 1u) != 0 && is_edge(s[0], *m) && is_edge(*m, s[1])) continue;
-    if (contains(*position_point(leaf.element.box, s[0]), *position_point(leaf.element.box, s[1]))) missing.push_back(s);
+  const auto& across = tables().across[static_cast<std::size_t>(leaf.element.type)][static_cast<std::size_t>(leaf.element.orientation)];
+  for (const auto& [a, b] : across) {
+    if ((key.points >> a & 1u) == 0 || (key.points >> b & 1u) == 0 || is_edge(a, b)) continue;
+    // Or split at its midpoint into two edges (the neighbour's segment passes through a point of ours).
+    const auto m = midpoint_position(a, b);
+    if (m && (key.points >> *m & 1u) != 0 && is_edge(a, *m) && is_edge(*m, b)) continue;
+    if (contains(*position_point(leaf.element.box, a), *position_point(leaf.element.box, b))) missing.push_back({a, b});
   }
   return missing;
 }

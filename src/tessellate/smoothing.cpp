@@ -118,7 +118,6 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
   std::vector<int> tree_depth(forest.root_count(), 0);
   {
     const auto root = roots_of_nodes(forest);
-    const Leaf_edge_table edges(forest);
     for (const auto leaf : forest.leaves())
       for (const auto level : forest.node(leaf).level)
         tree_depth[root[leaf]] = std::max(tree_depth[root[leaf]], static_cast<int>(level));
@@ -130,9 +129,9 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
     ++stats.loops;
     stats.balance_splits += balance_synchronous(forest).splits;
     const auto root = roots_of_nodes(forest);
-    const Leaf_edge_table edges(forest);
+    const Leaf_edge_table edges(forest, frame, cache);
 
-    std::set<Lattice_point> insertions;
+    std::set<Lattice_point> insertions(edges.crossings().begin(), edges.crossings().end());
     std::vector<std::pair<Node_index, Axis_set>> refinements;
     for (const auto leaf : forest.leaves()) {
       const Forest_node& node = forest.node(leaf);
