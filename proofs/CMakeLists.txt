@@ -53,10 +53,22 @@ metree_proof(theorem_4 theorem_4.cpp)
 
 # eccentricity: the eccentricity conditions of Section 3.4 for the 1-irregular right triangular prism and
 # the corner-apex pyramid, every closed-face pattern class decided with Z3 (proofs/eccentricity.md).
-metree_proof(eccentricity eccentricity.cpp well_shaped_elements.cpp well_shaped_brick.cpp well_shaped_encoding.cpp)
-target_include_directories(metree_proof_eccentricity SYSTEM PRIVATE ${Z3_INCLUDE_DIR})
-target_link_libraries(metree_proof_eccentricity PRIVATE ${Z3_LIBRARY})
+# The search for a class's exact condition and the table export, shared with brick_table
+# (eccentricity_search.hpp, table_export.hpp).
+add_library(metree_proof_search STATIC eccentricity_search.cpp table_export.cpp well_shaped_elements.cpp well_shaped_brick.cpp
+                                       well_shaped_encoding.cpp)
+target_include_directories(metree_proof_search SYSTEM PUBLIC ${Z3_INCLUDE_DIR})
+target_link_libraries(metree_proof_search PUBLIC ${Z3_LIBRARY} PkgConfig::GMPXX PRIVATE metree_warnings)
+metree_proof(eccentricity eccentricity.cpp)
+target_link_libraries(metree_proof_eccentricity PRIVATE metree_proof_search)
 set_tests_properties(proof.eccentricity PROPERTIES TIMEOUT 300)
+
+# brick_table: the exact well-shaped set of every closed-face brick class (the table behind Algorithm 3),
+# proved with Z3 by the same search and exported with the prism and pyramid tables (well_shaped_table.hpp,
+# proofs/well_shaped.md "The table").
+metree_proof(brick_table brick_table.cpp)
+target_link_libraries(metree_proof_brick_table PRIVATE metree_proof_search)
+set_tests_properties(proof.brick_table PROPERTIES TIMEOUT 300)
 
 # claims_documented: every claim id the proof programs print appears in docs/theorems.md (after them:
 # it reads their outputs; run alone, ctest runs the proofs first through the fixture).
