@@ -47,6 +47,20 @@ int main() {
     sharp.check(line.ends_with(": iff -A - B + 4C >= 0"), [&] { return line; });
     sharp.check(!brute_force_well_shaped(face, {mpq_class(71, 50), mpq_class(71, 50), mpq_class(1)}), [] { return "71/50"; });
     sharp.check(brute_force_well_shaped(face, {mpq_class(7, 5), mpq_class(7, 5), mpq_class(1)}), [] { return "7/5"; });
+    // Theorem 6 against the exact sets: its hypotheses (with closed bounds) imply every class's printed
+    // condition - THM6-CLOSED-BOUNDS of proofs/well_shaped, checked again against the table - and are the
+    // whole set only for some classes.
+    auto& thm6 = claim("BRICK-TABLE-THM6", "");
+    long exact = 0;
+    for (const auto& e : entries) {
+      const z3::expr k = to_z3(z, verdict_of(e));
+      const std::vector<Inequality> hypotheses = theorem6_hypotheses(e.pattern, false);
+      thm6.check(prove(z, hypotheses, k, query_timeout_ms).verdict == Verdict::proved, [&] { return pattern_id(e.pattern); });
+      exact += prove(z, {}, !k || z.conjunction(hypotheses), query_timeout_ms).verdict == Verdict::proved;
+    }
+    thm6.statement = "on every class Theorem 6's hypotheses (closed bounds) imply the table's condition (Z3); they are "
+                     "exactly the well-shaped set on " + std::to_string(exact) + " of the " + std::to_string(entries.size()) +
+                     " classes, a proper subset on the others";
     check_exported(z, claim("BRICK-TABLE-EXPORTED", ""), entries, comments, metree::well_shaped_table::brick_entries,
                    [](const metree::well_shaped_table::Entry& e) { return face_triangles(e.pattern); }, true,
                    "well_shaped_table_brick.inc");

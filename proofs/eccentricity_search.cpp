@@ -370,4 +370,8 @@ bool verdict_holds(const Class_verdict& v, const Squares& s) {
   return v.kind == "always" || (v.kind == "iff" && holds(v.condition, s));
 }
 
+z3::expr to_z3(Z3_encoding& z, const Class_verdict& v) {
+  return v.kind == "always" ? z.ctx.bool_val(true) : v.kind == "iff" ? to_z3(z, v.condition) : z.ctx.bool_val(false);
+}
+
 }  // namespace well_shaped

@@ -45,5 +45,7 @@ Class_verdict decide(Z3_encoding& z, const std::vector<Face_triangle>& triangles
 
 /// Whether the verdict holds at squared lengths s: true for always, the condition for iff.
 bool verdict_holds(const Class_verdict& v, const Squares& s);
+/// The same as a Z3 formula in A, B, C.
+z3::expr to_z3(Z3_encoding& z, const Class_verdict& v);
 
 }  // namespace well_shaped

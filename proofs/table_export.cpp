@@ -105,8 +105,6 @@ void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& r
   if (!open.empty()) table.check(false, [&] { return std::to_string(open.size()) + " classes open: " + list; });
 }
 
-namespace {
-
 Class_verdict verdict_of(const table::Entry& e) {
   Class_verdict v{e.verdict == table::Verdict::always ? "always" : e.verdict == table::Verdict::never ? "never" : "iff", {}, ""};
   for (const auto& k : e.condition) {
@@ -120,9 +118,11 @@ Class_verdict verdict_of(const table::Entry& e) {
   return v;
 }
 
+namespace {
+
 // Z3: the verdict is the face test's, both ways (K and not WS, WS and not K unsatisfiable).
 bool proved_equivalent(Z3_encoding& z, const Class_verdict& v, z3::expr ws) {
-  z3::expr k = v.kind == "always" ? z.ctx.bool_val(true) : v.kind == "never" ? z.ctx.bool_val(false) : to_z3(z, v.condition);
+  z3::expr k = to_z3(z, v);
   return prove(z, {}, !k || ws, query_timeout_ms).verdict == Verdict::proved &&
          prove(z, {}, !ws || k, query_timeout_ms).verdict == Verdict::proved;
 }

@@ -19,6 +19,8 @@ namespace well_shaped {
 metree::well_shaped_table::Entry table_entry(const std::string& element, Pattern representative,
                                              const Class_verdict& v);
 std::string entry_source(const metree::well_shaped_table::Entry& entry, const std::string& comment);
+/// The entry back as a verdict.
+Class_verdict verdict_of(const metree::well_shaped_table::Entry& entry);
 
 using Lengths = std::array<mpq_class, 3>;
 
