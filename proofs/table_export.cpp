@@ -12,7 +12,7 @@ namespace well_shaped {
 namespace table = metree::well_shaped_table;
 
 table::Entry table_entry(const std::string& element, Pattern representative, const Class_verdict& v) {
-  static const std::string names[] = {"brick", "prism", "pyramid"};  // string literals outlive the entry
+  static const std::string names[] = {"brick", "prism", "pyramid"};  // static: e.element outlives v
   table::Entry e;
   for (const std::string& n : names)
     if (n == element) e.element = n.c_str();
@@ -55,8 +55,7 @@ std::string entry_source(const table::Entry& e, const std::string& comment) {
   return s + "}},\n";
 }
 
-
-void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& rng, metree::proofs::Claim& table,
+void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& rng, metree::proofs::Claim& table_claim,
                     metree::proofs::Claim& resampled, std::vector<metree::well_shaped_table::Entry>& entries,
                     std::vector<std::string>& comments) {
   long always = 0, never = 0, conditional = 0, nonlinear = 0;
@@ -79,7 +78,7 @@ void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& r
     nonlinear += curved;
     const std::string line = id + ": " + v.kind + (v.kind == "iff" ? " " + condition_string(v.condition) : "");
     std::cout << line << "\n";
-    table.check(true, [] { return std::string(); });
+    table_claim.check(true, [] { return std::string(); });
     // The verdict again by the brute force instead of Z3 (a check of the Z3 answers and of the
     // condition's printing): well-shaped iff the condition holds.
     for (int k = 0; k < 4; ++k) {
@@ -95,14 +94,14 @@ void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& r
   }
   std::string list;
   for (const std::string& o : open) list += (list.empty() ? "" : " ") + o;
-  table.statement = e.name + ": " + std::to_string(e.patterns) + " closed-face patterns in " +
+  table_claim.statement = e.name + ": " + std::to_string(e.patterns) + " closed-face patterns in " +
                     std::to_string(e.representatives.size()) + " classes under " + std::to_string(e.symmetries) +
                     " symmetries; decided by Z3: " + std::to_string(always) + " always well-shaped, " +
                     std::to_string(never) + " never, " + std::to_string(conditional) +
                     " iff a printed condition (a union of conjunctions of polynomial inequalities in A=a^2, B=b^2, "
                     "C=c^2; " + std::to_string(nonlinear) + " of them not linear); " + std::to_string(open.size()) +
                     " left open: " + (list.empty() ? "none" : list);
-  if (!open.empty()) table.check(false, [&] { return std::to_string(open.size()) + " classes open: " + list; });
+  if (!open.empty()) table_claim.check(false, [&] { return std::to_string(open.size()) + " classes open: " + list; });
 }
 
 Class_verdict verdict_of(const table::Entry& e) {

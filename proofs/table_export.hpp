@@ -37,9 +37,9 @@ struct Element_classes {
 };
 
 /// Decides every class of `e` (a line each: `NAME class I ID: always|never|iff K`, or `open ...`), checks
-/// each verdict against the brute force at 4 random rational lengths (`resampled`), states `table`, and
-/// appends the entries and their comment lines.
-void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& rng, metree::proofs::Claim& table,
+/// each verdict against the brute force at 4 random rational lengths (`resampled`), states `table_claim`
+/// (refuted when a class is left open), and appends the entries and their comment lines.
+void decide_classes(Z3_encoding& z, const Element_classes& e, std::mt19937_64& rng, metree::proofs::Claim& table_claim,
                     metree::proofs::Claim& resampled, std::vector<metree::well_shaped_table::Entry>& entries,
                     std::vector<std::string>& comments);
 
