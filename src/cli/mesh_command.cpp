@@ -98,17 +98,17 @@ int run_mesh(const Device_options& device_options, const Refinement_overrides& o
   Mesh mesh = *p.mesh;
   if (options.tets_only) mesh = cut_into_tetrahedra(mesh);
   const double tets_only_seconds = clock.lap();
-  if (progress && options.tets_only) std::cerr << "tets-only: " << mesh.cells.size() << " tetrahedra (" << tets_only_seconds << " s)\n";
+  if (progress && options.tets_only) std::cerr << "tets-only: " << mesh.cells.size() << " tetrahedra" << elapsed(tets_only_seconds) << "\n";
   const std::optional<check::Check_report> report = run_checks(mesh, p, overrides, progress);
   const double check_seconds = clock.lap();
   if (report) require_admissible(mesh, *report);
-  if (progress && report) std::cerr << "check: " << verdict_text(*report) << " (" << check_seconds << " s)\n";
+  if (progress && report) std::cerr << "check: " << verdict_text(*report) << elapsed(check_seconds) << "\n";
 
   const Box_data box_data = assemble_voronoi_surfaces(mesh);
   const double voronoi_seconds = clock.lap();
   if (progress)
-    std::cerr << "voronoi: " << box_data.couplings.size() << " couplings, " << box_data.volumes.size() << " box volumes ("
-              << voronoi_seconds << " s)\n";
+    std::cerr << "voronoi: " << box_data.couplings.size() << " couplings, " << box_data.volumes.size() << " box volumes"
+              << elapsed(voronoi_seconds) << "\n";
 
   std::vector<io::Point_data> point_data{{"box_volume", box_volume_at_points(mesh, box_data)}};
   if (!p.inputs.doping.empty()) {
@@ -183,7 +183,7 @@ int run_mesh(const Device_options& device_options, const Refinement_overrides& o
   files["summary.json"] = summary_text;
 
   io::write_directory_atomically(directory, files);
-  if (progress) std::cerr << "write: " << directory.string() << " (" << total.lap() << " s)\n";
+  if (progress) std::cerr << "write: " << directory.string() << elapsed(total.lap()) << "\n";
 
   if (output.json) {
     std::cout << summary_text;

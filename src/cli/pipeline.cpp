@@ -1,6 +1,7 @@
 // run_pipeline: device file to mesh, the stages of Algorithm 1 in order, with their statistics.
 #include "pipeline.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -64,6 +65,12 @@ check::Conformity_options Pipeline_result::expected_volumes() const {
   return expected;
 }
 
+std::string elapsed(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, " (%.2f s)", seconds);
+  return text;
+}
+
 Pipeline_result run_pipeline(const Device_options& options, const Refinement_overrides& overrides, bool progress) {
   Stopwatch clock;
   Device device = read_device_file(options.file);
@@ -77,7 +84,7 @@ Pipeline_result run_pipeline(const Device_options& options, const Refinement_ove
   Pipeline_result r(std::move(device), std::move(inputs), std::move(grid));
   r.seconds.read = read_seconds;
   r.seconds.fit = clock.lap();
-  if (progress) std::cerr << "fit: " << r.grid.elements.size() << " macro-elements\n";
+  if (progress) std::cerr << "fit: " << r.grid.elements.size() << " macro-elements" << elapsed(r.seconds.read + r.seconds.fit) << "\n";
 
   std::vector<Sample_field> fields;
   const auto directory = std::filesystem::path(options.file).parent_path();
@@ -104,12 +111,14 @@ Pipeline_result run_pipeline(const Device_options& options, const Refinement_ove
   clock.lap();
   r.refined = refine_forest(forest, criteria, refine_options);
   r.seconds.refine = clock.lap();
-  if (progress) std::cerr << "\n";
+  if (progress)
+    std::cerr << "\rrefine: " << r.refined.rounds << " rounds, " << r.refined.splits << " splits, " << forest.point_count() << " points"
+              << elapsed(r.seconds.refine) << "\n";
   r.leaves_after_refinement = forest.counts().leaves;
 
   r.balanced = overrides.balance == "algorithm2" ? balance(forest) : balance_synchronous(forest);
   r.seconds.balance = clock.lap();
-  if (progress) std::cerr << "balance: " << r.balanced.passes << " passes, " << r.balanced.splits << " splits\n";
+  if (progress) std::cerr << "balance: " << r.balanced.passes << " passes, " << r.balanced.splits << " splits" << elapsed(r.seconds.balance) << "\n";
   if (overrides.no_smoothing) {
     r.counts = forest.counts();
     return r;
@@ -127,11 +136,14 @@ Pipeline_result run_pipeline(const Device_options& options, const Refinement_ove
     };
   r.smoothed = make_leaves_splittable(forest, r.grid.frame, cache, smoothing_options);
   r.seconds.smoothing = clock.lap();
-  if (progress) std::cerr << "\n";
+  if (progress)
+    std::cerr << "\rsmoothing: " << r.smoothed.loops << " loops, " << r.smoothed.points_inserted << " points inserted, "
+              << r.smoothed.refinements << " refinements, " << forest.point_count() << " points" << elapsed(r.seconds.smoothing) << "\n";
   r.counts = forest.counts();
 
   r.mesh = assemble_mesh(forest, r.grid.frame, cache, r.region_names, &r.cells);
   r.seconds.tessellate = clock.lap();
+  if (progress) std::cerr << "tessellate: " << r.mesh->cells.size() << " cells, " << r.mesh->points.size() << " points" << elapsed(r.seconds.tessellate) << "\n";
   r.templates = cache.misses();
   r.leaves_per_second = static_cast<double>(r.smoothed.leaf_decisions + r.cells.leaves) /
                         std::max(1e-9, r.seconds.smoothing + r.seconds.tessellate);

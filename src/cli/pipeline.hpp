@@ -16,6 +16,9 @@
 namespace metree::cli {
 
 /// Seconds since construction or the last lap.
+/// " (1.23 s)": a stage's elapsed time on the progress lines (stderr only: no output file holds it).
+std::string elapsed(double seconds);
+
 class Stopwatch {
  public:
   double lap() {

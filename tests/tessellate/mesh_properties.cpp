@@ -16,9 +16,11 @@ namespace {
 
 using namespace metree::testing;
 
-// `faces_must_match`: whether two leaves that cover a common face region in different polygons (the
-// checker's partly_covered_face) count; see the OPEN note below.
-void check_admissible(const Pipeline_case& c, bool faces_must_match) {
+/// The properties below that run the pipeline more than once per case take fewer refinement steps:
+/// TESS-4 keeps the generator's full depth, the others trade depth for time (docs/tessellate.md).
+constexpr int shallow_steps = 5;
+
+void check_admissible(const Pipeline_case& c) {
   RC_TAG(c.shape.shape);
   const Pipeline_result r = run_pipeline(c);
   if (r.limit_reached) {
@@ -26,9 +28,7 @@ void check_admissible(const Pipeline_case& c, bool faces_must_match) {
     return;
   }
   const check::Check_report report = check::check_mesh(r.mesh, r.volumes);
-  for (const auto& v : report.conformity.violations)
-    if (faces_must_match || v.problem != check::Conformity_problem::partly_covered_face)
-      RC_FAIL(check::describe(r.mesh, v));
+  for (const auto& v : report.conformity.violations) RC_FAIL(check::describe(r.mesh, v));
   for (const auto& v : report.delaunay.violations) RC_FAIL(check::describe(r.mesh, v));
   for (const auto& v : report.theorem_4.violations) RC_FAIL(check::describe(r.mesh, v));
   for (const auto& v : report.voronoi.violations) RC_FAIL(check::describe(r.mesh, v));
@@ -36,24 +36,17 @@ void check_admissible(const Pipeline_case& c, bool faces_must_match) {
 
 // TESS-4 (Definitions 3, 4, Theorem 8): after Algorithm 3, on one brick, prism or pyramid (any
 // orientation), 2 x 2 x 1 bricks, two prisms or three pyramids, with random refinements and edge ratios:
-// positive volumes that sum to each region's exact volume and to the domain's, no face shared by three
-// cells, no hanging point, every cell's circumsphere empty of all mesh points (global Delaunay), every
-// boundary and interface face passing the diametral-sphere test against all mesh points, and no
-// Voronoi vertex outside its region.
-RC_GTEST_PROP(Tessellation, TheMeshIsDelaunayWithNoVoronoiVertexOutside, ()) {
-  check_admissible(*pipeline_case(), false);
-}
-
-// TESS-4 with faces matching too (the mesh conforming). OPEN (docs/tessellate.md, "What is not proved
-// yet"): RapidCheck finds two leaves that cover a common face region with different polygons, e.g. one
-// brick with the steps (0,4) (7,3) (16,3) (6,1) (14,4), one pyramid with (0,1) (0,1) (25,2) (2,1).
-// Run it with --gtest_also_run_disabled_tests.
-RC_GTEST_PROP(Tessellation, DISABLED_TheMeshIsConforming, ()) { check_admissible(*pipeline_case(), true); }
+// a conforming mesh - positive volumes that sum to each region's exact volume and to the domain's, no
+// face shared by three cells, no hanging point, no face region covered by different polygons from its two
+// sides (the face-to-face rule and the crossing edges of docs/tessellate.md) - in which every cell's
+// circumsphere is empty of all mesh points (global Delaunay), every boundary and interface face passes
+// the diametral-sphere test against all mesh points, and no Voronoi vertex lies outside its region.
+RC_GTEST_PROP(Tessellation, TheMeshIsConformingDelaunayWithNoVoronoiVertexOutside, ()) { check_admissible(*pipeline_case()); }
 
 // TESS-5: every leaf is splittable after Algorithm 3 (assemble_mesh throws otherwise), and the counts
 // add up: the points added are the points of the mesh beyond those before smoothing.
 RC_GTEST_PROP(Tessellation, SmoothingCountsAddUp, ()) {
-  const Pipeline_case c = *pipeline_case();
+  const Pipeline_case c = *pipeline_case(shallow_steps);
   const Pipeline_result r = run_pipeline(c);
   RC_PRE(!r.limit_reached);
   RC_ASSERT(r.smoothing.points_before + r.smoothing.points_added == r.mesh.points.size());
@@ -63,7 +56,7 @@ RC_GTEST_PROP(Tessellation, SmoothingCountsAddUp, ()) {
 // TESS-6: a rational translation of the device translates the mesh and changes nothing else; the same
 // input gives the same mesh.
 RC_GTEST_PROP(Tessellation, TranslationInvariantAndDeterministic, ()) {
-  const Pipeline_case c = *pipeline_case();
+  const Pipeline_case c = *pipeline_case(shallow_steps);
   const Rational shift = make_rational(*rc::gen::inRange(-50, 50), *rc::gen::inRange(1, 9));
   const Pipeline_result a = run_pipeline(c), b = run_pipeline(c, shift), again = run_pipeline(c);
   RC_PRE(!a.limit_reached);
@@ -170,7 +163,7 @@ std::set<std::pair<std::pair<Rational_point, std::uint32_t>, std::set<Rational_p
 // symmetric sets of points, docs/tessellate.md) and the same Delaunay cells. Only the cuts of
 // cospherical cells may differ: they follow the point numbering.
 RC_GTEST_PROP(Tessellation, InvariantUnderTheCubeSymmetries, ()) {
-  const Pipeline_case c = *pipeline_case();
+  const Pipeline_case c = *pipeline_case(shallow_steps);
   const Cube_symmetry s = *cube_symmetry();
   RC_TAG(c.shape.shape);
   const Mirrored_meshes m = mirrored_meshes(c, s);
