@@ -5,11 +5,10 @@
 // leaf splittable within small limits (reaching them is a documented outcome, exit 4, not a finding),
 // and the assembled mesh is judged by the independent exact checkers (check::check_mesh) against the
 // roots' exact volumes per region and in all. Oracles, each aborting with the checker's description:
-// positive volumes that sum exactly, no hanging point, no face of three cells, global Delaunay,
-// Theorem 4 on every boundary and interface face against all points, no Voronoi vertex outside its
-// region; Algorithm 3's counts add up; tessellating the same forest again gives the same mesh.
-// Faces covered by different polygons on the two sides (partly_covered_face) are not yet an oracle:
-// docs/tessellate.md, "What is not proved yet".
+// positive volumes that sum exactly, no hanging point, no face of three cells, no face region covered
+// by different polygons on its two sides, global Delaunay, Theorem 4 on every boundary and interface
+// face against all points, no Voronoi vertex outside its region; Algorithm 3's counts add up;
+// tessellating the same forest again gives the same mesh.
 //
 // Input layout (fuzz/README.md): bytes 0-2 the roots (decode_forest.h); bytes 3-8 the spacings
 // s1, s2 of each axis, each 1..12 (grid lines 0, s1/4, s1/4 + s2/3); then per request (at most 12): leaf
@@ -97,9 +96,7 @@ int run(const std::uint8_t* data, std::size_t size) {
   }
   expected.domain_volume = total;
   const metree::check::Check_report report = metree::check::check_mesh(mesh, expected);
-  for (const auto& v : report.conformity.violations)
-    METREE_FUZZ_CHECK(v.problem == metree::check::Conformity_problem::partly_covered_face, "the mesh is conforming",
-                      metree::check::describe(mesh, v));
+  for (const auto& v : report.conformity.violations) metree::fuzz::fail("the mesh is conforming", metree::check::describe(mesh, v));
   for (const auto& v : report.delaunay.violations) metree::fuzz::fail("the mesh is Delaunay", metree::check::describe(mesh, v));
   for (const auto& v : report.theorem_4.violations)
     metree::fuzz::fail("Theorem 4 on boundary and interface faces", metree::check::describe(mesh, v));
