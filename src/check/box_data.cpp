@@ -10,6 +10,7 @@
 // For a Delaunay mesh whose Voronoi vertices lie in their regions, this is the Voronoi diagram clipped to
 // each region; elsewhere it is what the box method would integrate.
 #include <CGAL/Sphere_3.h>
+#include <CGAL/Vector_3.h>
 
 #include <algorithm>
 #include <map>
@@ -21,23 +22,11 @@ namespace metree::check {
 
 namespace {
 
-using Vector = Rational_point;
-
-Vector minus(const Rational_point& a, const Rational_point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vector cross(const Vector& u, const Vector& v) {
-  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-}
-Rational dot(const Vector& u, const Vector& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
-Rational_point midpoint(const Rational_point& a, const Rational_point& b) {
-  return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
-}
-
 /// The circumcentre of a face in its plane: that of its first three vertices (the others are on the
 /// same circle in a cospherical cell with planar faces).
-Rational_point face_centre(const Mesh& mesh, const std::vector<std::uint32_t>& face) {
+Point_3 face_centre(const Mesh& mesh, const std::vector<std::uint32_t>& face) {
   using detail::to_cgal;
-  return detail::to_rational_point(
-      CGAL::circumcenter(to_cgal(mesh.points[face[0]]), to_cgal(mesh.points[face[1]]), to_cgal(mesh.points[face[2]])));
+  return CGAL::circumcenter(to_cgal(mesh.points[face[0]]), to_cgal(mesh.points[face[1]]), to_cgal(mesh.points[face[2]]));
 }
 
 }  // namespace
@@ -53,28 +42,24 @@ Reference_box_data reference_box_data(const Mesh& mesh) {
       result.cells_without_circumsphere.push_back(c);
       continue;
     }
-    const Rational_point& centre = sphere.sphere->centre;
+    const Point_3 centre = detail::to_cgal(sphere.sphere->centre);
     const std::uint32_t region = mesh.cells[c].region;
     for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
       const std::vector<std::uint32_t> face = face_vertices(mesh, Face_ref{c, f});  // counter-clockwise from outside
-      const Rational_point face_c = face_centre(mesh, face);
+      const Point_3 face_c = face_centre(mesh, face);
       for (std::size_t k = 0; k < face.size(); ++k) {
         const std::uint32_t a = face[k], b = face[(k + 1) % face.size()];
-        const Rational_point& pa = mesh.points[a];
-        const Rational_point& pb = mesh.points[b];
-        const Rational_point m = midpoint(pa, pb);
-        const Vector d = minus(pb, pa);
+        const Point_3 pa = detail::to_cgal(mesh.points[a]), pb = detail::to_cgal(mesh.points[b]);
+        const Point_3 m = CGAL::midpoint(pa, pb);
+        const Vector_3 d = pb - pa;
         // Seen from outside the face runs a -> b counter-clockwise: the face lies left of the edge and the
         // cell behind it, so (c_F - m) x (c_K - c_F) points along -d when both centres are inside.
-        const Rational piece = -dot(cross(minus(face_c, m), minus(centre, face_c)), d) / (2 * dot(d, d));
-        couplings[{std::min(a, b), std::max(a, b), region}] += piece;
+        couplings[{std::min(a, b), std::max(a, b), region}] -= CGAL::cross_product(face_c - m, centre - face_c) * d / (2 * (d * d));
         // The tetrahedra (p_a, m, c_F, c_K) and (p_b, c_F, m, c_K): their bases run counter-clockwise
-        // from outside, so their volume is positive when c_K lies behind the face.
-        auto volume = [&](const Rational_point& p, const Rational_point& q, const Rational_point& r) -> Rational {  // not a gmpxx expression
-          return dot(cross(minus(q, p), minus(r, p)), minus(p, centre)) / 6;
-        };
-        volumes[{a, region}] += volume(pa, m, face_c);
-        volumes[{b, region}] += volume(pb, face_c, m);
+        // from outside, so their volume is positive when c_K lies behind the face (CGAL's volume is
+        // positive for the opposite order of the base).
+        volumes[{a, region}] -= CGAL::volume(pa, m, face_c, centre);
+        volumes[{b, region}] -= CGAL::volume(pb, face_c, m, centre);
       }
     }
   }
