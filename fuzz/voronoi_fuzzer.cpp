@@ -67,8 +67,10 @@ int run(const std::uint8_t* data, std::size_t size) {
   balance_synchronous(forest);
   Tessellation_cache cache;
   Smoothing_options limits;
-  limits.max_loops = 40;
-  limits.max_points = 5'000;
+  // Small: under the fuzz build's sanitizers a 13-byte forest that ends at the limit anyway took 68 s
+  // at 40 loops and 5,000 points and 30 s at 12 and 2,000, past libFuzzer's 20 s timeout; 1 s now.
+  limits.max_loops = 8;
+  limits.max_points = 1'000;
   try {
     make_leaves_splittable(forest, frame, cache, limits);
   } catch (const Limit_error&) {
