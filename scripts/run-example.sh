@@ -2,8 +2,7 @@
 # Sets up, builds metree and runs the main job on the bundled examples: fitting each example device with
 # macro-elements (Section 4.2), refining and balancing its forest (Sections 4.3, 4.4.1), making every
 # leaf splittable (Algorithm 3), tessellating it and judging the mesh with the exact checkers, after the
-# split table of Section 3.3. mct.toml stops after balance: its Algorithm 3 does not settle
-# (docs/tessellate.md, "Limits"). Last, metree mesh writes the MOSFET's mesh and box-method data into
+# split table of Section 3.3. Last, metree mesh writes the MOSFET's mesh and box-method data into
 # build/mosfet.metree and metree check judges what it wrote.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,13 +15,8 @@ for example in examples/*.toml; do
   echo
   echo "\$ metree fit $example"
   ./build/dev/metree fit "$example"
-  if [ "$(basename "$example")" = mct.toml ]; then
-    echo "\$ metree refine --no-smoothing $example"
-    ./build/dev/metree refine --quiet --no-smoothing "$example"
-  else
-    echo "\$ metree refine $example"
-    ./build/dev/metree refine --quiet "$example"
-  fi
+  echo "\$ metree refine $example"
+  ./build/dev/metree refine --quiet "$example"
 done
 echo
 echo "\$ metree mesh examples/mosfet.toml -o build/mosfet.metree"

@@ -132,6 +132,10 @@ std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_positio
 /// The key of a leaf: its physical half-extents and the positions of its element that are in the
 /// forest's point table. \throws Internal_error when a point of the table lies strictly inside the leaf.
 Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf);
+/// The key of an element whose points are those for which is_point holds (leaf_key with the forest's
+/// point table; Algorithm 3 asks it of the children a refinement would make).
+Leaf_key element_key(const Element& element, const Lattice_frame& frame,
+                     const std::function<bool(const Lattice_point&)>& is_point);
 
 /// Every edge of every leaf's hull polygons (Leaf_tessellation::hull_edges, in lattice points), for
 /// the face-to-face test: a segment across a leaf's face - between two of its points on one face, not
@@ -176,7 +180,8 @@ struct Smoothing_statistics {
   std::size_t points_before = 0;    // points of the forest before smoothing (Table 1's reference)
   std::size_t points_added = 0;     // all points the smoothing added: inserted and by refinement
   std::size_t points_inserted = 0;  // edge midpoints inserted without refinement (Figure 16)
-  std::size_t refinements = 0;      // leaves refined across their longest admissible edge
+  std::size_t refinements = 0;      // leaves refined (rules 2, 4 and 5 of smoothing.cpp)
+  std::size_t settling_refinements = 0;  // of those, across one axis whose children are all splittable
   std::size_t deeper_refinements = 0;  // of those, refinements past the tree's depth before smoothing
   std::size_t balance_splits = 0;      // splits made by the 1-irregular step inside the loop
   std::size_t leaf_decisions = 0;      // leaves whose key was looked up
@@ -186,8 +191,10 @@ struct Smoothing_statistics {
 };
 
 /// Algorithm 3: repeat { make the forest 1-irregular (balance_synchronous); for every leaf that is not
-/// splittable, insert edge midpoints that make it so, else refine it across its longest edge that does
-/// not deepen its tree, else across its longest edge } until a pass changes nothing. Each pass decides
+/// splittable, insert an edge midpoint that makes it so, else refine it across one axis if that makes
+/// all its children splittable, else insert all its edge midpoints if that makes it so, else refine it
+/// across its longest edge that does not deepen its tree, else across its longest edge } until a pass
+/// changes nothing (docs/tessellate.md). Each pass decides
 /// for every leaf on the forest as it was at the start of the pass, so the result does not depend on
 /// the order of the leaves. \throws Limit_error naming max_loops, max_depth or max_points.
 Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,

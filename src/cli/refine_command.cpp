@@ -65,6 +65,7 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
               << ", \"points_before_smoothing\": " << smoothed.points_before << ", \"added_points\": " << smoothed.points_added
               << ", \"added_points_percent\": " << smoothed.added_percent()
               << ", \"inserted_points\": " << smoothed.points_inserted << ", \"smoothing_refinements\": " << smoothed.refinements
+              << ", \"settling_refinements\": " << smoothed.settling_refinements
               << ", \"deeper_refinements\": " << smoothed.deeper_refinements << ", \"elements\": " << mesh.cells.size()
               << ", \"tetrahedra\": " << cells.cells_by_type[0] << ", \"pyramid_elements\": " << cells.cells_by_type[1]
               << ", \"prism_elements\": " << cells.cells_by_type[2] << ", \"hexahedra\": " << cells.cells_by_type[3]
@@ -91,8 +92,8 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
               << " passes\n"
               << "smoothing (Algorithm 3): " << smoothed.loops << " loops, " << smoothed.points_added << " points added ("
               << smoothed.added_percent() << "% of " << smoothed.points_before << "): " << smoothed.points_inserted
-              << " inserted, " << smoothed.refinements << " refinements (" << smoothed.deeper_refinements
-              << " past the tree's depth)\n"
+              << " inserted, " << smoothed.refinements << " refinements (" << smoothed.settling_refinements
+              << " across one axis that settles the leaf, " << smoothed.deeper_refinements << " past the tree's depth)\n"
               << "The forest has " << counts.leaves << " leaves: " << counts.leaves_by_type[0] << " bricks, "
               << counts.leaves_by_type[1] << " prisms and " << counts.leaves_by_type[2] << " pyramids; " << counts.points
               << " points\n"

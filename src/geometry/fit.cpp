@@ -208,6 +208,10 @@ Macro_grid fit_device(const Device& device, const Fit_options& options) {
         }
       }
   if (!refused.empty()) throw Device_error(std::move(refused));
+  cut_bricks_along_neighbour_diagonals(result.elements);
+  if (result.elements.size() > options.max_macro_elements)
+    throw Limit_error("more than " + std::to_string(options.max_macro_elements) +
+                      " macro-elements (raise --max-macro-elements)");
   return result;
 }
 

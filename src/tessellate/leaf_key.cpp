@@ -206,8 +206,7 @@ std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_positio
   return q;
 }
 
-Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf) {
-  const Element& e = forest.node(leaf).element;
+Leaf_key element_key(const Element& e, const Lattice_frame& frame, const std::function<bool(const Lattice_point&)>& is_point) {
   Leaf_key key;
   const auto ti = static_cast<std::size_t>(e.type);
   const auto oi = static_cast<std::size_t>(e.orientation);
@@ -216,7 +215,7 @@ Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index l
   for (Leaf_position p = 0; p < leaf_position_count; ++p) {
     if ((closed >> p & 1u) == 0) continue;
     const auto q = position_point(e.box, p);
-    if (!q || !forest.contains_point(*q)) continue;
+    if (!q || !is_point(*q)) continue;
     if ((interior >> p & 1u) != 0)
       throw Internal_error("tessellate: the point " + to_string(*q) + " lies inside the leaf " + to_string(e));
     key.points |= 1u << p;
@@ -242,6 +241,10 @@ Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index l
     key.half_extents[a] = n[a].get_si();
   }
   return key;
+}
+
+Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf) {
+  return element_key(forest.node(leaf).element, frame, [&](const Lattice_point& q) { return forest.contains_point(q); });
 }
 
 }  // namespace metree

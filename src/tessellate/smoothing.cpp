@@ -7,11 +7,14 @@
 // are invariant sets, never "the first of several" (splittable: well-shaped and cut face to face):
 //   1. the edge midpoints and face centres whose insertion alone makes it splittable: insert those on the
 //      longest edges (a face centre counts with its face's diagonal);
-//   2. else, if inserting all its missing edge midpoints makes it splittable, insert them all
+//   2. else the refinement across one axis (closed) whose children are all splittable at once, within the
+//      depth the tree had before smoothing ("refinement across the problematic direction"): it adds only
+//      the children's corners, where rule 3 would put a point on every edge and so into every neighbour;
+//   3. else, if inserting all its missing edge midpoints makes it splittable, insert them all
 //      (Figure 16 (c) inserts two); else the same with all missing face centres too;
-//   3. else refine it across its longest axes (all of equal longest physical extent) whose closed split
+//   4. else refine it across its longest axes (all of equal longest physical extent) whose closed split
 //      does not deepen its tree beyond the depth the tree had before smoothing;
-//   4. else across its longest axes within max_depth; else a Limit_error.
+//   5. else across its longest axes within max_depth; else a Limit_error.
 #include <algorithm>
 #include <set>
 #include <string>
@@ -32,36 +35,50 @@ std::int64_t squared_edge_length(const Leaf_key& key, Leaf_position midpoint) {
   return sum;
 }
 
-// Rules 1 and 2: the positions to insert, or none.
-std::vector<Leaf_position> points_to_insert(const Element& element, const Leaf_key& key, Tessellation_cache& cache) {
-  // Candidates: edge midpoints (Figure 16) and the centres of quadrilateral faces.
-  std::vector<Leaf_position> candidates;
-  std::uint32_t all_edges = key.points, all = key.points;
+// The edge midpoints (Figure 16) and quadrilateral face centres a leaf could get: the missing ones that
+// are lattice points.
+struct Insertion_candidates {
+  std::vector<Leaf_position> positions;
+  std::uint32_t with_edge_midpoints = 0;  // the key's points and every candidate edge midpoint
+  std::uint32_t with_all = 0;             // and every candidate face centre
+};
+
+Insertion_candidates insertion_candidates(const Element& element, const Leaf_key& key) {
+  Insertion_candidates c;
+  c.with_edge_midpoints = c.with_all = key.points;
   const std::uint32_t edge_midpoints = edge_midpoint_positions(element.type, element.orientation);
   const std::uint32_t wanted = (edge_midpoints | face_centre_positions(element.type, element.orientation)) & ~key.points;
   for (Leaf_position p = 0; p < leaf_position_count; ++p)
     if ((wanted >> p & 1u) != 0 && position_point(element.box, p)) {
-      candidates.push_back(p);
-      all |= 1u << p;
-      if ((edge_midpoints >> p & 1u) != 0) all_edges |= 1u << p;
+      c.positions.push_back(p);
+      c.with_all |= 1u << p;
+      if ((edge_midpoints >> p & 1u) != 0) c.with_edge_midpoints |= 1u << p;
     }
+  return c;
+}
+
+// Rule 1: of the candidates whose insertion alone makes the leaf splittable, those on the longest edges.
+std::vector<Leaf_position> single_insertions(const Insertion_candidates& c, const Leaf_key& key,
+                                             Tessellation_cache& cache) {
   std::vector<Leaf_position> singles;
-  for (const auto p : candidates)
+  for (const auto p : c.positions)
     if (cache.get(Leaf_key{key.half_extents, key.points | 1u << p}).splittable()) singles.push_back(p);
-  if (!singles.empty()) {
-    std::int64_t longest = 0;
-    for (const auto p : singles) longest = std::max(longest, squared_edge_length(key, p));
-    std::erase_if(singles, [&](Leaf_position p) { return squared_edge_length(key, p) != longest; });
-    return singles;
-  }
-  const auto positions_of = [&](std::uint32_t mask) {
-    std::vector<Leaf_position> out;
-    for (const auto p : candidates)
-      if ((mask >> p & 1u) != 0) out.push_back(p);
-    return out;
-  };
-  for (const std::uint32_t mask : {all_edges, all})
-    if (mask != key.points && cache.get(Leaf_key{key.half_extents, mask}).splittable()) return positions_of(mask);
+  std::int64_t longest = 0;
+  for (const auto p : singles) longest = std::max(longest, squared_edge_length(key, p));
+  std::erase_if(singles, [&](Leaf_position p) { return squared_edge_length(key, p) != longest; });
+  return singles;
+}
+
+// Rule 3: all candidate edge midpoints, if they make the leaf splittable; else all candidates, if they do.
+std::vector<Leaf_position> full_insertions(const Insertion_candidates& c, const Leaf_key& key,
+                                           Tessellation_cache& cache) {
+  for (const std::uint32_t mask : {c.with_edge_midpoints, c.with_all})
+    if (mask != key.points && cache.get(Leaf_key{key.half_extents, mask}).splittable()) {
+      std::vector<Leaf_position> out;
+      for (const auto p : c.positions)
+        if ((mask >> p & 1u) != 0) out.push_back(p);
+      return out;
+    }
   return {};
 }
 
@@ -79,7 +96,14 @@ std::vector<Leaf_position> face_centres_for(const std::vector<std::array<Leaf_po
   return centres;
 }
 
-// Rules 3 and 4: the axes to refine across (closed), or none when max_depth forbids every choice.
+// Whether a split across these axes keeps the leaf within `limit` levels along each of them.
+bool fits_depth(const Forest_node& node, Axis_set axes, int limit) {
+  for (int a = 0; a < 3; ++a)
+    if (axes.contains(a) && node.level[static_cast<std::size_t>(a)] + 1 > limit) return false;
+  return true;
+}
+
+// Rules 4 and 5: the axes to refine across (closed), or none when max_depth forbids every choice.
 Axis_set axes_to_refine(const Forest_node& node, const Leaf_key& key, int tree_depth, int max_depth, bool& deeper) {
   std::set<std::int64_t, std::greater<>> extents(key.half_extents.begin(), key.half_extents.end());
   for (const int limit : {tree_depth, max_depth}) {
@@ -88,16 +112,67 @@ Axis_set axes_to_refine(const Forest_node& node, const Leaf_key& key, int tree_d
       for (int a = 0; a < 3; ++a)
         if (key.half_extents[static_cast<std::size_t>(a)] == extent) requested = requested | Axis_set::of(a);
       const Axis_set closed = smallest_closed_superset(node.element, requested);
-      bool fits = true;
-      for (int a = 0; a < 3; ++a)
-        if (closed.contains(a) && node.level[static_cast<std::size_t>(a)] + 1 > limit) fits = false;
-      if (fits) {
+      if (fits_depth(node, closed, limit)) {
         deeper = limit != tree_depth;
         return closed;
       }
     }
   }
   return {};
+}
+
+// Whether refining the leaf across these closed axes gives children that are all splittable, on the
+// forest's points and the children's corners (the points the refinement would enter).
+bool children_splittable(const Forest& forest, const Lattice_frame& frame, const Element& element, Axis_set axes,
+                         Tessellation_cache& cache) {
+  Children children;
+  try {
+    children = split(element, axes);
+  } catch (const Limit_error&) {
+    return false;  // an odd extent: the lattice resolution is exhausted
+  }
+  std::set<Lattice_point> corners;
+  for (const auto& child : children)
+    for (const auto& v : vertices(child)) corners.insert(v);
+  const auto is_point = [&](const Lattice_point& q) { return forest.contains_point(q) || corners.count(q) != 0; };
+  for (const auto& child : children)
+    if (!cache.get(element_key(child, frame, is_point)).splittable()) return false;
+  return true;
+}
+
+// Rule 2: the refinement whose children are all splittable at once ("refinement across the problematic
+// direction", Section 4.4.2): of the closed splits across one axis that do so within the tree's depth,
+// those with the fewest children, then across the longest axis. Several left (equal extents): their
+// union, if it does so too. None: {}.
+Axis_set settling_refinement(const Forest& forest, const Lattice_frame& frame, const Forest_node& node,
+                             const Leaf_key& key, int limit, Tessellation_cache& cache) {
+  struct Candidate {
+    Axis_set axes;
+    std::size_t children;
+    std::int64_t extent;
+  };
+  std::vector<Candidate> working;
+  for (int a = 0; a < 3; ++a) {
+    const Axis_set axes = smallest_closed_superset(node.element, Axis_set::of(a));
+    if (!fits_depth(node, axes, limit)) continue;
+    if (std::any_of(working.begin(), working.end(), [&](const Candidate& c) { return c.axes == axes; })) continue;
+    if (!children_splittable(forest, frame, node.element, axes, cache)) continue;
+    std::int64_t extent = 0;
+    for (int b = 0; b < 3; ++b)
+      if (axes.contains(b)) extent = std::max(extent, key.half_extents[static_cast<std::size_t>(b)]);
+    working.push_back({axes, split(node.element, axes).size(), extent});
+  }
+  if (working.empty()) return {};
+  const auto best = *std::min_element(working.begin(), working.end(), [](const Candidate& x, const Candidate& y) {
+    return std::make_pair(x.children, -x.extent) < std::make_pair(y.children, -y.extent);
+  });
+  Axis_set chosen;
+  for (const auto& c : working)
+    if (c.children == best.children && c.extent == best.extent) chosen = chosen | c.axes;
+  if (chosen == best.axes) return chosen;
+  chosen = smallest_closed_superset(node.element, chosen);
+  return fits_depth(node, chosen, limit) && children_splittable(forest, frame, node.element, chosen, cache) ? chosen
+                                                                                                           : Axis_set{};
 }
 
 std::vector<Node_index> roots_of_nodes(const Forest& forest) {
@@ -140,10 +215,24 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
       const Leaf_tessellation& t = cache.get(key);
       const auto missing = t.splittable() ? edges.missing_edges(node, key, t) : decltype(edges.missing_edges(node, key, t)){};
       if (t.splittable() && missing.empty()) continue;
-      const auto points = t.splittable() ? face_centres_for(missing) : points_to_insert(node.element, key, cache);
-      if (!points.empty()) {
+      if (t.splittable()) {  // well-shaped, but a face does not match a neighbour's
+        const auto centres = face_centres_for(missing);
+        for (const auto p : centres) insertions.insert(*position_point(node.element.box, p));
+        if (!centres.empty()) continue;
+      } else {
+        const auto candidates = insertion_candidates(node.element, key);
+        auto points = single_insertions(candidates, key, cache);
+        if (points.empty()) {
+          const Axis_set axes = settling_refinement(forest, frame, node, key, tree_depth[root[leaf]], cache);
+          if (!axes.is_empty()) {
+            refinements.emplace_back(leaf, axes);
+            ++stats.settling_refinements;
+            continue;
+          }
+          points = full_insertions(candidates, key, cache);
+        }
         for (const auto p : points) insertions.insert(*position_point(node.element.box, p));
-        continue;
+        if (!points.empty()) continue;
       }
       bool deeper = false;
       const Axis_set axes = axes_to_refine(node, key, tree_depth[root[leaf]], options.max_depth, deeper);

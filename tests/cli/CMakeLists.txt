@@ -8,19 +8,12 @@ foreach(example IN LISTS metree_examples)
   add_test(NAME cli.fit.${stem} COMMAND metree_cli fit ${example})
   set_tests_properties(cli.fit.${stem} PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "The number of macro-elements is [1-9][0-9]*: ")
-  # The whole pipeline to the mesh, judged by the exact checkers; mct.toml (a power device, Fig. 20)
-  # stops after balance: its Algorithm 3 grows without settling (docs/tessellate.md, "Limits").
-  if(stem STREQUAL "mct.toml")
-    add_test(NAME cli.refine.${stem} COMMAND metree_cli refine ${example} --quiet --no-smoothing)
-    set_tests_properties(cli.refine.${stem} PROPERTIES LABELS cli
-      PASS_REGULAR_EXPRESSION "The forest has [1-9][0-9]* leaves: ")
-  else()
-    add_test(NAME cli.refine.${stem} COMMAND metree_cli refine ${example} --quiet)
-    set_tests_properties(cli.refine.${stem} PROPERTIES LABELS cli
-      PASS_REGULAR_EXPRESSION "The mesh has [1-9][0-9]* elements: .*check: admissible")
-  endif()
+  # The whole pipeline to the mesh, judged by the exact checkers.
+  add_test(NAME cli.refine.${stem} COMMAND metree_cli refine ${example} --quiet)
+  set_tests_properties(cli.refine.${stem} PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "The mesh has [1-9][0-9]* elements: .*check: admissible")
 endforeach()
-# Algorithm 3's loop limit: exit 4, the limit named.
+# Algorithm 3's loop limit: exit 4, the limit named (mct.toml takes 41 loops).
 add_test(NAME cli.limit.smoothing_loops
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
                  "-DARGS=refine|${PROJECT_SOURCE_DIR}/examples/mct.toml|--max-smoothing-loops|2"

@@ -52,30 +52,52 @@ RC_GTEST_PROP(MacroGrid, BoxFacesAreUnionsOfElementFaces, ()) { check_random(tes
 RC_GTEST_PROP(MacroGrid, SlantedExtrusionFacesAreUnionsOfElementFaces, ()) { check_random(testing::slanted_extrusion_device(), faces); }
 RC_GTEST_PROP(MacroGrid, PyramidFacesAreUnionsOfElementFaces, ()) { check_random(testing::pyramid_device(), faces); }
 
-// FIT-CONFORM holds for boxes and for the pyramid family; FIT-NESTED for all three.
+// FIT-CONFORM (after the diagonal cuts, docs/geometry.md "Face to face") and FIT-NESTED for all three.
 RC_GTEST_PROP(MacroGrid, BoxesAreFaceToFace, ()) { check_random(testing::box_device(), conform); }
+RC_GTEST_PROP(MacroGrid, SlantedExtrusionsAreFaceToFace, ()) { check_random(testing::slanted_extrusion_device(), conform); }
 RC_GTEST_PROP(MacroGrid, PyramidsAreFaceToFace, ()) { check_random(testing::pyramid_device(), conform); }
 RC_GTEST_PROP(MacroGrid, SlantedExtrusionFacesAreNested, ()) { check_random(testing::slanted_extrusion_device(), nested); }
 RC_GTEST_PROP(MacroGrid, PyramidFacesAreNested, ()) { check_random(testing::pyramid_device(), nested); }
 
-TEST(MacroGrid, ABrickBesideAPrismTriangleIsNotFaceToFace) {
-  // The shrunk counterexample of FIT-CONFORM for slanted extrusions: an oxide extruded along x over
-  // [0, 1] whose (y, z) polygon has the slanted side (2, 0) - (1, 1), and a box beyond its end face
-  // x = 1. In the cell [1, 2] x [1, 2] x [0, 1] the box is one brick; in the cell before it the oxide is
-  // the prism under the slanted side. The brick's square face x = 1 meets the prism's triangle and, in
-  // its other half, nothing: the cut patterns decompose every cell on its own.
+// The shrunk counterexample of FIT-CONFORM for slanted extrusions before the diagonal cuts: an oxide
+// extruded along x over [0, 1] whose (y, z) polygon has the slanted side (2, 0) - (1, 1), and a box beyond
+// its end face x = 1. In the cell [1, 2] x [1, 2] x [0, 1] the box is one brick; in the cell before it
+// the oxide is the prism under the slanted side. The cut patterns decompose every cell on its own, so
+// the brick's square face x = 1 meets the prism's triangle in one half and nothing in the other.
+Device brick_beside_a_prism_triangle() {
   Device d;
   d.regions = {Region{"oxide", "Oxide", Extrusion_shape{0, 0, 1, {{0, 0}, {2, 0}, {1, 1}, {0, 1}}}, {}},
                Region{"substrate", "Silicon", Box_shape{{0, 0, -2}, {1, 2, 0}}, {}},
                Region{"end", "Oxide", Box_shape{{1, 0, 0}, {2, 2, 1}}, {}}};
+  return d;
+}
+
+TEST(MacroGrid, ABrickBesideAPrismTriangleIsCutAlongItsDiagonal) {
+  const Device d = brick_beside_a_prism_triangle();
   const Macro_grid g = fit_device(d);
-  const auto violation = testing::face_to_face_violation(g);
+  EXPECT_EQ(testing::face_to_face_violation(g), std::nullopt);
+  EXPECT_EQ(testing::inside_violation(d, g), std::nullopt);
+  EXPECT_EQ(testing::boundary_faces_violation(d, g), std::nullopt);
+  // Without the cuts the grid is nested but not face to face: the brick against the triangle.
+  Macro_grid uncut = g;
+  uncut.elements.clear();
+  for (const auto& m : g.elements) {
+    const bool is_cut_brick = m.element.type == Element_type::prism && d.regions[m.region].name == "end";
+    if (!is_cut_brick) uncut.elements.push_back(m);
+    else if (uncut.elements.empty() || uncut.elements.back().element.box != m.element.box ||
+             uncut.elements.back().element.type != Element_type::brick)
+      uncut.elements.push_back({Element{Element_type::brick, 0, m.element.box}, m.region});
+  }
+  const auto violation = testing::face_to_face_violation(uncut);
   ASSERT_TRUE(violation.has_value());
   EXPECT_NE(violation->find("brick"), std::string::npos) << *violation;
   EXPECT_NE(violation->find("prism"), std::string::npos) << *violation;
-  EXPECT_EQ(testing::nested_faces_violation(g), std::nullopt);
-  EXPECT_EQ(testing::inside_violation(d, g), std::nullopt);
-  EXPECT_EQ(testing::boundary_faces_violation(d, g), std::nullopt);
+  EXPECT_EQ(testing::nested_faces_violation(uncut), std::nullopt);
+  // The cut is the one the grid needs: cutting the bricks again changes nothing.
+  auto elements = g.elements;
+  EXPECT_EQ(cut_bricks_along_neighbour_diagonals(elements), 0u);
+  EXPECT_EQ(cut_bricks_along_neighbour_diagonals(uncut.elements), 1u);
+  EXPECT_EQ(uncut.elements, g.elements);
 }
 
 TEST(MacroGrid, EveryExampleSatisfiesTheThreeProperties) {

@@ -51,7 +51,8 @@ struct Pipeline_result {
 
 /// Balance, Algorithm 3 and the mesh on a refined forest over `roots` (small limits: Algorithm 3 can
 /// grow a forest far, docs/tessellate.md, "Limits").
-inline Pipeline_result tessellate(Forest& forest, const Lattice_frame& frame, const std::vector<Forest::Root>& roots) {
+inline Pipeline_result tessellate(Forest& forest, const Lattice_frame& frame, const std::vector<Forest::Root>& roots,
+                                  std::vector<std::string> region_names = {"r0", "r1"}) {
   balance_synchronous(forest);
   Tessellation_cache cache;
   Pipeline_result r;
@@ -64,7 +65,7 @@ inline Pipeline_result tessellate(Forest& forest, const Lattice_frame& frame, co
     r.limit_reached = true;
     return r;
   }
-  r.mesh = assemble_mesh(forest, frame, cache, {"r0", "r1"});
+  r.mesh = assemble_mesh(forest, frame, cache, std::move(region_names));
   for (const Node_index leaf : forest.leaves()) r.leaf_cell_counts.push_back(cache.get(leaf_key(forest, frame, leaf)).cells.size());
   Rational total = 0;
   for (const auto& root : roots) {

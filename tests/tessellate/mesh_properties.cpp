@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "../support/generators.hpp"
 #include "../support/pipeline.hpp"
 #include "metree/check.hpp"
 
@@ -20,9 +21,8 @@ using namespace metree::testing;
 /// TESS-4 keeps the generator's full depth, the others trade depth for time (docs/tessellate.md).
 constexpr int shallow_steps = 5;
 
-void check_admissible(const Pipeline_case& c) {
-  RC_TAG(c.shape.shape);
-  const Pipeline_result r = run_pipeline(c);
+void check_report(const Pipeline_result& r, bool limit_allowed = true) {
+  RC_ASSERT(limit_allowed || !r.limit_reached);
   if (r.limit_reached) {
     RC_TAG("Algorithm 3 reached its limit");
     return;
@@ -34,6 +34,11 @@ void check_admissible(const Pipeline_case& c) {
   for (const auto& v : report.voronoi.violations) RC_FAIL(check::describe(r.mesh, v));
 }
 
+void check_admissible(const Pipeline_case& c) {
+  RC_TAG(c.shape.shape);
+  check_report(run_pipeline(c));
+}
+
 // TESS-4 (Definitions 3, 4, Theorem 8): after Algorithm 3, on one brick, prism or pyramid (any
 // orientation), 2 x 2 x 1 bricks, two prisms or three pyramids, with random refinements and edge ratios:
 // a conforming mesh - positive volumes that sum to each region's exact volume and to the domain's, no
@@ -42,6 +47,32 @@ void check_admissible(const Pipeline_case& c) {
 // circumsphere is empty of all mesh points (global Delaunay), every boundary and interface face passes
 // the diametral-sphere test against all mesh points, and no Voronoi vertex lies outside its region.
 RC_GTEST_PROP(Tessellation, TheMeshIsConformingDelaunayWithNoVoronoiVertexOutside, ()) { check_admissible(*pipeline_case()); }
+
+// TESS-9: fitted devices with slanted sides (the cut patterns' prisms, and bricks cut along their
+// neighbours' diagonals so that the macro-grid is face to face, docs/geometry.md), refined at random:
+// Algorithm 3 settles within the small limits of tests/support/pipeline.hpp (40 loops, 20,000 points) and
+// the mesh is admissible as in TESS-4. With the cuts switched off, 21 of 300 cases ran into those limits
+// (Algorithm 3 kept inserting points and refining next to the nested faces).
+RC_GTEST_PROP(Tessellation, FittedSlantedDevicesMeshAdmissibly, ()) {
+  const Device device = *slanted_extrusion_device();
+  Fit_options options;
+  options.grid.max_lines_per_axis = 16;
+  options.max_macro_elements = 40;
+  std::optional<Macro_grid> grid;
+  try {
+    grid = fit_device(device, options);
+  } catch (const Limit_error&) {
+    RC_DISCARD("the fit reached its small limits");
+  }
+  RC_TAG(grid->elements.size() < 10 ? "under 10 macro-elements" : "10 to 40");
+  std::vector<Forest::Root> roots;
+  for (const auto& m : grid->elements) roots.push_back({m.element, m.region});
+  Forest forest(roots);
+  apply_steps(forest, *random_steps(shallow_steps), 3);
+  std::vector<std::string> names;
+  for (const auto& region : device.regions) names.push_back(region.name);
+  check_report(tessellate(forest, grid->frame, roots, names), false);
+}
 
 // TESS-5: every leaf is splittable after Algorithm 3 (assemble_mesh throws otherwise), and the counts
 // add up: the points added are the points of the mesh beyond those before smoothing.

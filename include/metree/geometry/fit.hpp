@@ -39,6 +39,12 @@ struct Macro_grid {
   int grid_passes = 0;
 };
 
+/// Cuts every brick whose square face meets a neighbour's triangle (the neighbour's cell is cut along a
+/// diagonal of that face, FIT-NESTED) into the two prisms of that diagonal, and so on along the column,
+/// until no brick meets a triangle; a brick asked for two different cuts stays. Returns the bricks cut.
+/// fit_device ends with it (docs/geometry.md, "Face to face").
+std::size_t cut_bricks_along_neighbour_diagonals(std::vector<Macro_element>& elements);
+
 /// The macro-grid of a valid device (run validate_device first).
 /// \throws Device_error (E0601) for a cell part that no macro-elements can fill, naming region and
 ///         cell; Limit_error for the grid line or element limits; Input_error for unfittable faces.

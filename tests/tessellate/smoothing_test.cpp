@@ -1,0 +1,55 @@
+// Algorithm 3's rules on hand-made forests whose outcome can be worked out on paper (smoothing.cpp).
+#include <gtest/gtest.h>
+
+#include "metree/balance.hpp"
+#include "metree/check.hpp"
+#include "metree/tessellate.hpp"
+
+namespace metree {
+namespace {
+
+Node_index leaf_with_corner(const Forest& forest, const Lattice_point& min) {
+  for (const auto leaf : forest.leaves())
+    if (forest.node(leaf).element.box.min == min) return leaf;
+  ADD_FAILURE() << "no leaf has its lower corner at " << to_string(min);
+  return no_node;
+}
+
+// One brick of 32 x 1024 x 100, split across x into A (x < 16) and B, and A's lower half split across z
+// again. Balance then splits B across z, and B's lower half B1 (16 x 1024 x 50) sees the midpoints of A's
+// second split on its face x = 16: its face x = 32 has a diametral sphere of radius^2 512^2 + 25^2, which
+// holds those midpoints at distance^2 16^2 + 512^2 (Theorem 4 fails: 16 < 25). No single midpoint mends
+// that, and refining B1 across z within the tree's depth gives two regular bricks (rule 2), where
+// inserting all its edge midpoints (rule 3) would have put points on the edges of every neighbour.
+TEST(Smoothing, ALeafIsRefinedAcrossTheAxisThatSettlesIt) {
+  const Lattice_frame frame({std::vector<Rational>{0, 32}, std::vector<Rational>{0, 1024}, std::vector<Rational>{0, 100}},
+                            20);
+  const Lattice_coordinate n = frame.coordinate(0, 1);  // one cell per axis: 2^20 lattice steps
+  Forest forest({{Element{Element_type::brick, 0, Lattice_box{frame.corner(0, 0, 0), frame.corner(1, 1, 1)}}, 0}});
+  forest.refine(0, Axis_set::of(0));
+  forest.refine(leaf_with_corner(forest, {{0, 0, 0}}), Axis_set::of(2));
+  forest.refine(leaf_with_corner(forest, {{0, 0, 0}}), Axis_set::of(2));
+  balance_synchronous(forest);
+  const Node_index b1 = leaf_with_corner(forest, {{n / 2, 0, 0}});
+  ASSERT_EQ(forest.node(b1).element.box.max[2], n / 2) << "balance splits B across z once";
+  Tessellation_cache cache;
+  ASSERT_FALSE(cache.get(leaf_key(forest, frame, b1)).well_shaped());
+
+  const Smoothing_statistics stats = make_leaves_splittable(forest, frame, cache);
+  EXPECT_EQ(stats.points_inserted, 0u);
+  EXPECT_EQ(stats.settling_refinements, 1u);
+  EXPECT_EQ(stats.refinements, 1u);
+  EXPECT_EQ(stats.loops, 2u);
+  EXPECT_EQ(forest.leaves().size(), 6u);
+  // Six regular bricks: A's three and B's three, face to face.
+  const Mesh mesh = assemble_mesh(forest, frame, cache, {"r0"});
+  EXPECT_EQ(mesh.cells.size(), 6u);
+  for (const Cell& cell : mesh.cells) EXPECT_EQ(cell.type, Cell_type::hexahedron);
+  check::Conformity_options volumes;
+  volumes.region_volumes[0] = Rational(32 * 1024 * 100);
+  volumes.domain_volume = Rational(32 * 1024 * 100);
+  EXPECT_TRUE(check::check_mesh(mesh, volumes).admissible());
+}
+
+}  // namespace
+}  // namespace metree
