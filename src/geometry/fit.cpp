@@ -150,6 +150,10 @@ Macro_grid fit_device(const Device& device, const Fit_options& options) {
     return -1;
   };
 
+  const auto too_many_elements = [&] {
+    throw Limit_error("more than " + std::to_string(options.max_macro_elements) +
+                      " macro-elements (raise --max-macro-elements)");
+  };
   const auto& X = grid.lines;
   std::vector<Diagnostic> refused;
   for (std::size_t i = 0; i + 1 < X[0].size(); ++i)
@@ -200,18 +204,14 @@ Macro_grid fit_device(const Device& device, const Fit_options& options) {
             continue;
           }
           for (const auto& [type, orientation] : *pieces) {
-            if (result.elements.size() >= options.max_macro_elements)
-              throw Limit_error("more than " + std::to_string(options.max_macro_elements) +
-                                " macro-elements (raise --max-macro-elements)");
+            if (result.elements.size() >= options.max_macro_elements) too_many_elements();
             result.elements.push_back({Element{type, static_cast<std::uint8_t>(orientation), box}, static_cast<std::uint32_t>(r)});
           }
         }
       }
   if (!refused.empty()) throw Device_error(std::move(refused));
   cut_bricks_along_neighbour_diagonals(result.elements);
-  if (result.elements.size() > options.max_macro_elements)
-    throw Limit_error("more than " + std::to_string(options.max_macro_elements) +
-                      " macro-elements (raise --max-macro-elements)");
+  if (result.elements.size() > options.max_macro_elements) too_many_elements();
   return result;
 }
 

@@ -16,6 +16,7 @@
 //      does not deepen its tree beyond the depth the tree had before smoothing;
 //   5. else across its longest axes within max_depth; else a Limit_error.
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -121,23 +122,23 @@ Axis_set axes_to_refine(const Forest_node& node, const Leaf_key& key, int tree_d
   return {};
 }
 
-// Whether refining the leaf across these closed axes gives children that are all splittable, on the
-// forest's points and the children's corners (the points the refinement would enter).
-bool children_splittable(const Forest& forest, const Lattice_frame& frame, const Element& element, Axis_set axes,
-                         Tessellation_cache& cache) {
+// The number of children, if refining the leaf across these closed axes gives children that are all
+// splittable, on the forest's points and the children's corners (the points the refinement would enter).
+std::optional<std::size_t> splittable_children(const Forest& forest, const Lattice_frame& frame, const Element& element,
+                                               Axis_set axes, Tessellation_cache& cache) {
   Children children;
   try {
     children = split(element, axes);
   } catch (const Limit_error&) {
-    return false;  // an odd extent: the lattice resolution is exhausted
+    return std::nullopt;  // an odd extent: the lattice resolution is exhausted
   }
   std::set<Lattice_point> corners;
   for (const auto& child : children)
     for (const auto& v : vertices(child)) corners.insert(v);
   const auto is_point = [&](const Lattice_point& q) { return forest.contains_point(q) || corners.count(q) != 0; };
   for (const auto& child : children)
-    if (!cache.get(element_key(child, frame, is_point)).splittable()) return false;
-  return true;
+    if (!cache.get(element_key(child, frame, is_point)).splittable()) return std::nullopt;
+  return children.size();
 }
 
 // Rule 2: the refinement whose children are all splittable at once ("refinement across the problematic
@@ -156,11 +157,12 @@ Axis_set settling_refinement(const Forest& forest, const Lattice_frame& frame, c
     const Axis_set axes = smallest_closed_superset(node.element, Axis_set::of(a));
     if (!fits_depth(node, axes, limit)) continue;
     if (std::any_of(working.begin(), working.end(), [&](const Candidate& c) { return c.axes == axes; })) continue;
-    if (!children_splittable(forest, frame, node.element, axes, cache)) continue;
+    const auto children = splittable_children(forest, frame, node.element, axes, cache);
+    if (!children) continue;
     std::int64_t extent = 0;
     for (int b = 0; b < 3; ++b)
       if (axes.contains(b)) extent = std::max(extent, key.half_extents[static_cast<std::size_t>(b)]);
-    working.push_back({axes, split(node.element, axes).size(), extent});
+    working.push_back({axes, *children, extent});
   }
   if (working.empty()) return {};
   const auto best = *std::min_element(working.begin(), working.end(), [](const Candidate& x, const Candidate& y) {
@@ -171,8 +173,8 @@ Axis_set settling_refinement(const Forest& forest, const Lattice_frame& frame, c
     if (c.children == best.children && c.extent == best.extent) chosen = chosen | c.axes;
   if (chosen == best.axes) return chosen;
   chosen = smallest_closed_superset(node.element, chosen);
-  return fits_depth(node, chosen, limit) && children_splittable(forest, frame, node.element, chosen, cache) ? chosen
-                                                                                                           : Axis_set{};
+  return fits_depth(node, chosen, limit) && splittable_children(forest, frame, node.element, chosen, cache) ? chosen
+                                                                                                            : Axis_set{};
 }
 
 std::vector<Node_index> roots_of_nodes(const Forest& forest) {
