@@ -55,6 +55,13 @@ struct Leaf_key {
   friend bool operator==(const Leaf_key&, const Leaf_key&) = default;
 };
 
+/// The position p of a leaf in the leaf's image under the cube symmetry s: offsets o'_i = o_{p(i)},
+/// mirrored (2 - o) where axis i flips (Cube_symmetry's convention).
+Leaf_position image_position(Leaf_position p, Cube_symmetry s);
+/// The key of the leaf's image under s: its points moved by image_position, its half-extents permuted
+/// alike (h'_i = h_{p(i)}).
+Leaf_key image_key(const Leaf_key& key, Cube_symmetry s);
+
 struct Leaf_key_hash {
   std::size_t operator()(const Leaf_key& key) const noexcept;
 };
@@ -81,8 +88,10 @@ struct Leaf_tessellation {
   std::vector<Leaf_cell> cells;
   std::vector<Leaf_hull_violation> violations;
   /// Delaunay cells that no cut by the rule turns into final cells while keeping their quadrilaterals
-  /// whole (a cube without one corner: all its vertices lie on quadrilaterals); their final cells are
-  /// missing from `cells`.
+  /// whole (a cube without one corner: all its vertices lie on quadrilaterals), here or in an image of
+  /// the leaf under a cube symmetry (the rule follows the lattice order, which the symmetry changes):
+  /// so that being splittable does not depend on the leaf's orientation. Where no cut exists here, the
+  /// cell's final cells are missing from `cells`.
   std::vector<std::vector<Leaf_position>> uncut_cells;
   /// The edges of the subdivision's polygons on the leaf's hull, each as (smaller, larger) position;
   /// sorted. A neighbour's leaf edge that runs across this leaf's face must be one of them, or the two

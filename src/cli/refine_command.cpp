@@ -27,7 +27,8 @@ int run_refine(const Device_options& options, const Refinement_overrides& overri
                 << ", \"leaves\": " << c.leaves << ", \"points\": " << c.points << ", \"refine_splits\": " << refined.splits
                 << ", \"balance_splits\": " << balanced.splits << ", \"smoothing\": \"skipped\"}\n";
     else
-      std::cout << "device '" << device.name << "': " << grid.elements.size() << " macro-elements\n"
+      std::cout << "device '" << device.name << "': " << grid.elements.size() << " macro-elements"
+                << (overrides.isotropic ? " (isotropic refinement)" : "") << "\n"
                 << "refinement: " << refined.splits << " splits in " << refined.rounds << " rounds, "
                 << leaves_after_refinement << " leaves\n"
                 << "balance (" << overrides.balance << "): " << balanced.splits << " splits in " << balanced.passes

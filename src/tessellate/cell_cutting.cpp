@@ -7,7 +7,10 @@
 // through v are cut by the cone into triangles from v; v is therefore chosen on no quadrilateral, and
 // as the smallest vertex of every larger polygon through it, so that every face is cut by a rule that
 // depends only on the face's own vertices, the same rule the neighbour across it applies.
+// Whether such a v exists depends on the numbering, and so on the leaf's orientation:
+// cut_in_every_numbering asks it of the numberings of all the leaf's images under the cube symmetries.
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "leaf_geometry.hpp"
@@ -71,20 +74,29 @@ std::string cell_text(const std::vector<Point>& points, const std::vector<int>& 
   return "{" + s + "}";
 }  // for the messages of failed invariants
 
-}  // namespace
+// Whether `apex` may cone the cell when the points are numbered by `rank`: it lies on no quadrilateral,
+// and is the first vertex of every larger polygon through it (which the cone fans from the apex, and
+// the face rule fans from its first vertex).
+template <class Rank>
+bool admissible_apex(const std::vector<std::vector<int>>& faces, int apex, const Rank& rank) {
+  return std::all_of(faces.begin(), faces.end(), [&](const std::vector<int>& f) {
+    if (!contains(f, apex) || f.size() == 3) return true;
+    return f.size() >= 5 && std::all_of(f.begin(), f.end(), [&](int v) { return rank(apex) <= rank(v); });
+  });
+}
 
-std::vector<Final_cell> final_cells(const std::vector<Point>& points, const std::vector<int>& cell) {
-  const auto faces = hull_faces(points, cell);
+// The cell as one final cell, if its faces say it is a tetrahedron, pyramid, prism or hexahedron.
+std::optional<Final_cell> whole_cell(const std::vector<Point>& points, const std::vector<int>& cell,
+                                     const std::vector<std::vector<int>>& faces) {
   std::array<int, 3> by_size{};  // triangles, quadrilaterals, larger
   for (const auto& f : faces) ++by_size[std::min<std::size_t>(f.size(), 5) - 3];
   const auto n = cell.size();
-  std::vector<Final_cell> result;
-  if (n == 4) return {tetrahedron(points, cell[0], cell[1], cell[2], cell[3])};
+  if (n == 4) return tetrahedron(points, cell[0], cell[1], cell[2], cell[3]);
   if (n == 5 && by_size[1] == 1 && by_size[0] == 4 && by_size[2] == 0) {
     for (const auto& f : faces)
       if (f.size() == 4)
         for (const int v : cell)
-          if (!contains(f, v)) return {pyramid(f, v)};
+          if (!contains(f, v)) return pyramid(f, v);
   }
   const std::vector<int>* first_triangle = nullptr;
   const std::vector<int>* first_quad = nullptr;
@@ -97,20 +109,23 @@ std::vector<Final_cell> final_cells(const std::vector<Point>& points, const std:
     whole = {Cell_type::prism, extruded(cell, faces, *first_triangle)};
   else if (n == 8 && by_size[1] == 6 && by_size[0] == 0 && by_size[2] == 0)
     whole = {Cell_type::hexahedron, extruded(cell, faces, *first_quad)};
-  if (!whole.vertices.empty()) {
-    const auto& v = whole.vertices;
-    const bool ok = whole.type == Cell_type::prism ? positive(points, v[0], v[1], v[2], v[3])
-                                                   : positive(points, v[0], v[1], v[3], v[4]);
-    if (!ok) throw Internal_error("tessellate: a whole cell " + cell_text(points, cell) + " came out inverted");
-    return {whole};
-  }
+  if (whole.vertices.empty()) return std::nullopt;
+  const auto& v = whole.vertices;
+  const bool ok = whole.type == Cell_type::prism ? positive(points, v[0], v[1], v[2], v[3])
+                                                 : positive(points, v[0], v[1], v[3], v[4]);
+  if (!ok) throw Internal_error("tessellate: a whole cell " + cell_text(points, cell) + " came out inverted");
+  return whole;
+}
 
+}  // namespace
+
+std::vector<Final_cell> final_cells(const std::vector<Point>& points, const std::vector<int>& cell) {
+  const auto faces = hull_faces(points, cell);
+  if (auto whole = whole_cell(points, cell, faces)) return {*std::move(whole)};
+  const auto index = [](int v) { return v; };
   for (const int apex : cell) {  // cell is sorted: the smallest admissible vertex wins
-    const bool admissible = std::all_of(faces.begin(), faces.end(), [&](const std::vector<int>& f) {
-      if (!contains(f, apex)) return true;
-      return f.size() == 3 || (f.size() >= 5 && *std::min_element(f.begin(), f.end()) == apex);
-    });
-    if (!admissible) continue;
+    if (!admissible_apex(faces, apex, index)) continue;
+    std::vector<Final_cell> result;
     for (const auto& f : faces) {
       if (contains(f, apex)) continue;
       if (f.size() == 3) {
@@ -127,6 +142,16 @@ std::vector<Final_cell> final_cells(const std::vector<Point>& points, const std:
     return result;
   }
   return {};  // every vertex lies on a quadrilateral: no cut keeps the quadrilaterals whole
+}
+
+bool cut_in_every_numbering(const std::vector<Point>& points, const std::vector<int>& cell,
+                            const std::vector<std::vector<int>>& ranks) {
+  const auto faces = hull_faces(points, cell);
+  if (whole_cell(points, cell, faces)) return true;
+  return std::all_of(ranks.begin(), ranks.end(), [&](const std::vector<int>& rank) {
+    const auto by_rank = [&](int v) { return rank[static_cast<std::size_t>(v)]; };
+    return std::any_of(cell.begin(), cell.end(), [&](int apex) { return admissible_apex(faces, apex, by_rank); });
+  });
 }
 
 }  // namespace metree::tessellate_detail

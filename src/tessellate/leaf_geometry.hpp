@@ -36,4 +36,12 @@ struct Final_cell {
 /// corner, say): then no cut keeps every quadrilateral whole, and the leaf is not splittable.
 std::vector<Final_cell> final_cells(const std::vector<Point>& points, const std::vector<int>& cell);
 
+/// Whether final_cells' rule keeps the cell whole or cuts it under each of these numberings of the
+/// points (ranks[k][i]: the number of point i in numbering k). "Smallest" follows the lattice order,
+/// which a cube symmetry does not preserve: asked for the numberings of all 48 images of the leaf, this
+/// says whether every image of the leaf can be cut, so that being splittable is a property of the
+/// leaf's shape, not of its orientation (TESS-7).
+bool cut_in_every_numbering(const std::vector<Point>& points, const std::vector<int>& cell,
+                            const std::vector<std::vector<int>>& ranks);
+
 }  // namespace metree::tessellate_detail

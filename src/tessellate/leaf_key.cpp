@@ -117,6 +117,25 @@ const Position_tables& tables() {
 
 }  // namespace
 
+Leaf_position image_position(Leaf_position p, Cube_symmetry s) {
+  const auto o = leaf_position_offsets(p);
+  int image = 0;
+  for (int i = 2; i >= 0; --i) {
+    const int v = o[static_cast<std::size_t>(s.source_axis(i))];
+    image = 3 * image + (s.flips(i) ? 2 - v : v);
+  }
+  return static_cast<Leaf_position>(image);
+}
+
+Leaf_key image_key(const Leaf_key& key, Cube_symmetry s) {
+  Leaf_key image;
+  for (int i = 0; i < 3; ++i)
+    image.half_extents[static_cast<std::size_t>(i)] = key.half_extents[static_cast<std::size_t>(s.source_axis(i))];
+  for (Leaf_position p = 0; p < leaf_position_count; ++p)
+    if ((key.points >> p & 1u) != 0) image.points |= 1u << image_position(p, s);
+  return image;
+}
+
 std::size_t Leaf_key_hash::operator()(const Leaf_key& key) const noexcept {
   std::uint64_t h = key.points * 0x9e3779b97f4a7c15ULL;
   for (const auto e : key.half_extents) {

@@ -38,6 +38,19 @@ std::array<std::size_t, 4> spanning_vertices(const std::vector<Point>& points, c
           static_cast<std::size_t>(cell[d])};
 }
 
+// For each of the 48 cube symmetries, the numbers of the leaf's positions in the image leaf: the order
+// that the cut rule of final_cells follows there.
+std::vector<std::vector<int>> numberings_of_images(const std::vector<Leaf_position>& positions) {
+  std::vector<std::vector<int>> ranks;
+  for (int index = 0; index < 48; ++index) {
+    const Cube_symmetry s = Cube_symmetry::from_index(index);
+    std::vector<int> rank;
+    for (const auto p : positions) rank.push_back(image_position(p, s));
+    ranks.push_back(std::move(rank));
+  }
+  return ranks;
+}
+
 }  // namespace
 
 Leaf_tessellation tessellate_leaf(const Leaf_key& key) {
@@ -73,10 +86,11 @@ Leaf_tessellation tessellate_leaf(const Leaf_key& key) {
   Leaf_tessellation result;
   std::set<std::array<Leaf_position, 2>> hull_edges;
   const auto subdivision = delaunay_subdivision(points);
+  const auto numberings = numberings_of_images(positions);
   for (const auto& cell : subdivision) {
     result.delaunay_cells.push_back(to_positions(cell));
     const auto pieces = final_cells(points, cell);
-    if (pieces.empty()) result.uncut_cells.push_back(to_positions(cell));
+    if (pieces.empty() || !cut_in_every_numbering(points, cell, numberings)) result.uncut_cells.push_back(to_positions(cell));
     for (const auto& final_cell : pieces) result.cells.push_back({final_cell.type, to_positions(final_cell.vertices)});
     for (const auto& face : hull_faces(points, cell)) {
       if (!on_hull(points, face)) continue;

@@ -25,7 +25,9 @@ set(mosfet ${PROJECT_SOURCE_DIR}/examples/mosfet.toml)
 add_test(NAME cli.refine.json COMMAND metree_cli refine ${mosfet} --json --max-size 0.5)
 set_tests_properties(cli.refine.json PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "^{\"device\": \"mosfet\", .*\"leaves\": [1-9][0-9]*, ")
-add_test(NAME cli.refine.isotropic COMMAND metree_cli refine ${mosfet} --isotropic --max-asinh-difference 100 --quiet)
+# Only the refinement is isotropic: Algorithm 3 on the octree is the same code as on every example
+# (cli.refine.*), and took 160 s of the test run here.
+add_test(NAME cli.refine.isotropic COMMAND metree_cli refine ${mosfet} --isotropic --max-asinh-difference 100 --no-smoothing --quiet)
 set_tests_properties(cli.refine.isotropic PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "\\(isotropic refinement\\)")
 foreach(case IN ITEMS "max_depth|--max-depth|2|max_depth 2 reached" "max_points|--max-points|500|max_points 500 reached")
   string(REPLACE "|" ";" fields "${case}")

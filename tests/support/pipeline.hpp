@@ -84,3 +84,15 @@ inline Pipeline_result run_pipeline(const Pipeline_case& c, const Rational& shif
 }
 
 }  // namespace metree::testing
+
+// Readable counterexamples: the roots, the refinement steps and the spacings, enough to replay a case.
+namespace metree::testing {
+inline void showValue(const Pipeline_case& c, std::ostream& os) {
+  os << c.shape.shape << ", roots:";
+  for (const auto& root : c.shape.roots) os << " " << to_string(root.element) << " in r" << root.region;
+  os << "\n  steps (choice, axes):";
+  for (const auto& [choice, bits] : c.steps) os << " (" << choice << ", " << bits << ")";
+  os << "\n  spacing (quarters, thirds):";
+  for (const auto& s : c.spacing) os << " (" << s[0] << ", " << s[1] << ")";
+}
+}  // namespace metree::testing

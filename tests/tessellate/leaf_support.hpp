@@ -58,3 +58,15 @@ inline rc::Gen<Leaf_key> random_leaf_key() {
 }
 
 }  // namespace metree::testing
+
+namespace metree {
+/// Readable counterexamples: the half-extents and the points as offsets in {0, 1, 2}^3.
+inline void showValue(const Leaf_key& key, std::ostream& os) {
+  os << "half-extents (" << key.half_extents[0] << ", " << key.half_extents[1] << ", " << key.half_extents[2] << "), points";
+  for (Leaf_position p = 0; p < leaf_position_count; ++p)
+    if ((key.points >> p & 1u) != 0) {
+      const auto o = leaf_position_offsets(p);
+      os << " " << o[0] << o[1] << o[2];
+    }
+}
+}  // namespace metree

@@ -209,5 +209,25 @@ RC_GTEST_PROP(Tessellation, InvariantUnderTheCubeSymmetries, ()) {
   RC_ASSERT(m.original.smoothing.loops == m.image.smoothing.loops);
 }
 
+// The case TESS-7 found (two prisms filling a cube, three refinements, y and z swapped): a cube leaf
+// was splittable in one orientation only (TESS-11), and Algorithm 3 went different ways from pass 6.
+TEST(Tessellation, TwoPrismsAndTheirImageWithYAndZSwappedMeshAlike) {
+  Pipeline_case c;
+  c.shape.shape = "two prisms";
+  const Lattice_box box{{{0, 0, 0}}, {{forest_cube_side, forest_cube_side, forest_cube_side}}};
+  c.shape.roots = {{Element{Element_type::prism, 5, box}, 0}, {Element{Element_type::prism, 6, box}, 1}};
+  c.steps = {{3, 6}, {0, 6}, {10, 4}};
+  c.spacing = {{{8, 1}, {8, 1}, {4, 1}}};
+  const Mirrored_meshes m = mirrored_meshes(c, Cube_symmetry::from({0, 2, 1}, 0));
+  ASSERT_FALSE(m.original.limit_reached);
+  ASSERT_FALSE(m.image.limit_reached);
+  std::set<Rational_point> mapped, image;
+  for (const auto& x : m.original.mesh.points) mapped.insert(m.map(x));
+  for (const auto& x : m.image.mesh.points) image.insert(x);
+  EXPECT_EQ(mapped.size(), image.size());
+  EXPECT_TRUE(mapped == image);
+  EXPECT_EQ(m.original.smoothing.loops, m.image.smoothing.loops);
+}
+
 }  // namespace
 }  // namespace metree

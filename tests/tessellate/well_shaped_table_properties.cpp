@@ -28,19 +28,7 @@ std::vector<table::Entry> all_entries() {
 // The representative's leaf in the orientation s: position offsets o'_i = o_{p(i)}, mirrored (2 - o)
 // where axis i flips, and the half-extents permuted alike, h'_i = h_{p(i)} (Cube_symmetry's convention).
 Leaf_key oriented_key(const table::Entry& e, Cube_symmetry s, const std::array<std::int64_t, 3>& h) {
-  Leaf_key key;
-  for (int i = 0; i < 3; ++i) key.half_extents[static_cast<std::size_t>(i)] = h[static_cast<std::size_t>(s.source_axis(i))];
-  for (Leaf_position p = 0; p < leaf_position_count; ++p) {
-    if ((e.pattern >> p & 1u) == 0) continue;
-    const auto o = leaf_position_offsets(p);
-    int image = 0;
-    for (int i = 2; i >= 0; --i) {
-      const int v = o[static_cast<std::size_t>(s.source_axis(i))];
-      image = 3 * image + (s.flips(i) ? 2 - v : v);
-    }
-    key.points |= 1u << image;
-  }
-  return key;
+  return image_key(Leaf_key{h, e.pattern}, s);
 }
 
 std::string hex(std::uint32_t mask) {
