@@ -1,5 +1,5 @@
 #pragma once
-// Small forests from bytes, shared by the forest and voronoi harnesses (fuzz/README.md, "forest").
+// Small forests from bytes, shared by the forest, balance and voronoi harnesses (fuzz/README.md, "forest").
 //
 // Layout: byte 0 shape: 0 brick, 1 prism, 2 pyramid, 3 2x2x1 bricks (regions by row), 4 a cube cut
 // into two prisms (regions 0, 1), 5 a cube cut into three pyramids; byte 1 orientation (0..23; modulo
@@ -65,6 +65,37 @@ inline std::vector<Forest::Root> decode_roots(fuzz::Byte_decoder& in) {
       break;
   }
   return roots;
+}
+
+/// The requests after the roots (at most `max_requests`): each a leaf (one byte, an index into the
+/// depth-first leaves modulo their number) and an axis set (one byte, 1..7). A request that would take
+/// the leaf past `max_level` along an axis of its closed set is skipped. Oracle: every refine splits
+/// across the smallest closed superset of its request.
+inline void apply_requests(fuzz::Byte_decoder& in, Forest& forest, int max_requests, int max_level) {
+  for (int step = 0; step < max_requests && !in.is_exhausted(); ++step) {
+    const auto leaves = forest.leaves();
+    const Node_index leaf = leaves[in.consume_byte() % leaves.size()];
+    const Axis_set requested = decode_axis_set(in, /*allow_empty=*/false);
+    const Element element = forest.node(leaf).element;
+    const Axis_set closed = smallest_closed_superset(element, requested);
+    bool deep = false;
+    for (int axis = 0; axis < 3; ++axis)
+      deep = deep || (closed.contains(axis) && forest.node(leaf).level[static_cast<std::size_t>(axis)] >= max_level);
+    if (deep) continue;
+    forest.refine(leaf, requested);
+    METREE_FUZZ_CHECK(forest.node(leaf).split_axes == closed, "refine splits across the smallest closed superset",
+                      to_string(element) + " asked for " + requested.to_string() + ", split across " +
+                          forest.node(leaf).split_axes.to_string());
+  }
+}
+
+/// Oracle: the leaves tile the roots (their exact volumes add up).
+inline void check_tiling(const Forest& forest, const std::vector<Forest::Root>& roots, const char* which) {
+  Rational total = 0, expected = 0;
+  for (const auto& root : roots) expected += volume(root.element);
+  for (const Node_index leaf : forest.leaves()) total += volume(forest.node(leaf).element);
+  METREE_FUZZ_CHECK(total == expected, "the leaves tile the roots",
+                    std::string(which) + ": leaf volume " + to_exact_string(total) + ", roots " + to_exact_string(expected));
 }
 
 }  // namespace fuzz

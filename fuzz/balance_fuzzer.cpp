@@ -1,0 +1,91 @@
+// Fuzz harness for the balance stage: Algorithm 2 (Section 4.4.1), three ways.
+//
+// The input decodes (fuzz/decode_forest.h) to a small forest of macro-elements that share whole faces
+// and a sequence of refinement requests, as for the forest harness; the forest is then balanced by the
+// work list (`balance`), the reference (`balance_reference`) and the synchronous passes
+// (`balance_synchronous`). Oracles, each aborting with a message: each balanced forest is 1-irregular
+// (overrefined_leaves, independent of the algorithms); balancing only splits leaves (the input's nodes
+// stay, with their elements, and its inner nodes unchanged); the work list and the reference produce the
+// identical forest, in as many rounds as passes; the leaves tile the roots (exact volumes); balancing
+// again changes nothing. Running out of lattice resolution cannot happen (roots of side 2^20, at most 6
+// requested levels per axis), so Limit_error is a failure here.
+//
+// Input layout (fuzz/README.md): that of the forest harness.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "decode.h"
+#include "decode_forest.h"
+#include "metree/balance.hpp"
+#include "metree/element.hpp"
+#include "metree/forest.hpp"
+#include "metree/kernel.hpp"
+
+namespace {
+
+using metree::Forest;
+using metree::Node_index;
+
+constexpr std::size_t max_input_size = 128;
+constexpr int max_requests = 32;
+constexpr int max_level = 6;
+
+void check_one_irregular(const Forest& forest, const char* which) {
+  const auto bad = metree::overrefined_leaves(forest);
+  METREE_FUZZ_CHECK(bad.empty(), "balance makes the forest 1-irregular",
+                    std::string(which) + ": leaf " + (bad.empty() ? std::string() : metree::to_string(forest.node(bad.front()).element)) +
+                        " has an edge bisected more than once");
+}
+
+// Balance appends children to leaves and touches nothing else.
+void check_only_splits(const Forest& before, const Forest& after, const char* which) {
+  METREE_FUZZ_CHECK(after.node_count() >= before.node_count(), "balance only splits leaves",
+                    std::string(which) + ": " + std::to_string(after.node_count()) + " nodes from " +
+                        std::to_string(before.node_count()));
+  for (Node_index n = 0; n < before.node_count(); ++n) {
+    const auto& old_node = before.node(n);
+    const auto& new_node = after.node(n);
+    const bool kept = old_node.is_leaf() ? new_node.element == old_node.element && new_node.parent == old_node.parent
+                                         : new_node == old_node;
+    METREE_FUZZ_CHECK(kept, "balance only splits leaves",
+                      std::string(which) + ": node " + std::to_string(n) + " " + metree::to_string(old_node.element) +
+                          " became " + metree::to_string(new_node.element) + " split across " +
+                          new_node.split_axes.to_string());
+  }
+}
+
+int run(const std::uint8_t* data, std::size_t size) {
+  if (size == 0 || size > max_input_size) return -1;
+  metree::fuzz::Byte_decoder in(data, size);
+  const auto roots = metree::fuzz::decode_roots(in);
+  Forest input(roots);
+  metree::fuzz::apply_requests(in, input, max_requests, max_level);
+
+  Forest forest = input, reference = input, synchronous = input;
+  const auto f = metree::balance(forest);
+  const auto r = metree::balance_reference(reference);
+  metree::balance_synchronous(synchronous);
+  check_one_irregular(forest, "balance");
+  check_one_irregular(reference, "balance_reference");
+  check_one_irregular(synchronous, "balance_synchronous");
+  check_only_splits(input, forest, "balance");
+  check_only_splits(input, synchronous, "balance_synchronous");
+  METREE_FUZZ_CHECK(forest.nodes() == reference.nodes(), "the work list equals the reference",
+                    std::to_string(forest.node_count()) + " nodes against " + std::to_string(reference.node_count()));
+  METREE_FUZZ_CHECK(f.passes == r.passes && f.splits == r.splits, "the work list needs as many rounds as passes",
+                    std::to_string(f.passes) + " rounds, " + std::to_string(r.passes) + " passes");
+  metree::fuzz::check_tiling(forest, roots, "balance");
+  metree::fuzz::check_tiling(synchronous, roots, "balance_synchronous");
+  const auto again = metree::balance(forest);
+  METREE_FUZZ_CHECK(again.splits == 0 && again.passes == 1, "balance is idempotent",
+                    std::to_string(again.splits) + " splits in a second balance");
+  return 0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return metree::fuzz::run_guarded(run, data, size);
+}
