@@ -5,7 +5,7 @@
 # With METREE_BUILD_FUZZERS (clang only): <stage>_fuzzer, the libFuzzer binary, with AddressSanitizer
 # and UBSan; the library is then compiled with coverage instrumentation (-fsanitize=fuzzer-no-link) and
 # the same sanitizers, so libFuzzer is guided by the library's branches, not just the harness's.
-set(metree_fuzz_stages element kernel geometry forest balance tessellate voronoi check io)
+set(metree_fuzz_stages element kernel geometry forest balance tessellate voronoi check io solve)
 
 if(METREE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

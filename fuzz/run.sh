@@ -22,7 +22,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/metree-fuzz.XXXXXX") || exit 1
 
 # Longest input per harness: element inputs are a few dozen bytes; number texts reach the parser's
 # 4096-character limit.
-declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [forest]=128 [balance]=128 [tessellate]=64 [voronoi]=64 [check]=256 [io]=8192)
+declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [forest]=128 [balance]=128 [tessellate]=64 [voronoi]=64 [check]=256 [io]=8192 [solve]=512)
 
 # UBSan reports become crashes. ASan's leak checker stays off (GMP keeps its allocations); a small
 # quarantine and short allocation stacks make the GMP-heavy element harness about 2.5 times faster.
@@ -30,7 +30,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_sta
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:quarantine_size_mb=32:malloc_context_size=2}
 
 found=0
-for stage in element kernel geometry forest balance tessellate voronoi check io; do
+for stage in element kernel geometry forest balance tessellate voronoi check io solve; do
   binary=$build_dir/fuzz/${stage}_fuzzer
   if [ ! -x "$binary" ]; then
     echo "error: $binary not found: configure $build_dir with -DMETREE_BUILD_FUZZERS=ON and build it" >&2
