@@ -89,8 +89,11 @@ RC_GTEST_PROP(Tessellation, SmoothingCountsAddUp, ()) {
 RC_GTEST_PROP(Tessellation, TranslationInvariantAndDeterministic, ()) {
   const Pipeline_case c = *pipeline_case(shallow_steps);
   const Rational shift = make_rational(*rc::gen::inRange(-50, 50), *rc::gen::inRange(1, 9));
-  const Pipeline_result a = run_pipeline(c), b = run_pipeline(c, shift), again = run_pipeline(c);
+  // A case that reaches Algorithm 3's limits is the slowest kind (up to 20,000 points): discard it
+  // before the second and third runs (one CI run spent 474 s here when all three came first).
+  const Pipeline_result a = run_pipeline(c);
   RC_PRE(!a.limit_reached);
+  const Pipeline_result b = run_pipeline(c, shift), again = run_pipeline(c);
   RC_ASSERT(b.limit_reached == a.limit_reached);
   RC_ASSERT(a.mesh == again.mesh);
   RC_ASSERT(a.mesh.cells == b.mesh.cells);
