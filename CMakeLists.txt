@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_subdirectory(src)
+add_subdirectory(testing)  # shared by the tests and the fuzz harnesses' replays
 
 # Always: the fuzz corpus replays are tests in every build tree, the fuzz preset's included.
 enable_testing()

@@ -6,6 +6,10 @@
 #include "metree/forest.hpp"
 #include "stopwatch.hpp"
 
+using namespace metree::geometry;
+using namespace metree::forest;
+using namespace metree::balance;
+
 namespace metree::bench {
 namespace {
 

@@ -6,6 +6,8 @@
 #include "metree/forest/forest.hpp"
 
 namespace metree::bench {
+using namespace metree::forest;
+
 
 /// `roots` holds unrefined macro-elements on a tensor grid of unit cells of lattice side 2^20 (the
 /// benchmark's unit-cube brick). Prints leaves, points, seconds and the ratio anisotropic : isotropic.

@@ -15,6 +15,10 @@
 #include "p4est_replay.hpp"
 #include "stopwatch.hpp"
 
+using namespace metree::element;
+using namespace metree::forest;
+using namespace metree::balance;
+
 namespace {
 
 using namespace metree;

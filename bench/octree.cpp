@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
+using namespace metree::element;
+using namespace metree::forest;
+using namespace metree::balance;
+
 namespace metree::bench {
 
 std::uint64_t Rng::next() {

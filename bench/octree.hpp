@@ -10,6 +10,9 @@
 #include "metree/forest/forest.hpp"
 
 namespace metree::bench {
+using namespace metree::forest;
+using namespace metree::balance;
+
 
 /// The root's side in lattice units: depth 20 of the lattice, p4est's root length 2^19 times two.
 inline constexpr Lattice_coordinate root_side = Lattice_coordinate{1} << 20;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+using namespace metree::balance;
+
 namespace metree::bench {
 
 // octree.hpp halves lattice coordinates into p4est's: the roots must have the same depth budget.

@@ -8,6 +8,8 @@
 #include "stopwatch.hpp"
 
 namespace metree::bench {
+using namespace metree::balance;
+
 
 /// MPI (Debian's p4est is built with OpenMPI), libsc and p4est for the lifetime of the object; one
 /// process, so MPI only makes p4est's calls valid, it communicates nothing.

@@ -1,10 +1,12 @@
-# Compiler settings shared by every target of ours. Warnings are errors for our own code only:
-# third-party headers (CGAL, Boost, GMP, RapidCheck) come in as system headers. is
-# left out: gcc 12 reports false positives inside std::string as inlined from CLI11 at -O2.
+# Compiler settings shared by every target of ours; third-party headers (CGAL, Boost, GMP, RapidCheck)
+# come in as system headers. Warnings are errors only in the presets (CMAKE_COMPILE_WARNING_AS_ERROR in
+# CMakePresets.json: dev, ci, asan-ubsan, fuzz), never in a user's plain build: gcc 12 at -O3 reports
+# false -Wstringop-overflow and -Wrestrict warnings inside libstdc++, and a compiler's false warning must
+# not fail an ordinary `cmake -DCMAKE_BUILD_TYPE=Release` build.
 add_library(metree_warnings INTERFACE)
 target_compile_options(metree_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-  -Wunused -Woverloaded-virtual -Wformat=2 -Werror)
+  -Wunused -Woverloaded-virtual -Wformat=2)
 
 if(METREE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

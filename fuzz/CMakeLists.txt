@@ -3,8 +3,9 @@
 # Always: <stage>_fuzzer_replay, the harness with fuzz/replay_main.cpp, built by any compiler, runs the
 # committed corpus fuzz/corpus/<stage>/ as the ctest test fuzz.<stage>.replay (label "fuzz").
 # With METREE_BUILD_FUZZERS (clang only): <stage>_fuzzer, the libFuzzer binary, with AddressSanitizer
-# and UBSan; the library is then compiled with coverage instrumentation (-fsanitize=fuzzer-no-link) and
-# the same sanitizers, so libFuzzer is guided by the library's branches, not just the harness's.
+# and UBSan; the libraries (every stage's and metree_testing) are then compiled with coverage
+# instrumentation (-fsanitize=fuzzer-no-link) and the same sanitizers, so libFuzzer is guided by the
+# library's branches, not just the harness's.
 set(metree_fuzz_stages element kernel geometry forest balance tessellate voronoi check io solve)
 
 if(METREE_BUILD_FUZZERS)
@@ -15,8 +16,11 @@ if(METREE_BUILD_FUZZERS)
   set(metree_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # Every executable that links the instrumented library (the replays, the CLI, the tests of this build
   # tree) also links the sanitizer runtimes, which define the coverage callbacks as no-ops.
-  target_compile_options(metree PRIVATE -fsanitize=fuzzer-no-link ${metree_fuzz_sanitizers})
-  target_link_options(metree INTERFACE -fsanitize=address,undefined)
+  get_property(metree_library_targets GLOBAL PROPERTY METREE_LIBRARY_TARGETS)
+  foreach(library IN LISTS metree_library_targets)
+    target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${metree_fuzz_sanitizers})
+  endforeach()
+  target_link_options(metree_kernel INTERFACE -fsanitize=address,undefined)
 endif()
 
 # `metree_fuzzers` builds the libFuzzer binaries alone (what fuzz/run.sh runs), not the CLI and replays.
@@ -26,7 +30,7 @@ endif()
 
 foreach(stage IN LISTS metree_fuzz_stages)
   add_executable(${stage}_fuzzer_replay ${stage}_fuzzer.cpp replay_main.cpp)
-  target_link_libraries(${stage}_fuzzer_replay PRIVATE metree::metree metree_warnings)
+  target_link_libraries(${stage}_fuzzer_replay PRIVATE metree_testing metree_warnings)
   if(METREE_BUILD_FUZZERS)
     target_compile_options(${stage}_fuzzer_replay PRIVATE ${metree_fuzz_sanitizers})
   endif()
@@ -36,7 +40,7 @@ foreach(stage IN LISTS metree_fuzz_stages)
 
   if(METREE_BUILD_FUZZERS)
     add_executable(${stage}_fuzzer ${stage}_fuzzer.cpp)
-    target_link_libraries(${stage}_fuzzer PRIVATE metree::metree metree_warnings)
+    target_link_libraries(${stage}_fuzzer PRIVATE metree_testing metree_warnings)
     target_compile_options(${stage}_fuzzer PRIVATE -fsanitize=fuzzer ${metree_fuzz_sanitizers})
     target_link_options(${stage}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
     add_dependencies(metree_fuzzers ${stage}_fuzzer)

@@ -23,19 +23,21 @@
 #include "metree/forest.hpp"
 #include "metree/kernel.hpp"
 
+using namespace metree::forest;
+
 namespace {
 
-using metree::Forest;
-using metree::Node_index;
+using metree::forest::Forest;
+using metree::forest::Node_index;
 
 constexpr std::size_t max_input_size = 128;
 constexpr int max_requests = 32;
 constexpr int max_level = 6;
 
 void check_one_irregular(const Forest& forest, const char* which) {
-  const auto bad = metree::overrefined_leaves(forest);
+  const auto bad = metree::balance::overrefined_leaves(forest);
   METREE_FUZZ_CHECK(bad.empty(), "balance makes the forest 1-irregular",
-                    std::string(which) + ": leaf " + (bad.empty() ? std::string() : metree::to_string(forest.node(bad.front()).element)) +
+                    std::string(which) + ": leaf " + (bad.empty() ? std::string() : metree::element::to_string(forest.node(bad.front()).element)) +
                         " has an edge bisected more than once");
 }
 
@@ -50,8 +52,8 @@ void check_only_splits(const Forest& before, const Forest& after, const char* wh
     const bool kept = old_node.is_leaf() ? new_node.element == old_node.element && new_node.parent == old_node.parent
                                          : new_node == old_node;
     METREE_FUZZ_CHECK(kept, "balance only splits leaves",
-                      std::string(which) + ": node " + std::to_string(n) + " " + metree::to_string(old_node.element) +
-                          " became " + metree::to_string(new_node.element) + " split across " +
+                      std::string(which) + ": node " + std::to_string(n) + " " + metree::element::to_string(old_node.element) +
+                          " became " + metree::element::to_string(new_node.element) + " split across " +
                           new_node.split_axes.to_string());
   }
 }
@@ -64,9 +66,9 @@ int run(const std::uint8_t* data, std::size_t size) {
   metree::fuzz::apply_requests(in, input, max_requests, max_level);
 
   Forest forest = input, reference = input, synchronous = input;
-  const auto f = metree::balance(forest);
-  const auto r = metree::balance_reference(reference);
-  metree::balance_synchronous(synchronous);
+  const auto f = metree::balance::balance(forest);
+  const auto r = metree::balance::balance_reference(reference);
+  metree::balance::balance_synchronous(synchronous);
   check_one_irregular(forest, "balance");
   check_one_irregular(reference, "balance_reference");
   check_one_irregular(synchronous, "balance_synchronous");
@@ -78,7 +80,7 @@ int run(const std::uint8_t* data, std::size_t size) {
                     std::to_string(f.passes) + " rounds, " + std::to_string(r.passes) + " passes");
   metree::fuzz::check_tiling(forest, roots, "balance");
   metree::fuzz::check_tiling(synchronous, roots, "balance_synchronous");
-  const auto again = metree::balance(forest);
+  const auto again = metree::balance::balance(forest);
   METREE_FUZZ_CHECK(again.splits == 0 && again.passes == 1, "balance is idempotent",
                     std::to_string(again.splits) + " splits in a second balance");
   return 0;

@@ -38,6 +38,8 @@
 #include "metree/check.hpp"
 #include "metree/kernel/mesh.hpp"
 #include "metree/kernel/number.hpp"
+#include "metree/kernel/vector.hpp"
+
 
 namespace {
 
@@ -54,15 +56,11 @@ namespace check = metree::check;
 constexpr std::size_t max_input_size = 256;
 constexpr int max_mutations = 4;
 
-Point_3 at(const Mesh& mesh, std::uint32_t i) { return Point_3(mesh.points[i][0], mesh.points[i][1], mesh.points[i][2]); }
-
-std::string text(const Rational_point& p) {
-  return "(" + metree::to_exact_string(p[0]) + ", " + metree::to_exact_string(p[1]) + ", " + metree::to_exact_string(p[2]) + ")";
-}
+Point_3 at(const Mesh& mesh, std::uint32_t i) { return metree::to_point_3(mesh.points[i]); }
 
 std::string mesh_text(const Mesh& mesh) {
   std::string s = "points:";
-  for (std::size_t i = 0; i < mesh.points.size(); ++i) s += " " + std::to_string(i) + text(mesh.points[i]);
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) s += " " + std::to_string(i) + metree::to_exact_string(mesh.points[i]);
   s += "\ncells:";
   for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
     s += " " + std::to_string(c) + "[";
@@ -221,7 +219,7 @@ void check_theorem_4(const Mesh& mesh) {
       if (CGAL::side_of_bounded_sphere(a, b, c, at(mesh, p)) == CGAL::ON_BOUNDED_SIDE) expected.insert({key, p});
   }
   for (const check::Theorem_4_violation& v : check::theorem_4_violations(mesh).violations) {
-    const auto key = sorted(check::face_vertices(mesh, v.face));
+    const auto key = sorted(face_vertices(mesh, v.face));
     if (v.problem == check::Theorem_4_problem::flat_face) actual_flat.insert(key);
     else if (v.problem == check::Theorem_4_problem::point_inside) actual.insert({key, *v.point});
     else fail("Theorem 4: triangles are always concyclic", mesh_text(mesh) + "\n" + check::describe(mesh, v));

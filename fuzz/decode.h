@@ -25,6 +25,8 @@
 #include "metree/kernel/lattice.hpp"
 
 namespace metree::fuzz {
+using namespace metree::element;
+
 
 /// Prints "metree fuzz: oracle failed: <oracle>" and the details, then aborts (a crash to libFuzzer,
 /// a non-zero exit to ctest).

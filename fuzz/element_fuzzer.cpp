@@ -10,7 +10,7 @@
 //   byte 0          selector: 0, 1, 2 = brick, prism, pyramid (split sequence); 3 = raw element (validate)
 //   split sequence  orientation (1 byte), per axis x, y, z: min (3 bytes), extent mantissa (2), extent
 //                   exponent (1), symmetry index (1); then per split: axis set (1 byte, 0..7; 0 tests
-//                   the refusal of an empty set and reads nothing more), pair to test for overlap (1),
+//                   the refusal of an empty set and reads nothing more), an unused byte (1),
 //                   child to follow (1)
 //   raw element     type (1 byte, 0..3), orientation (1), per axis: min (1), max (1)
 #include <algorithm>
@@ -25,17 +25,21 @@
 #include <vector>
 
 #include "decode.h"
+#include "metree/testing/split_oracles.hpp"
 #include "metree/element.hpp"
 #include "metree/kernel.hpp"
+#include "metree/kernel/vector.hpp"
+
+using namespace metree::element;
 
 namespace {
 
-using metree::Axis_set;
-using metree::Children;
+using metree::element::Axis_set;
+using metree::element::Children;
 using metree::Convex_polytope;
-using metree::Cube_symmetry;
-using metree::Element;
-using metree::Element_type;
+using metree::element::Cube_symmetry;
+using metree::element::Element;
+using metree::element::Element_type;
 using metree::Lattice_point;
 using metree::Rational;
 using metree::Rational_point;
@@ -46,18 +50,13 @@ constexpr std::size_t max_input_size = 256;
 
 // ---- Descriptions for failure messages -----------------------------------------------------------
 
-std::string describe(const Rational_point& p) {
-  return "(" + metree::to_exact_string(p[0]) + ", " + metree::to_exact_string(p[1]) + ", " +
-         metree::to_exact_string(p[2]) + ")";
-}
-
 std::string describe(const std::vector<Rational_point>& points) {
   std::string s = "{";
-  for (const auto& p : points) s += (s.size() > 1 ? ", " : "") + describe(p);
+  for (const auto& p : points) s += (s.size() > 1 ? ", " : "") + metree::to_exact_string(p);
   return s + "}";
 }
 
-std::string describe(const Element& e) { return metree::to_string(e); }
+std::string describe(const Element& e) { return metree::element::to_string(e); }
 
 std::string describe_split(const Element& parent, Axis_set axes, const Children& children) {
   std::string s = "parent: " + describe(parent) + "\naxes:   " + axes.to_string() + "\nchildren:";
@@ -67,48 +66,11 @@ std::string describe_split(const Element& parent, Axis_set axes, const Children&
 
 // ---- Independent descriptions of the geometry ------------------------------------------------------
 
-std::vector<Rational_point> rational_vertices(const Element& e) {
-  std::vector<Rational_point> v;
-  for (const auto& p : metree::vertices(e)) v.push_back(metree::to_rational(p));
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-Rational_point average(const std::vector<Rational_point>& points) {
-  Rational_point c{0, 0, 0};
-  for (const auto& p : points)
-    for (std::size_t i = 0; i < 3; ++i) c[i] += p[i];
-  for (auto& x : c) x /= static_cast<long>(points.size());
-  return c;
-}
-
-// The points a child vertex may be (Section 3.3: "split along the edge midpoints"): a parent vertex,
-// the midpoint of a parent edge, the centre of a quadrilateral parent face, or the centre of the box.
-std::vector<Rational_point> admissible_child_vertices(const Element& parent) {
-  const auto& t = metree::topology(parent.type);
-  std::vector<Rational_point> v;
-  for (const auto& p : metree::vertices(parent)) v.push_back(metree::to_rational(p));
-  std::vector<Rational_point> admissible = v;
-  for (int k = 0; k < t.edge_count; ++k) {
-    const auto& edge = t.edges[static_cast<std::size_t>(k)];
-    admissible.push_back(average({v[edge[0]], v[edge[1]]}));
-  }
-  for (int f = 0; f < t.face_count; ++f) {
-    if (t.face_size[static_cast<std::size_t>(f)] != 4) continue;
-    std::vector<Rational_point> face;
-    for (int k = 0; k < 4; ++k) face.push_back(v[t.faces[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)]]);
-    admissible.push_back(average(face));
-  }
-  admissible.push_back(average({metree::to_rational(parent.box.min), metree::to_rational(parent.box.max)}));
-  std::sort(admissible.begin(), admissible.end());
-  return admissible;
-}
-
 // The axes along which the vertex set is symmetric under the reflection through the box centre,
 // computed from vertices() alone: all three for a brick, the extrusion axis of a prism, none for a
 // pyramid.
 Axis_set product_axes(const Element& e) {
-  auto v = metree::vertices(e);
+  auto v = metree::element::vertices(e);
   std::sort(v.begin(), v.end());
   unsigned bits = 0;
   for (int axis = 0; axis < 3; ++axis) {
@@ -168,7 +130,7 @@ bool has_odd_extent(const Element& e, Axis_set axes) {
 
 void check_shape(const Element& e, const std::string& context) {
   try {
-    metree::validate(e);
+    metree::element::validate(e);
   } catch (const metree::Input_error& error) {
     fail("every element is valid", context + "\n" + describe(e) + ": " + error.what());
   }
@@ -178,37 +140,30 @@ void check_shape(const Element& e, const std::string& context) {
                                                   : product.is_empty();
   METREE_FUZZ_CHECK(ok, "the vertices form the element's type",
                     context + "\n" + describe(e) + " has reflection axes " + product.to_string());
-  const auto expected = rational_vertices(e);
-  const auto polytope_vertices = metree::polytope(e).vertices();
+  const auto expected = metree::testing::sorted_rational_vertices(e);
+  const auto polytope_vertices = metree::element::polytope(e).vertices();
   METREE_FUZZ_CHECK(polytope_vertices == expected, "polytope(e).vertices() are the vertices of e",
                     context + "\n" + describe(e) + "\nvertices(e):          " + describe(expected) +
                         "\npolytope(e).vertices: " + describe(polytope_vertices));
-  const Rational exact = metree::volume(e), measured = metree::polytope(e).volume();
+  const Rational exact = metree::element::volume(e), measured = metree::element::polytope(e).volume();
   METREE_FUZZ_CHECK(exact == measured, "volume(e) is the volume of polytope(e)",
                     context + "\n" + describe(e) + "\nvolume(e) = " + metree::to_exact_string(exact) +
                         ", polytope(e).volume() = " + metree::to_exact_string(measured));
 }
 
 void check_closure(const Element& e, Axis_set axes) {
-  const bool closed = metree::is_closed_split(e, axes);
+  const bool closed = metree::element::is_closed_split(e, axes);
   METREE_FUZZ_CHECK(closed == is_closed_by_paper(e, axes), "is_closed_split follows Section 3.3",
                     describe(e) + " across " + axes.to_string() + ": is_closed_split says " +
                         (closed ? "closed" : "not closed"));
-  const Axis_set superset = metree::smallest_closed_superset(e, axes);
+  const Axis_set superset = metree::element::smallest_closed_superset(e, axes);
   const Axis_set expected = smallest_closed_superset_by_paper(e, axes);
   METREE_FUZZ_CHECK(superset == expected, "smallest_closed_superset is the least closed superset",
                     describe(e) + " across " + axes.to_string() + ": smallest_closed_superset says " +
                         superset.to_string() + ", Section 3.3 gives " + expected.to_string());
 }
 
-// Whether two boxes have disjoint interiors: some axis separates them.
-bool boxes_are_separated(const metree::Lattice_box& a, const metree::Lattice_box& b) {
-  for (int axis = 0; axis < 3; ++axis)
-    if (a.max[axis] <= b.min[axis] || b.max[axis] <= a.min[axis]) return true;
-  return false;
-}
-
-void check_children(const Element& parent, Axis_set axes, const Children& children, std::size_t chosen_pair) {
+void check_children(const Element& parent, Axis_set axes, const Children& children) {
   const std::string context = describe_split(parent, axes, children);
 
   std::array<int, 3> counts{0, 0, 0};
@@ -221,79 +176,43 @@ void check_children(const Element& parent, Axis_set axes, const Children& childr
 
   for (const auto& child : children) check_shape(child, context);
 
-  Rational total = 0;
-  for (const auto& child : children) total += metree::volume(child);
-  METREE_FUZZ_CHECK(total == metree::volume(parent), "the children's volumes sum to the parent's",
-                    context + "\nsum " + metree::to_exact_string(total) + ", parent " +
-                        metree::to_exact_string(metree::volume(parent)));
-
-  const Convex_polytope parent_polytope = metree::polytope(parent);
-  const auto admissible = admissible_child_vertices(parent);
-  for (std::size_t k = 0; k < children.size(); ++k) {
-    const auto child_vertices = rational_vertices(children[k]);
-    for (const auto& v : child_vertices) {
-      METREE_FUZZ_CHECK(metree::side_of(parent, v) <= 0, "every child vertex lies in the parent",
-                        context + "\nvertex " + describe(v) + " of child " + std::to_string(k) + " is outside");
-      METREE_FUZZ_CHECK(std::binary_search(admissible.begin(), admissible.end(), v),
-                        "every child vertex is a parent vertex, edge midpoint, quadrilateral face centre or the box centre",
-                        context + "\nvertex " + describe(v) + " of child " + std::to_string(k) + " is none of " +
-                            describe(admissible));
-    }
-    const auto clipped = parent_polytope
-                             .intersection(Convex_polytope::box(metree::to_rational(children[k].box.min),
-                                                                metree::to_rational(children[k].box.max)))
-                             .vertices();
-    METREE_FUZZ_CHECK(clipped == child_vertices, "every child is the parent clipped to the child's box",
-                      context + "\nchild " + std::to_string(k) + " has vertices " + describe(child_vertices) +
-                          "\nparent within its box has " + describe(clipped));
-  }
-
-  // Interiors pairwise disjoint. Each child lies in its box (its polytope's vertices are box corners,
-  // checked above), so two children whose boxes have disjoint interiors cannot overlap; the exact
-  // polytope test runs for every pair whose boxes do overlap, and for the one pair the input picks
-  // (`chosen_pair`, in row order), because it costs as much as all the other oracles together.
-  const std::size_t pair_count = children.size() * (children.size() - 1) / 2;
-  std::size_t pair = 0;
-  for (std::size_t a = 0; a < children.size(); ++a)
-    for (std::size_t b = a + 1; b < children.size(); ++b, ++pair) {
-      if (pair != chosen_pair % std::max<std::size_t>(pair_count, 1) &&
-          boxes_are_separated(children[a].box, children[b].box))
-        continue;
-      const Rational overlap = metree::polytope(children[a]).intersection(metree::polytope(children[b])).volume();
-      METREE_FUZZ_CHECK(overlap == 0, "the children's interiors are disjoint",
-                        context + "\nchildren " + std::to_string(a) + " and " + std::to_string(b) + " overlap in volume " +
-                            metree::to_exact_string(overlap));
-    }
+  // Tiling and closure (testing/split_oracles.hpp): volumes add up, children inside the parent with
+  // disjoint interiors, each the parent clipped to its sub-box, with admissible vertices only.
+  const std::span<const Element> pieces(children.data(), children.size());
+  const std::string tiling = metree::testing::check_tiling(parent, pieces);
+  METREE_FUZZ_CHECK(tiling.empty(), "the children tile the parent", context + "\n" + tiling);
+  const std::string closure = metree::testing::check_closure(parent, axes, pieces);
+  METREE_FUZZ_CHECK(closure.empty(), "the children are the parent's pieces in its sub-boxes", context + "\n" + closure);
 }
 
 // The split commutes with the cube symmetries acting on the lattice: transforming the element and the
 // axes, then splitting, gives the transformed children.
 void check_transformed(const Element& e, Cube_symmetry s, Axis_set axes, const Children* children) {
-  const Element image = metree::transformed(e, s);
+  const Element image = metree::element::transformed(e, s);
   const std::string context = describe(e) + " under symmetry " + std::to_string(s.index()) + " " + s.to_string() +
                               " is " + describe(image);
   METREE_FUZZ_CHECK(image.type == e.type, "transformed keeps the type", context);
   check_shape(image, context);
-  METREE_FUZZ_CHECK(metree::volume(image) == metree::volume(e), "transformed keeps the volume", context);
+  METREE_FUZZ_CHECK(metree::element::volume(image) == metree::element::volume(e), "transformed keeps the volume", context);
   std::vector<Lattice_point> expected;
-  for (const auto& p : metree::vertices(e)) expected.push_back(s.apply_to_lattice(p));
-  auto actual = metree::vertices(image);
+  for (const auto& p : metree::element::vertices(e)) expected.push_back(s.apply_to_lattice(p));
+  auto actual = metree::element::vertices(image);
   std::sort(expected.begin(), expected.end());
   std::sort(actual.begin(), actual.end());
   METREE_FUZZ_CHECK(actual == expected, "transformed maps the vertices by the symmetry", context);
 
   for (unsigned bits = 1; bits < 8; ++bits) {
     const Axis_set a(bits);
-    METREE_FUZZ_CHECK(metree::is_closed_split(image, s.push_axes(a)) == metree::is_closed_split(e, a),
+    METREE_FUZZ_CHECK(metree::element::is_closed_split(image, s.push_axes(a)) == metree::element::is_closed_split(e, a),
                       "is_closed_split commutes with the symmetries", context + "\naxes " + a.to_string());
-    METREE_FUZZ_CHECK(metree::smallest_closed_superset(image, s.push_axes(a)) ==
-                          s.push_axes(metree::smallest_closed_superset(e, a)),
+    METREE_FUZZ_CHECK(metree::element::smallest_closed_superset(image, s.push_axes(a)) ==
+                          s.push_axes(metree::element::smallest_closed_superset(e, a)),
                       "smallest_closed_superset commutes with the symmetries", context + "\naxes " + a.to_string());
   }
 
   std::optional<Children> image_children;
   try {
-    image_children = metree::split(image, s.push_axes(axes));
+    image_children = metree::element::split(image, s.push_axes(axes));
   } catch (const metree::Limit_error& error) {
     METREE_FUZZ_CHECK(children == nullptr, "split of the image reaches the depth limit iff split of the element does",
                       context + "\naxes " + axes.to_string() + ": " + error.what());
@@ -302,7 +221,7 @@ void check_transformed(const Element& e, Cube_symmetry s, Axis_set axes, const C
   METREE_FUZZ_CHECK(children != nullptr, "split of the image reaches the depth limit iff split of the element does",
                     context + "\naxes " + axes.to_string() + ": the image split, the element did not");
   std::vector<Element> expected_children, actual_children(image_children->begin(), image_children->end());
-  for (const auto& child : *children) expected_children.push_back(metree::transformed(child, s));
+  for (const auto& child : *children) expected_children.push_back(metree::element::transformed(child, s));
   std::sort(expected_children.begin(), expected_children.end());
   std::sort(actual_children.begin(), actual_children.end());
   METREE_FUZZ_CHECK(actual_children == expected_children, "split commutes with the symmetries",
@@ -312,8 +231,8 @@ void check_transformed(const Element& e, Cube_symmetry s, Axis_set axes, const C
 
 void check_empty_split_refused(const Element& e) {
   try {
-    (void)metree::split(e, Axis_set());
-  } catch (const metree::Unclosed_split_error&) {
+    (void)metree::element::split(e, Axis_set());
+  } catch (const metree::element::Unclosed_split_error&) {
     fail("split across no axes throws std::invalid_argument", describe(e) + ": threw Unclosed_split_error");
   } catch (const std::invalid_argument&) {
     return;
@@ -322,17 +241,17 @@ void check_empty_split_refused(const Element& e) {
 }
 
 // One split of `e` across `requested`; the children, or none at the depth limit.
-std::optional<Children> split_checked(const Element& e, Axis_set requested, Cube_symmetry s, std::size_t chosen_pair) {
+std::optional<Children> split_checked(const Element& e, Axis_set requested, Cube_symmetry s) {
   check_closure(e, requested);
-  const bool closed = metree::is_closed_split(e, requested);
-  const Axis_set superset = metree::smallest_closed_superset(e, requested);
+  const bool closed = metree::element::is_closed_split(e, requested);
+  const Axis_set superset = metree::element::smallest_closed_superset(e, requested);
   Axis_set axes = requested;
   std::optional<Children> children;
   try {
-    children = metree::split(e, requested);
+    children = metree::element::split(e, requested);
     METREE_FUZZ_CHECK(closed, "split throws Unclosed_split_error iff is_closed_split is false",
                       describe(e) + " across " + requested.to_string() + " split although not closed");
-  } catch (const metree::Unclosed_split_error& error) {
+  } catch (const metree::element::Unclosed_split_error& error) {
     METREE_FUZZ_CHECK(!closed, "split throws Unclosed_split_error iff is_closed_split is false",
                       describe(e) + " across " + requested.to_string() + ": " + error.what());
     METREE_FUZZ_CHECK(error.suggestion() == superset, "Unclosed_split_error suggests smallest_closed_superset",
@@ -344,7 +263,7 @@ std::optional<Children> split_checked(const Element& e, Axis_set requested, Cube
   }
   if (!children) {
     try {
-      children = metree::split(e, axes);
+      children = metree::element::split(e, axes);
     } catch (const metree::Limit_error& error) {
       METREE_FUZZ_CHECK(has_odd_extent(e, axes), "split reaches the depth limit iff a split extent is odd",
                         describe(e) + " across " + axes.to_string() + ": " + error.what());
@@ -354,7 +273,7 @@ std::optional<Children> split_checked(const Element& e, Axis_set requested, Cube
   }
   METREE_FUZZ_CHECK(!has_odd_extent(e, axes), "split reaches the depth limit iff a split extent is odd",
                     describe(e) + " across " + axes.to_string() + " split an odd extent");
-  check_children(e, axes, *children, chosen_pair);
+  check_children(e, axes, *children);
   check_transformed(e, s, axes, &*children);
   return children;
 }
@@ -376,21 +295,21 @@ void check_raw_element(const Element& e) {
   };
   if (valid) {
     try {
-      metree::validate(e);
+      metree::element::validate(e);
     } catch (const metree::Input_error& error) {
       fail("validate accepts every valid element", context + ": " + error.what());
     }
     check_shape(e, "raw element");
     return;
   }
-  refuses("validate", [&] { metree::validate(e); });
-  refuses("polytope", [&] { (void)metree::polytope(e); });
-  refuses("volume", [&] { (void)metree::volume(e); });
-  refuses("side_of", [&] { (void)metree::side_of(e, Rational_point{0, 0, 0}); });
-  refuses("split", [&] { (void)metree::split(e, Axis_set::all()); });
-  refuses("transformed", [&] { (void)metree::transformed(e, Cube_symmetry()); });
-  refuses("is_closed_split", [&] { (void)metree::is_closed_split(e, Axis_set::all()); });
-  refuses("smallest_closed_superset", [&] { (void)metree::smallest_closed_superset(e, Axis_set::of(0)); });
+  refuses("validate", [&] { metree::element::validate(e); });
+  refuses("polytope", [&] { (void)metree::element::polytope(e); });
+  refuses("volume", [&] { (void)metree::element::volume(e); });
+  refuses("side_of", [&] { (void)metree::element::side_of(e, Rational_point{0, 0, 0}); });
+  refuses("split", [&] { (void)metree::element::split(e, Axis_set::all()); });
+  refuses("transformed", [&] { (void)metree::element::transformed(e, Cube_symmetry()); });
+  refuses("is_closed_split", [&] { (void)metree::element::is_closed_split(e, Axis_set::all()); });
+  refuses("smallest_closed_superset", [&] { (void)metree::element::smallest_closed_superset(e, Axis_set::of(0)); });
 }
 
 int run(const std::uint8_t* data, std::size_t size) {
@@ -411,8 +330,10 @@ int run(const std::uint8_t* data, std::size_t size) {
       check_empty_split_refused(current);
       continue;
     }
-    const auto chosen_pair = in.consume_integral_in_range<std::size_t>(0, 27);  // 28 pairs of 8 children
-    const auto children = split_checked(current, requested, symmetry, chosen_pair);
+    // Once the pair of children whose overlap was tested exactly; now every pair whose boxes overlap is.
+    // The byte stays, so that the corpus decodes as before.
+    (void)in.consume_byte();
+    const auto children = split_checked(current, requested, symmetry);
     ++splits;
     if (!children) break;  // the depth limit: an accepted end
     current = (*children)[in.consume_integral_in_range<std::size_t>(0, children->size() - 1)];

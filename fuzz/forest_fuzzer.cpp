@@ -27,11 +27,14 @@
 #include "metree/forest.hpp"
 #include "metree/kernel.hpp"
 
+using namespace metree::element;
+using namespace metree::forest;
+
 namespace {
 
-using metree::Axis_set;
-using metree::Forest;
-using metree::Node_index;
+using metree::element::Axis_set;
+using metree::forest::Forest;
+using metree::forest::Node_index;
 
 constexpr std::size_t max_input_size = 128;
 constexpr int max_requests = 32;
@@ -41,38 +44,38 @@ constexpr int max_level = 6;
 // from the byte sum, min_size 1/8.
 void check_size_refinement(const std::vector<Forest::Root>& roots, unsigned byte_sum) {
   using metree::Rational;
-  metree::Macro_grid grid{metree::Lattice_frame({std::vector<Rational>{0, 1, 2}, std::vector<Rational>{0, 1, 2},
+  metree::geometry::Macro_grid grid{metree::Lattice_frame({std::vector<Rational>{0, 1, 2}, std::vector<Rational>{0, 1, 2},
                                                  std::vector<Rational>{0, 1}},
                                                 20),
                           {}, 0};
-  metree::Device device;
+  metree::geometry::Device device;
   for (const auto& root : roots) {
     grid.elements.push_back({root.element, root.region});
     while (device.regions.size() <= root.region)
-      device.regions.push_back({"r" + std::to_string(device.regions.size()), "m", metree::Box_shape{}, {}});
+      device.regions.push_back({"r" + std::to_string(device.regions.size()), "m", metree::geometry::Box_shape{}, {}});
   }
-  metree::Refinement_input input;
+  metree::geometry::Refinement_input input;
   for (std::size_t k = 0; k < 3; ++k) {
     input.limits.max_size[k] = metree::make_rational(1 + ((byte_sum >> (2 * k)) & 3), 4);
     input.limits.min_size[k] = metree::make_rational(1, 8);
   }
-  const metree::Refinement_criteria criteria(device, grid, input, metree::Doping_field(), {});
+  const metree::forest::Refinement_criteria criteria(device, grid, input, metree::forest::Doping_field(), {});
   Forest forest(roots);
-  metree::refine_forest(forest, criteria);
+  metree::forest::refine_forest(forest, criteria);
   for (Node_index n = 0; n < forest.node_count(); ++n) {
     const auto& node = forest.node(n);
-    const metree::Leaf_view view = criteria.view(node);
+    const metree::forest::Leaf_view view = criteria.view(node);
     const auto too_short = [&](int k) { return view.extent[static_cast<std::size_t>(k)] < 2 * *input.limits.min_size[static_cast<std::size_t>(k)]; };
     Axis_set asked;
     for (int k = 0; k < 3; ++k) {
       if (!(view.extent[static_cast<std::size_t>(k)] > *input.limits.max_size[static_cast<std::size_t>(k)])) continue;
-      const Axis_set closed = metree::smallest_closed_superset(node.element, Axis_set::of(k));
+      const Axis_set closed = metree::element::smallest_closed_superset(node.element, Axis_set::of(k));
       bool allowed = true;
       for (int j = 0; j < 3; ++j) allowed = allowed && !(closed.contains(j) && too_short(j));
       if (allowed) asked = asked | closed;
     }
     METREE_FUZZ_CHECK(node.split_axes == asked, "refinement splits exactly where the size limits ask",
-                      metree::to_string(node.element) + " split across " + node.split_axes.to_string() + ", asked " +
+                      metree::element::to_string(node.element) + " split across " + node.split_axes.to_string() + ", asked " +
                           asked.to_string());
   }
 }

@@ -21,13 +21,15 @@
 #include <string_view>
 #include <typeinfo>
 
-#include "../tests/geometry/macro_grid_oracles.hpp"
+#include "metree/testing/macro_grid_oracles.hpp"
 #include "decode.h"
 #include "metree/geometry/device_reader.hpp"
 #include "metree/geometry/fit.hpp"
 #include "metree/geometry/poly_reader.hpp"
 #include "metree/geometry/validation.hpp"
 #include "metree/kernel/decimal.hpp"
+
+using namespace metree::geometry;
 
 namespace {
 

@@ -1,6 +1,6 @@
 // Fuzz harness for the io readers (docs/io.md, docs/formats.md): any bytes end in a Mesh or an
 // Input_error whose message has the form `file:line: error[E10xx]: ...`, never a crash or another
-// exception. A mesh that is read must pass check::validate_mesh (the readers check every index), and
+// exception. A mesh that is read must pass validate_mesh (the readers check every index), and
 // survive the writers: MSH 4.1, MSH 2.2 and VTU read back with the same cells and regions, points.csv
 // gives back the same exact points. The writers may refuse only coordinates beyond the range of doubles.
 //
@@ -28,7 +28,7 @@ constexpr std::size_t max_input_size = 8192;
 bool same_topology(const Mesh& a, const Mesh& b) { return a.cells == b.cells && a.region_names == b.region_names && a.points.size() == b.points.size(); }
 
 void check_written(const Mesh& mesh) {
-  metree::check::validate_mesh(mesh);  // an Input_error here is a finding: run_guarded reports it below
+  metree::validate_mesh(mesh);  // an Input_error here is a finding: run_guarded reports it below
   for (auto version : {io::Msh_version::v4_1, io::Msh_version::v2_2})
     METREE_FUZZ_CHECK(same_topology(io::read_msh(io::write_msh(mesh, version), "again.msh"), mesh), "MSH write then read keeps cells and regions", "");
   METREE_FUZZ_CHECK(same_topology(io::read_vtu(io::write_vtu(mesh), "again.vtu"), mesh), "VTU write then read keeps cells and regions", "");

@@ -21,6 +21,8 @@
 #include "closure_derivation.hpp"
 #include "metree/element/split.hpp"
 
+using namespace metree::element;
+
 namespace {
 
 using namespace closure;
@@ -470,31 +472,31 @@ void prove_children(const Derivation& d) {
 // ---------------------------------------------------------------------------------------------------
 // TABLE-*: metree's split API against the derivation
 
-metree::Element_type library_type(Kind kind) {
+metree::element::Element_type library_type(Kind kind) {
   switch (kind) {
-    case Kind::brick: return metree::Element_type::brick;
-    case Kind::prism: return metree::Element_type::prism;
-    case Kind::pyramid: return metree::Element_type::pyramid;
+    case Kind::brick: return metree::element::Element_type::brick;
+    case Kind::prism: return metree::element::Element_type::prism;
+    case Kind::pyramid: return metree::element::Element_type::pyramid;
   }
-  return metree::Element_type::brick;
+  return metree::element::Element_type::brick;
 }
 
-std::string type_name(metree::Element_type t) { return metree::to_string(t); }
+std::string type_name(metree::element::Element_type t) { return metree::element::to_string(t); }
 
 /// A lattice box of the library and the per-axis affine map x -> (x - min) / extent onto the unit cube.
 struct Library_box {
-  metree::Lattice_box box;
+  metree::element::Lattice_box box;
 
   std::string text() const { return metree::to_string(box.min) + "-" + metree::to_string(box.max); }
   Rational unit(int axis, const Rational& x) const {
     return Rational((x - static_cast<long>(box.min[axis])) / static_cast<long>(box.extent(axis)));
   }
   Rational_point unit(const Rational_point& x) const { return {unit(0, x[0]), unit(1, x[1]), unit(2, x[2])}; }
-  Rational_point unit(const metree::Lattice_point& p) const { return unit(metree::to_rational(p)); }
+  Rational_point unit(const metree::Lattice_point& p) const { return unit(metree::element::to_rational(p)); }
   /// The element's vertices (metree::vertices) in the unit cube, sorted; `raw` counts them with repetitions.
-  Vertex_set unit_vertices(const metree::Element& e, std::size_t* raw = nullptr) const {
+  Vertex_set unit_vertices(const metree::element::Element& e, std::size_t* raw = nullptr) const {
     Vertex_set v;
-    for (const auto& p : metree::vertices(e)) v.push_back(unit(p));
+    for (const auto& p : metree::element::vertices(e)) v.push_back(unit(p));
     if (raw) *raw = v.size();
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -503,8 +505,8 @@ struct Library_box {
   Rational volume() const {
     return Rational(static_cast<long>(box.extent(0))) * static_cast<long>(box.extent(1)) * static_cast<long>(box.extent(2));
   }
-  metree::Element element(Kind kind, int orientation) const {
-    metree::Element e;
+  metree::element::Element element(Kind kind, int orientation) const {
+    metree::element::Element e;
     e.type = library_type(kind);
     e.orientation = static_cast<std::uint8_t>(orientation);
     e.box = box;
@@ -539,19 +541,19 @@ Orientation_map check_orientations(const Derivation& d, const Library_box& lb, C
   for (Kind kind : all_kinds) {
     const auto& orbit = cat.orbit(kind);
     orientation_of[slot(kind)].assign(orbit.size(), -1);
-    const int count = metree::orientation_count(library_type(kind));
+    const int count = metree::element::orientation_count(library_type(kind));
     c.check(static_cast<std::size_t>(count) == orbit.size(), [&] {
       return std::string(name(kind)) + ": library has " + std::to_string(count) + " orientations, derived " +
              std::to_string(orbit.size());
     });
     for (int o = 0; o < count; ++o) {
-      const metree::Element e = lb.element(kind, o);
+      const metree::element::Element e = lb.element(kind, o);
       std::size_t raw = 0;
       const Vertex_set v = lb.unit_vertices(e, &raw);
       Vertex_set poly;
-      for (const auto& q : metree::polytope(e).vertices()) poly.push_back(lb.unit(q));
+      for (const auto& q : metree::element::polytope(e).vertices()) poly.push_back(lb.unit(q));
       std::sort(poly.begin(), poly.end());
-      const Rational vol = metree::volume(e) / lb.volume();
+      const Rational vol = metree::element::volume(e) / lb.volume();
       const auto match = std::find_if(orbit.begin(), orbit.end(), [&](const Shape& s) { return s.vertices == v; });
       c.check(match != orbit.end() && orientation_of[slot(kind)][static_cast<std::size_t>(match->index)] == -1 &&
                   raw == v.size() && poly == v && vol == match->volume,
@@ -582,11 +584,11 @@ void check_cases(const Derivation& d, const Library_box& lb, const Orientation_m
       (k.split.closed ? children : refusal).check(false, missing);
       continue;
     }
-    const metree::Element e = lb.element(k.shape->kind, o);
-    const metree::Axis_set axes(k.axes);
+    const metree::element::Element e = lb.element(k.shape->kind, o);
+    const metree::element::Axis_set axes(k.axes);
     const std::string lib = " (library orientation " + std::to_string(o) + " in " + lb.text() + ")";
     try {
-      const bool is = metree::is_closed_split(e, axes);
+      const bool is = metree::element::is_closed_split(e, axes);
       closed.check(is == k.split.closed, [&] {
         return where + lib + ": library says " + (is ? "closed" : "not closed") + ", derived " +
                (k.split.closed ? "closed" : "not closed") +
@@ -596,7 +598,7 @@ void check_cases(const Derivation& d, const Library_box& lb, const Orientation_m
       closed.check(false, [&] { return where + lib + ": is_closed_split threw " + x.what(); });
     }
     try {
-      const unsigned got = metree::smallest_closed_superset(e, axes).bits();
+      const unsigned got = metree::element::smallest_closed_superset(e, axes).bits();
       superset.check(got == k.superset, [&] {
         return where + lib + ": library " + axes_string(got) + ", derived " + axes_string(k.superset);
       });
@@ -609,9 +611,9 @@ void check_cases(const Derivation& d, const Library_box& lb, const Orientation_m
       derived.push_back({p.shape ? name(p.shape->kind) : "none", p.sub_box, p.vertices});
     std::sort(derived.begin(), derived.end(), [](const Child& a, const Child& b) { return a.vertices < b.vertices; });
     try {
-      const metree::Children got = metree::split(e, axes);
+      const metree::element::Children got = metree::element::split(e, axes);
       std::vector<Child> library;
-      for (const metree::Element& child : got)
+      for (const metree::element::Element& child : got)
         library.push_back({type_name(child.type), Box{lb.unit(child.box.min), lb.unit(child.box.max)}, lb.unit_vertices(child)});
       std::sort(library.begin(), library.end(), [](const Child& a, const Child& b) { return a.vertices < b.vertices; });
       if (!k.split.closed) {
@@ -631,7 +633,7 @@ void check_cases(const Derivation& d, const Library_box& lb, const Orientation_m
         return where + lib + ": " + std::to_string(library.size()) + " library children, " +
                std::to_string(derived.size()) + " derived";
       });
-    } catch (const metree::Unclosed_split_error& x) {
+    } catch (const metree::element::Unclosed_split_error& x) {
       if (k.split.closed) {
         children.check(false, [&] { return where + lib + ": split refused a closed split: " + x.what(); });
       } else {

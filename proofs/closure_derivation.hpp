@@ -13,6 +13,7 @@
 
 namespace closure {
 
+
 using metree::Convex_polytope;
 using metree::Half_space;
 using metree::Rational;

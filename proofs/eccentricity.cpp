@@ -16,6 +16,7 @@
 #include "table_export.hpp"
 #include "well_shaped_elements.hpp"
 
+
 namespace {
 
 using namespace well_shaped;

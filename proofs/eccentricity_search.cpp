@@ -15,6 +15,7 @@
 
 #include "well_shaped_elements.hpp"
 
+
 namespace well_shaped {
 
 bool holds(const Inequality& h, const Squares& s) {

@@ -27,6 +27,10 @@
 #include "closure_derivation.hpp"
 #include "metree/element/element.hpp"
 #include "metree/geometry/cut_patterns.hpp"
+#include "metree/kernel/vector.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace {
 
@@ -34,8 +38,11 @@ using namespace closure;
 using Mask = std::uint32_t;
 
 // Claims are kept in proofs/claims.hpp (the convention of proofs/closure).
+using metree::cross;
+using metree::dot;
 using metree::proofs::Claim;
 using metree::proofs::claim;
+using metree::subtract;
 
 std::string hex(Mask m) {
   static const char* digits = "0123456789abcdef";
@@ -46,15 +53,6 @@ std::string hex(Mask m) {
 
 Rational_point corner_point(int c) { return {Rational(c & 1), Rational((c >> 1) & 1), Rational((c >> 2) & 1)}; }
 
-std::array<Rational, 3> cross(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-Rational_point minus(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])};
-}
-Rational dot(const std::array<Rational, 3>& a, const Rational_point& b) {
-  return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
 
 // ---------------------------------------------------------------------------------------------------
 // The derivation
@@ -90,7 +88,7 @@ struct Derivation {
 
 // The plane through three non-collinear points, normalised (integer coordinates: corners only).
 Half_space plane_through(const Rational_point& a, const Rational_point& b, const Rational_point& c) {
-  auto n = cross(minus(b, a), minus(c, a));
+  auto n = cross(subtract(b, a), subtract(c, a));
   for (int k = 0; k < 3; ++k)
     if (n[static_cast<std::size_t>(k)] != 0) {
       const Rational scale = n[static_cast<std::size_t>(k)] > 0 ? Rational(1) : Rational(-1);
@@ -232,7 +230,7 @@ Family apply_to_family(const Derivation& d, std::size_t s, const Family& f) {
 // ---------------------------------------------------------------------------------------------------
 // Library names: a derived shape is named by the library's (type, orientation) of its corner set.
 
-using Named = std::pair<metree::Element_type, int>;
+using Named = std::pair<metree::element::Element_type, int>;
 
 Named library_name(const Shape& s) {
   unsigned corners = 0;
@@ -242,22 +240,22 @@ Named library_name(const Shape& s) {
       if (p[static_cast<std::size_t>(i)] == 1) c |= 1 << i;
     corners |= 1u << c;
   }
-  const auto e = metree::element_of_corners(static_cast<metree::Corner_mask>(corners));
-  if (!e) return {metree::Element_type::brick, -1};
+  const auto e = metree::element::element_of_corners(static_cast<metree::element::Corner_mask>(corners));
+  if (!e) return {metree::element::Element_type::brick, -1};
   return *e;
 }
 
-metree::Cut_decomposition named(const Derivation& d, const Family& f) {
-  metree::Cut_decomposition out;
+metree::geometry::Cut_decomposition named(const Derivation& d, const Family& f) {
+  metree::geometry::Cut_decomposition out;
   for (int k : f) out.push_back(library_name(*d.shapes[static_cast<std::size_t>(k)]));
   std::sort(out.begin(), out.end());
   return out;
 }
 
-std::string describe(const metree::Cut_decomposition& pieces) {
+std::string describe(const metree::geometry::Cut_decomposition& pieces) {
   if (pieces.empty()) return "nothing";
   std::string s;
-  for (const auto& [type, o] : pieces) s += (s.empty() ? "" : " + ") + std::string(metree::to_string(type)) + " " + std::to_string(o);
+  for (const auto& [type, o] : pieces) s += (s.empty() ? "" : " + ") + std::string(metree::element::to_string(type)) + " " + std::to_string(o);
   return s;
 }
 
@@ -275,7 +273,7 @@ auto coarse_key(const Derivation& d, const Family& f) {
 }
 
 struct Choice {
-  metree::Cut_decomposition pieces;
+  metree::geometry::Cut_decomposition pieces;
   int best_count = 0;  // covers equal to the chosen one under the coarse key
 };
 
@@ -311,7 +309,7 @@ void print_table(const Derivation& d) {
   std::cout << "\nShapes and their atoms:\n";
   for (std::size_t k = 0; k < d.shapes.size(); ++k) {
     const auto name = library_name(*d.shapes[k]);
-    std::cout << "  " << metree::to_string(name.first) << " " << name.second << " " << formula(*d.shapes[k], "uvw")
+    std::cout << "  " << metree::element::to_string(name.first) << " " << name.second << " " << formula(*d.shapes[k], "uvw")
               << ": " << hex(d.shape_atoms[k]) << " (" << std::popcount(d.shape_atoms[k]) << " atoms)\n";
   }
   std::map<std::array<int, 3>, std::vector<Mask>> groups;
@@ -376,7 +374,7 @@ void prove_atoms(const Derivation& d) {
     }
     c.check(faces == 6 && d.diagonal.size() == 6, [&] { return std::to_string(faces) + " faces"; });
     for (int k = 0; k < 6; ++k) {
-      const Half_space lib = metree::diagonal_plane(k);
+      const Half_space lib = metree::geometry::diagonal_plane(k);
       const bool found = std::any_of(d.diagonal.begin(), d.diagonal.end(), [&](const Plane& p) {
         return (p.h.normal == lib.normal && p.h.offset == lib.offset) ||
                (flipped(p.h).normal == lib.normal && flipped(p.h).offset == lib.offset);
@@ -401,12 +399,12 @@ void prove_atoms(const Derivation& d) {
   }
   {
     auto& c = claim("PAT-LIB-ATOMS", "the library has the same 24 atoms in the same order: atom_count() = 24, atom_vertices(a) is derived atom a, atom_interior_point(a) is strictly inside it and atom_of gives a back");
-    c.check(metree::atom_count() == static_cast<int>(d.atoms.size()), [&] { return "atom_count() = " + std::to_string(metree::atom_count()); });
-    for (int a = 0; a < std::min<int>(metree::atom_count(), static_cast<int>(d.atoms.size())); ++a) {
+    c.check(metree::geometry::atom_count() == static_cast<int>(d.atoms.size()), [&] { return "atom_count() = " + std::to_string(metree::geometry::atom_count()); });
+    for (int a = 0; a < std::min<int>(metree::geometry::atom_count(), static_cast<int>(d.atoms.size())); ++a) {
       const auto& atom = d.atoms[static_cast<std::size_t>(a)];
-      c.check(metree::atom_vertices(a) == atom.vertices, [&] { return "library atom " + std::to_string(a) + " is " + to_string(metree::atom_vertices(a)); });
-      c.check(atom.polytope.side_of(metree::atom_interior_point(a)) < 0, [&] { return "interior point of atom " + std::to_string(a); });
-      c.check(metree::atom_of(metree::atom_interior_point(a)) == a, [&] { return "atom_of of atom " + std::to_string(a); });
+      c.check(metree::geometry::atom_vertices(a) == atom.vertices, [&] { return "library atom " + std::to_string(a) + " is " + to_string(metree::geometry::atom_vertices(a)); });
+      c.check(atom.polytope.side_of(metree::geometry::atom_interior_point(a)) < 0, [&] { return "interior point of atom " + std::to_string(a); });
+      c.check(metree::geometry::atom_of(metree::geometry::atom_interior_point(a)) == a, [&] { return "atom_of of atom " + std::to_string(a); });
     }
   }
 }
@@ -424,8 +422,8 @@ void prove_shapes(const Derivation& d) {
     const Named n = library_name(s);
     c.check(n.second >= 0 && slot(s.kind) == static_cast<std::size_t>(n.first), [&] { return describe(s) + " has no library name of its kind"; });
     if (n.second >= 0)
-      c.check(metree::atom_mask(n.first, n.second) == d.shape_atoms[k], [&] {
-        return describe(s) + ": library atom_mask " + hex(metree::atom_mask(n.first, n.second)) + ", derived " + hex(d.shape_atoms[k]);
+      c.check(metree::geometry::atom_mask(n.first, n.second) == d.shape_atoms[k], [&] {
+        return describe(s) + ": library atom_mask " + hex(metree::geometry::atom_mask(n.first, n.second)) + ", derived " + hex(d.shape_atoms[k]);
       });
     for (std::size_t j = 0; j < d.shapes.size(); ++j)
       if (j != k)
@@ -529,9 +527,9 @@ void prove_fig13_and_tetra(const Derivation& d) {
         const auto it = std::find(d.shape_atoms.begin(), d.shape_atoms.end(), side);
         c.check(it != d.shape_atoms.end() && d.shapes[static_cast<std::size_t>(it - d.shape_atoms.begin())]->kind == Kind::prism,
                 [&] { return "a side of " + inequality(p.h, "uvw") + " is no prism"; });
-        const auto lib = metree::decompose(side);
-        c.check(lib && lib->size() == 1 && lib->front().first == metree::Element_type::prism &&
-                    metree::atom_mask(lib->front().first, lib->front().second) == side,
+        const auto lib = metree::geometry::decompose(side);
+        c.check(lib && lib->size() == 1 && lib->front().first == metree::element::Element_type::prism &&
+                    metree::geometry::atom_mask(lib->front().first, lib->front().second) == side,
                 [&] { return "decompose of a side of " + inequality(p.h, "uvw") + " is " + (lib ? describe(*lib) : "refused"); });
       }
     }
@@ -577,8 +575,8 @@ void prove_fig13_and_tetra(const Derivation& d) {
       c.check(apexed.size() == 3 && std::find(d.covers.at(full).begin(), d.covers.at(full).end(), apexed) != d.covers.at(full).end(),
               [&] { return "the pyramids with apex corner " + std::to_string(corner) + " do not tile the cell"; });
     }
-    const auto lib = metree::decompose(full);
-    c.check(lib && *lib == metree::Cut_decomposition{{metree::Element_type::brick, 0}}, [&] { return "decompose(cell) = " + (lib ? describe(*lib) : "refused"); });
+    const auto lib = metree::geometry::decompose(full);
+    c.check(lib && *lib == metree::geometry::Cut_decomposition{{metree::element::Element_type::brick, 0}}, [&] { return "decompose(cell) = " + (lib ? describe(*lib) : "refused"); });
   }
   {
     auto& c = claim("PAT-TETRA", "of the 58 tetrahedra on cube corners exactly 24 are unions of atoms (4 each): the Kuhn simplices 0 <= t_a <= t_b <= t_c <= 1 up to flips (the path of three edges along the three axes, e.g. corners 0,1,3,7), and none of them is coverable (derived and decompose() refuses); the other 34 - among them the corner tetrahedron conv(0,1,2,4) of Fig. 4 with its face u+v+w=1 - are no unions of atoms; a single atom is refused too");
@@ -589,11 +587,11 @@ void prove_fig13_and_tetra(const Derivation& d) {
     for (const auto& [corners, m] : unions) {
       const std::string name = "conv(" + std::to_string(corners[0]) + "," + std::to_string(corners[1]) + "," + std::to_string(corners[2]) + "," + std::to_string(corners[3]) + ")";
       c.check(is_kuhn_path(corners) && std::popcount(m) == 4, [&] { return name + " is a union of atoms but no Kuhn simplex"; });
-      c.check(d.covers.count(m) == 0 && !metree::decompose(m), [&] { return name + " is coverable"; });
+      c.check(d.covers.count(m) == 0 && !metree::geometry::decompose(m), [&] { return name + " is coverable"; });
     }
     c.check(std::find(others.begin(), others.end(), std::vector<int>{0, 1, 2, 4}) != others.end(), [&] { return "conv(0,1,2,4) is a union of atoms"; });
     for (std::size_t a = 0; a < d.atoms.size(); ++a)
-      c.check(d.covers.count(Mask{1} << a) == 0 && !metree::decompose(Mask{1} << a), [&] { return "atom " + std::to_string(a) + " is coverable"; });
+      c.check(d.covers.count(Mask{1} << a) == 0 && !metree::geometry::decompose(Mask{1} << a), [&] { return "atom " + std::to_string(a) + " is coverable"; });
   }
 }
 
@@ -636,7 +634,7 @@ void prove_table(const Derivation& d) {
     choices.push_back(choose(d, list));
   }
   for (Mask m = 0; m < (Mask{1} << 24); ++m) {
-    const auto lib = metree::decompose(m);
+    const auto lib = metree::geometry::decompose(m);
     if (m == 0) {
       c.check(lib && lib->empty(), [&] { return "decompose(0) is not the empty decomposition"; });
       continue;
@@ -652,8 +650,8 @@ void prove_table(const Derivation& d) {
     }
   }
   for (Mask extra : {Mask{1} << 24, (Mask{1} << 24) | 0xFFFFFFu, 0xFFFFFFFFu})
-    c.check(!metree::decompose(extra), [&] { return "decompose(" + std::to_string(extra) + ") is not refused"; });
-  const auto& table = metree::coverable_patterns();
+    c.check(!metree::geometry::decompose(extra), [&] { return "decompose(" + std::to_string(extra) + ") is not refused"; });
+  const auto& table = metree::geometry::coverable_patterns();
   c.check(table.size() == d.covers.size(), [&] { return "coverable_patterns() has " + std::to_string(table.size()) + " entries"; });
   for (const auto& p : table) {
     const auto it = d.covers.find(p.atoms);
@@ -676,7 +674,7 @@ void prove_regions(const Derivation& d) {
       continue;
     }
     ++pairs;
-    const auto one = metree::decompose(mask), other = metree::decompose(rest);
+    const auto one = metree::geometry::decompose(mask), other = metree::geometry::decompose(rest);
     c.check(one.has_value() && other.has_value(), [&] { return "decompose refuses " + hex(mask) + " or " + hex(rest); });
     if (!one || !other) continue;
     auto pieces = *one;
@@ -714,13 +712,13 @@ void prove_symmetry(const Derivation& d) {
       if (it != d.covers.end()) found.insert(it->second.begin(), it->second.end());
       c.check(expected == found, [&] { return d.catalogue.symmetries[s].to_string() + " maps the covers of " + hex(mask) + " to " + hex(image) + " wrongly"; });
       const Choice choice = choose(d, list);
-      const auto lib = metree::decompose(mask), lib_image = metree::decompose(image);
+      const auto lib = metree::geometry::decompose(mask), lib_image = metree::geometry::decompose(image);
       if (!lib || !lib_image) {
         c.check(false, [&] { return "decompose refuses " + hex(mask) + " or its image"; });
         continue;
       }
       // s(decompose(m)) in library names, through the derived shapes
-      metree::Cut_decomposition moved;
+      metree::geometry::Cut_decomposition moved;
       for (const auto& piece : *lib)
         for (std::size_t k = 0; k < d.shapes.size(); ++k)
           if (library_name(*d.shapes[k]) == piece) moved.push_back(library_name(*d.shapes[static_cast<std::size_t>(d.symmetry_shapes[s][k])]));
@@ -732,8 +730,8 @@ void prove_symmetry(const Derivation& d) {
       } else {
         bool is_cover = false;
         for (const Family& f : found) is_cover = is_cover || named(d, f) == moved;
-        auto types = [](const metree::Cut_decomposition& x) {
-          std::vector<metree::Element_type> t;
+        auto types = [](const metree::geometry::Cut_decomposition& x) {
+          std::vector<metree::element::Element_type> t;
           for (const auto& piece : x) t.push_back(piece.first);
           return t;
         };

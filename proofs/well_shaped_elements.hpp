@@ -22,6 +22,7 @@
 
 namespace well_shaped {
 
+
 /// n.x <= d in lattice coordinates.
 struct Half_space {
   Lattice normal;

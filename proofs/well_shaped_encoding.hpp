@@ -18,6 +18,7 @@
 
 namespace well_shaped {
 
+
 /// A polynomial in A, B, C: exponent triple -> rational coefficient (no zero coefficients stored).
 struct Poly {
   std::map<std::array<int, 3>, mpq_class> terms;

@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset dev >/dev/null
-cmake --build --preset dev
+# Only what the main job runs: the metree executable and the stage libraries it links (the tests and
+# proofs are scripts/test.sh's).
+cmake --build --preset dev --target metree_cli
 ./build/dev/metree --version
 ./build/dev/metree explain refinement
 for example in examples/*.toml; do

@@ -8,8 +8,8 @@ include(GoogleTest)
 #
 # The test executables share one precompiled header (METREE_PRECOMPILED_HEADERS): GoogleTest, RapidCheck
 # and the exact kernel (CGAL, GMP) take about ten seconds of every test file's compile time otherwise.
-add_library(metree_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/pch.cpp)
-target_link_libraries(metree_test_pch PRIVATE metree::metree metree_warnings GTest::gtest rapidcheck rapidcheck_gtest)
+add_library(metree_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
+target_link_libraries(metree_test_pch PRIVATE metree_testing metree_warnings GTest::gtest rapidcheck rapidcheck_gtest)
 if(METREE_PRECOMPILED_HEADERS)
   target_precompile_headers(metree_test_pch PRIVATE <gtest/gtest.h> <rapidcheck.h> <rapidcheck/gtest.h>
                             <metree/kernel.hpp>)
@@ -17,7 +17,7 @@ endif()
 
 function(metree_stage_tests stage)
   add_executable(metree_${stage}_tests ${ARGN})
-  target_link_libraries(metree_${stage}_tests PRIVATE metree::metree metree_warnings
+  target_link_libraries(metree_${stage}_tests PRIVATE metree_testing metree_warnings
                         GTest::gtest_main rapidcheck rapidcheck_gtest)
   if(METREE_PRECOMPILED_HEADERS)
     target_precompile_headers(metree_${stage}_tests REUSE_FROM metree_test_pch)
@@ -30,7 +30,7 @@ endfunction()
 
 set(METREE_RC_PARAMS "max_success=300" CACHE STRING "RapidCheck parameters for the property tests")
 
-foreach(stage kernel element geometry forest balance tessellate voronoi io check solve cli)
+foreach(stage kernel element geometry forest balance tessellate voronoi io check solve pipeline cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

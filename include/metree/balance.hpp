@@ -16,7 +16,7 @@
 
 #include "metree/forest/forest.hpp"
 
-namespace metree {
+namespace metree::balance {
 
 struct Balance_statistics {
   /// balance_reference: full passes, the last of which splits nothing.
@@ -30,10 +30,10 @@ struct Balance_statistics {
 /// first, second and last vertices A, B, L, with s, t in 1..3 except the centre (rectangles) or
 /// s + t <= 3 (triangles); those that are lattice points. `axes` are the axes the face extends along.
 struct Face_quarter_points {
-  Axis_set axes;
+  element::Axis_set axes;
   std::vector<Lattice_point> points;
 };
-std::vector<Face_quarter_points> face_quarter_points(const Element& element);
+std::vector<Face_quarter_points> face_quarter_points(const element::Element& element);
 
 /// The global axes across which Algorithm 2 refines this leaf: the union of the axes of its edges that
 /// are bisected more than once according to the forest's point table, and of its faces that carry a
@@ -43,15 +43,15 @@ std::vector<Face_quarter_points> face_quarter_points(const Element& element);
 /// to a refined prism across their diagonal face can carry a point inside that face, on the line where
 /// the neighbour's brick child touches the diagonal, without any point on its own edges; the leaf's
 /// point set of Definition 6 would then miss a vertex of its neighbours.
-Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf);
+element::Axis_set overrefined_edge_axes(const forest::Forest& forest, forest::Node_index leaf);
 
 /// Algorithm 2 with a work list. \throws Limit_error (the forest then partly balanced) when a split
 /// would exhaust the lattice resolution.
-Balance_statistics balance(Forest& forest);
+Balance_statistics balance(forest::Forest& forest);
 
 /// Algorithm 2 verbatim: repeated traversals of all leaves in depth-first order.
 /// \throws Limit_error as balance.
-Balance_statistics balance_reference(Forest& forest);
+Balance_statistics balance_reference(forest::Forest& forest);
 
 /// A variant that does not depend on the order of the leaves: each pass first decides for every leaf on
 /// the point table as it was at the start of the pass, then splits them all (a Jacobi sweep instead of
@@ -59,10 +59,10 @@ Balance_statistics balance_reference(Forest& forest);
 /// leaf that sees two over-refined edges at once splits across both axes while one that sees them one
 /// after the other may split only some children the second time; this variant therefore commutes with
 /// the cube symmetries, balance and balance_reference do not. \throws Limit_error as balance.
-Balance_statistics balance_synchronous(Forest& forest);
+Balance_statistics balance_synchronous(forest::Forest& forest);
 
 /// The checker, independent of both: every leaf edge of the forest carries at most one midpoint in the
 /// point table. Returns the leaves that violate it (empty when the forest is 1-irregular).
-std::vector<Node_index> overrefined_leaves(const Forest& forest);
+std::vector<forest::Node_index> overrefined_leaves(const forest::Forest& forest);
 
-}  // namespace metree
+}  // namespace metree::balance

@@ -10,7 +10,7 @@
 // cospherical vertex sets (bricks, prisms) are the normal case, not a degeneracy.
 //
 // Every function validates the mesh first (`validate_mesh`) and throws Input_error on a vertex index
-// out of range, a wrong vertex count or an unknown region.
+// out of range, a wrong vertex count or an unknown region (metree::validate_mesh, kernel/mesh.hpp).
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -24,26 +24,11 @@
 
 namespace metree::check {
 
-/// Throws Input_error naming the first cell that has a wrong vertex count for its type, a vertex index
-/// past the points, or a region past region_names (when the mesh names its regions); also when the mesh
-/// has more than 2^32 - 1 points or cells.
-void validate_mesh(const Mesh& mesh);
-
 /// A sphere by its exact centre and squared radius (both rational; the radius itself need not be).
 struct Sphere {
   Rational_point centre;
   Rational squared_radius;
 };
-
-/// A face of the mesh: face `local_face` of cell_faces(cells[cell].type).
-struct Face_ref {
-  std::uint32_t cell = 0;
-  std::uint8_t local_face = 0;
-  friend bool operator==(const Face_ref&, const Face_ref&) = default;
-};
-
-/// The mesh vertex indices of a face, in the cell's outward order.
-std::vector<std::uint32_t> face_vertices(const Mesh& mesh, Face_ref face);
 
 // --- Delaunay (Definition 3, Definition 4 (i)) -------------------------------------------------------
 
@@ -75,8 +60,6 @@ Delaunay_report delaunay_violations(const Mesh& mesh);
 bool is_delaunay(const Mesh& mesh);
 
 // --- Theorem 4 on the boundary and interface faces (Definition 4 (ii), Theorem 8) ---------------------
-
-enum class Face_kind { boundary, interface };
 
 enum class Theorem_4_problem {
   flat_face,      ///< a triangle with collinear vertices: no diametral sphere

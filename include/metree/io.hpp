@@ -15,7 +15,6 @@
 #include <string_view>
 #include <vector>
 
-#include "metree/check.hpp"
 #include "metree/kernel/box_data.hpp"
 #include "metree/kernel/mesh.hpp"
 
@@ -24,10 +23,10 @@ namespace metree::io {
 // --- Faces that the writers tag ------------------------------------------------------------------------
 
 /// A face of exactly one cell (boundary) or of two cells of different regions (interface), by the
-/// vertex sets of check::face_vertices. `face` is the side of the lower region for an interface face.
+/// vertex sets of face_vertices. `face` is the side of the lower region for an interface face.
 struct Tagged_face {
-  check::Face_ref face;
-  check::Face_kind kind;
+  Face_ref face;
+  Face_kind kind;
   std::uint32_t region = 0;        ///< the cell's region (boundary) or the lower region (interface)
   std::uint32_t other_region = 0;  ///< the higher region (interface only)
 };
@@ -38,6 +37,8 @@ std::vector<Tagged_face> tagged_faces(const Mesh& mesh);
 // --- Writers --------------------------------------------------------------------------------------------
 
 enum class Msh_version { v4_1, v2_2 };
+/// "4.1", "2.2": the names of the command line's --msh-version and of summary.json.
+const char* to_string(Msh_version version);
 
 /// Gmsh MSH ASCII: nodes 1..N in point order, element tags 1..cells in cell order, one physical volume
 /// per region named after it (tag region + 1), and physical surfaces "boundary:R" and "interface:A:B".

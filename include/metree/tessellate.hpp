@@ -24,10 +24,11 @@
 #include <vector>
 
 #include "metree/forest/forest.hpp"
+#include "metree/forest/refine.hpp"
 #include "metree/kernel/lattice.hpp"
 #include "metree/kernel/mesh.hpp"
 
-namespace metree {
+namespace metree::tessellate {
 
 /// Lattice position (i, j, k), each 0 (the box's lower end), 1 (the middle) or 2 (the upper end), as
 /// the number i + 3 j + 9 k.
@@ -57,10 +58,10 @@ struct Leaf_key {
 
 /// The position p of a leaf in the leaf's image under the cube symmetry s: offsets o'_i = o_{p(i)},
 /// mirrored (2 - o) where axis i flips (Cube_symmetry's convention).
-Leaf_position image_position(Leaf_position p, Cube_symmetry s);
+Leaf_position image_position(Leaf_position p, element::Cube_symmetry s);
 /// The key of the leaf's image under s: its points moved by image_position, its half-extents permuted
 /// alike (h'_i = h_{p(i)}).
-Leaf_key image_key(const Leaf_key& key, Cube_symmetry s);
+Leaf_key image_key(const Leaf_key& key, element::Cube_symmetry s);
 
 struct Leaf_key_hash {
   std::size_t operator()(const Leaf_key& key) const noexcept;
@@ -129,21 +130,21 @@ class Tessellation_cache {
 };
 
 /// The lattice positions of the closed element of this type and orientation (a 27-bit mask).
-std::uint32_t element_positions(Element_type type, int orientation);
+std::uint32_t element_positions(element::Element_type type, int orientation);
 /// The positions that are edge midpoints of the element.
-std::uint32_t edge_midpoint_positions(Element_type type, int orientation);
+std::uint32_t edge_midpoint_positions(element::Element_type type, int orientation);
 /// The positions that are centres of the element's quadrilateral faces.
-std::uint32_t face_centre_positions(Element_type type, int orientation);
+std::uint32_t face_centre_positions(element::Element_type type, int orientation);
 /// The lattice point at position p of a box; nothing when the box extent along an axis is odd and p
 /// asks for the middle.
-std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_position p);
+std::optional<Lattice_point> position_point(const element::Lattice_box& box, Leaf_position p);
 
 /// The key of a leaf: its physical half-extents and the positions of its element that are in the
 /// forest's point table. \throws Internal_error when a point of the table lies strictly inside the leaf.
-Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf);
+Leaf_key leaf_key(const forest::Forest& forest, const Lattice_frame& frame, forest::Node_index leaf);
 /// The key of an element whose points are those for which is_point holds (leaf_key with the forest's
 /// point table; Algorithm 3 asks it of the children a refinement would make).
-Leaf_key element_key(const Element& element, const Lattice_frame& frame,
+Leaf_key element_key(const element::Element& element, const Lattice_frame& frame,
                      const std::function<bool(const Lattice_point&)>& is_point);
 
 /// Every edge of every leaf's hull polygons (Leaf_tessellation::hull_edges, in lattice points), for
@@ -154,7 +155,7 @@ Leaf_key element_key(const Element& element, const Lattice_frame& frame,
 /// two triangles.
 class Leaf_edge_table {
  public:
-  Leaf_edge_table(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache);
+  Leaf_edge_table(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache);
   bool contains(const Lattice_point& a, const Lattice_point& b) const;
   /// Where two leaf edges cross: the common midpoint, not a point of the table, of two non-parallel
   /// leaf edges (two neighbours split a common face region across different axes, a "+" of edges with
@@ -162,7 +163,7 @@ class Leaf_edge_table {
   const std::vector<Lattice_point>& crossings() const { return crossings_; }
   /// The segments across the leaf's faces that are other leaves' hull edges but not edges of its
   /// subdivision t (sorted pairs of positions).
-  std::vector<std::array<Leaf_position, 2>> missing_edges(const Forest_node& leaf, const Leaf_key& key,
+  std::vector<std::array<Leaf_position, 2>> missing_edges(const forest::Forest_node& leaf, const Leaf_key& key,
                                                           const Leaf_tessellation& t) const;
 
  private:
@@ -173,14 +174,17 @@ class Leaf_edge_table {
   std::vector<Lattice_point> crossings_;
 };
 
+/// The default of the most passes of Algorithm 3's outer loop (--max-smoothing-loops).
+inline constexpr std::size_t default_max_smoothing_loops = 200;
+
 struct Smoothing_options {
   /// The most passes of Algorithm 3's outer loop (each: balance, then every leaf decided).
-  std::size_t max_loops = 200;
+  std::size_t max_loops = default_max_smoothing_loops;
   /// The most levels below a macro-element along an axis; refinements beyond the tree's depth before
   /// smoothing ("no element is refined beyond the level attained before", Section 5) are made only when
   /// no point insertion and no refinement within that depth helps, and never beyond this.
-  int max_depth = 20;
-  std::uint64_t max_points = 50'000'000;
+  int max_depth = default_max_depth;
+  std::uint64_t max_points = forest::default_max_points;
   std::function<void(const struct Smoothing_statistics&)> progress;
 };
 
@@ -206,7 +210,7 @@ struct Smoothing_statistics {
 /// changes nothing (docs/tessellate.md). Each pass decides
 /// for every leaf on the forest as it was at the start of the pass, so the result does not depend on
 /// the order of the leaves. \throws Limit_error naming max_loops, max_depth or max_points.
-Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+Smoothing_statistics make_leaves_splittable(forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
                                             const Smoothing_options& options = {});
 
 struct Tessellation_counts {
@@ -218,7 +222,7 @@ struct Tessellation_counts {
 /// The final mesh: the forest's points (physical, exact, in point-number order) and every leaf's cells
 /// (leaves in depth-first order), each with its leaf's region. \throws Internal_error when a point of
 /// the table is in no leaf's point set or a leaf is not splittable (run make_leaves_splittable first).
-Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+Mesh assemble_mesh(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
                    std::vector<std::string> region_names, Tessellation_counts* counts = nullptr);
 
 /// --tets-only (docs/tessellate.md, "Tetrahedra only"): every pyramid, prism and hexahedron of a mesh
@@ -236,4 +240,4 @@ Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellatio
 /// when a tetrahedron comes out flat or inverted).
 Mesh cut_into_tetrahedra(const Mesh& mesh);
 
-}  // namespace metree
+}  // namespace metree::tessellate

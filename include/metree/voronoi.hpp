@@ -25,7 +25,7 @@
 #include "metree/kernel/box_data.hpp"
 #include "metree/kernel/mesh.hpp"
 
-namespace metree {
+namespace metree::voronoi {
 
 /// The box-method data of `mesh`, in Box_data's sort orders; deterministic, no global state.
 /// - couplings: one row per (edge of a cell of region R, R) whose coupling is not zero. Only edges of
@@ -39,4 +39,4 @@ namespace metree {
 ///         its vertices span no tetrahedron or do not lie on one sphere (the formulas need a circumcentre).
 Box_data assemble_voronoi_surfaces(const Mesh& mesh);
 
-}  // namespace metree
+}  // namespace metree::voronoi

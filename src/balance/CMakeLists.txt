@@ -1,1 +1,2 @@
-target_sources(metree PRIVATE balance.cpp)
+# Algorithm 2: the 1-irregular forest (docs/balance.md; Section 4.4.1).
+metree_stage_library(balance SOURCES balance.cpp USES forest)

@@ -6,7 +6,18 @@
 #include <queue>
 #include <unordered_map>
 
-namespace metree {
+namespace metree::balance {
+using element::Axis_set;
+using element::Element;
+using element::topology;
+using element::vertices;
+using forest::axes_of_edge;
+using forest::Forest;
+using forest::Forest_node;
+using forest::lattice_midpoint;
+using forest::Lattice_point_hash;
+using forest::Node_index;
+
 
 namespace {
 __extension__ using Wide = __int128;  // sums of two or four 64-bit coordinates
@@ -271,4 +282,4 @@ std::vector<Node_index> overrefined_leaves(const Forest& forest) {
   return bad;
 }
 
-}  // namespace metree
+}  // namespace metree::balance

@@ -25,8 +25,7 @@ namespace {
 /// The circumcentre of a face in its plane: that of its first three vertices (the others are on the
 /// same circle in a cospherical cell with planar faces).
 Point_3 face_centre(const Mesh& mesh, const std::vector<std::uint32_t>& face) {
-  using detail::to_cgal;
-  return CGAL::circumcenter(to_cgal(mesh.points[face[0]]), to_cgal(mesh.points[face[1]]), to_cgal(mesh.points[face[2]]));
+  return CGAL::circumcenter(to_point_3(mesh.points[face[0]]), to_point_3(mesh.points[face[1]]), to_point_3(mesh.points[face[2]]));
 }
 
 }  // namespace
@@ -42,14 +41,14 @@ Reference_box_data reference_box_data(const Mesh& mesh) {
       result.cells_without_circumsphere.push_back(c);
       continue;
     }
-    const Point_3 centre = detail::to_cgal(sphere.sphere->centre);
+    const Point_3 centre = to_point_3(sphere.sphere->centre);
     const std::uint32_t region = mesh.cells[c].region;
     for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
       const std::vector<std::uint32_t> face = face_vertices(mesh, Face_ref{c, f});  // counter-clockwise from outside
       const Point_3 face_c = face_centre(mesh, face);
       for (std::size_t k = 0; k < face.size(); ++k) {
         const std::uint32_t a = face[k], b = face[(k + 1) % face.size()];
-        const Point_3 pa = detail::to_cgal(mesh.points[a]), pb = detail::to_cgal(mesh.points[b]);
+        const Point_3 pa = to_point_3(mesh.points[a]), pb = to_point_3(mesh.points[b]);
         const Point_3 m = CGAL::midpoint(pa, pb);
         const Vector_3 d = pb - pa;
         // Seen from outside the face runs a -> b counter-clockwise: the face lies left of the edge and the

@@ -16,8 +16,6 @@
 
 namespace metree::check {
 
-using detail::to_cgal;
-
 Rational detail::signed_volume_of_valid(const Mesh& mesh, std::uint32_t cell) {
   const Rational_point& o = detail::vertex(mesh, cell, 0);
   Rational six_volume = 0;
@@ -60,8 +58,8 @@ bool has_repeated_vertex(const Cell& cell) {
 bool has_non_planar_face(const Mesh& mesh, std::uint32_t cell) {
   for (const Local_face& face : cell_faces(mesh.cells[cell].type))
     if (face.size == 4 &&
-        !CGAL::coplanar(to_cgal(detail::vertex(mesh, cell, face.vertices[0])), to_cgal(detail::vertex(mesh, cell, face.vertices[1])),
-                        to_cgal(detail::vertex(mesh, cell, face.vertices[2])), to_cgal(detail::vertex(mesh, cell, face.vertices[3]))))
+        !CGAL::coplanar(to_point_3(detail::vertex(mesh, cell, face.vertices[0])), to_point_3(detail::vertex(mesh, cell, face.vertices[1])),
+                        to_point_3(detail::vertex(mesh, cell, face.vertices[2])), to_point_3(detail::vertex(mesh, cell, face.vertices[3]))))
       return true;
   return false;
 }
@@ -144,7 +142,7 @@ void check_hanging_points(const Mesh& mesh, const std::vector<bool>& valid, Conf
     std::vector<std::uint32_t> found;
     points.visit_box(detail::bounding_box(corners), [&](std::uint32_t p) {
       if (std::find(cell.vertices.begin(), cell.vertices.end(), p) != cell.vertices.end()) return;
-      if (detail::side_of_convex(planes, to_cgal(mesh.points[p])) <= 0) found.push_back(p);
+      if (detail::side_of_convex(planes, to_point_3(mesh.points[p])) <= 0) found.push_back(p);
     });
     std::sort(found.begin(), found.end());
     for (std::uint32_t p : found) {
@@ -168,8 +166,8 @@ struct Planar_face {
 
 Planar_face planar_face(const Mesh& mesh, Face_ref face) {
   const std::vector<std::uint32_t> vertices = face_vertices(mesh, face);
-  const Vector_3 normal = CGAL::cross_product(to_cgal(mesh.points[vertices[1]]) - to_cgal(mesh.points[vertices[0]]),
-                                              to_cgal(mesh.points[vertices[2]]) - to_cgal(mesh.points[vertices[0]]));
+  const Vector_3 normal = CGAL::cross_product(to_point_3(mesh.points[vertices[1]]) - to_point_3(mesh.points[vertices[0]]),
+                                              to_point_3(mesh.points[vertices[2]]) - to_point_3(mesh.points[vertices[0]]));
   Planar_face result;
   result.face = face;
   const std::array<Rational, 3> n{normal.x(), normal.y(), normal.z()};

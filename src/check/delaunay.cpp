@@ -12,21 +12,19 @@
 
 namespace metree::check {
 
-using detail::to_cgal;
-
 namespace detail {
 
 Cell_sphere cell_sphere(const Mesh& mesh, std::uint32_t cell) {
   const auto span = detail::spanning_vertices(mesh, cell);
   if (!span) return {std::nullopt, Delaunay_violation{Delaunay_problem::flat_cell, cell, std::nullopt, Rational(0)}};
-  const Kernel::Sphere_3 sphere(to_cgal(detail::vertex(mesh, cell, (*span)[0])), to_cgal(detail::vertex(mesh, cell, (*span)[1])),
-                                to_cgal(detail::vertex(mesh, cell, (*span)[2])), to_cgal(detail::vertex(mesh, cell, (*span)[3])));
-  const Rational_point centre = detail::to_rational_point(sphere.center());
+  const Kernel::Sphere_3 sphere(to_point_3(detail::vertex(mesh, cell, (*span)[0])), to_point_3(detail::vertex(mesh, cell, (*span)[1])),
+                                to_point_3(detail::vertex(mesh, cell, (*span)[2])), to_point_3(detail::vertex(mesh, cell, (*span)[3])));
+  const Rational_point centre = to_rational_point(sphere.center());
   for (std::size_t v = 0; v < mesh.cells[cell].vertices.size(); ++v) {
-    const Point_3 p = to_cgal(detail::vertex(mesh, cell, v));
+    const Point_3 p = to_point_3(detail::vertex(mesh, cell, v));
     if (sphere.bounded_side(p) != CGAL::ON_BOUNDARY)
       return {std::nullopt, Delaunay_violation{Delaunay_problem::not_cospherical, cell, mesh.cells[cell].vertices[v],
-                                               detail::relative_size(detail::squared_distance(centre, detail::vertex(mesh, cell, v)),
+                                               detail::relative_size(squared_distance(centre, detail::vertex(mesh, cell, v)),
                                                                      sphere.squared_radius())}};
   }
   return {Sphere{centre, sphere.squared_radius()}, std::nullopt};
@@ -65,13 +63,13 @@ Delaunay_report delaunay_violations(const Mesh& mesh) {
     std::vector<std::uint32_t> inside;
     points.visit_ball(sphere.centre, sphere.squared_radius, [&](std::uint32_t p) {
       // The vertices are on the sphere, so the strict test never counts them.
-      if (detail::squared_distance(sphere.centre, mesh.points[p]) < sphere.squared_radius) inside.push_back(p);
+      if (squared_distance(sphere.centre, mesh.points[p]) < sphere.squared_radius) inside.push_back(p);
     });
     std::sort(inside.begin(), inside.end());  // reports do not depend on the tree's visiting order
     for (std::uint32_t p : inside)
       report.violations.push_back(Delaunay_violation{
           Delaunay_problem::point_inside, c, p,
-          detail::relative_size(detail::squared_distance(sphere.centre, mesh.points[p]), sphere.squared_radius)});
+          detail::relative_size(squared_distance(sphere.centre, mesh.points[p]), sphere.squared_radius)});
   }
   return report;
 }

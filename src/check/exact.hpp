@@ -9,20 +9,9 @@
 #include <vector>
 
 #include "metree/check.hpp"
+#include "metree/kernel/vector.hpp"
 
 namespace metree::check::detail {
-
-inline Point_3 to_cgal(const Rational_point& p) { return Point_3(p[0], p[1], p[2]); }
-inline Rational_point to_rational_point(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
-
-inline Rational squared_distance(const Rational_point& a, const Rational_point& b) {
-  Rational sum = 0;
-  for (int i = 0; i < 3; ++i) {
-    const Rational d = a[static_cast<std::size_t>(i)] - b[static_cast<std::size_t>(i)];
-    sum += d * d;
-  }
-  return sum;
-}
 
 /// |d2 - r2| / r2 (r2 > 0).
 inline Rational relative_size(const Rational& squared_distance_to_centre, const Rational& squared_radius) {
@@ -68,7 +57,7 @@ struct Face_group {
 };
 std::vector<Face_group> group_faces(const Mesh& mesh);
 
+/// "point 7 (x, y, z)".
 std::string point_text(const Mesh& mesh, std::uint32_t point);
-std::string point_text(const Rational_point& point);
 
 }  // namespace metree::check::detail

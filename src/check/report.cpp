@@ -113,7 +113,7 @@ std::string describe(const Mesh& mesh, const Conformity_violation& v) {
 }
 
 std::string describe(const Mesh& mesh, const Voronoi_violation& v) {
-  std::string text = cell_text(mesh, v.cell) + ": Voronoi vertex " + detail::point_text(v.vertex);
+  std::string text = cell_text(mesh, v.cell) + ": Voronoi vertex " + to_exact_string(v.vertex);
   if (v.found_in_cell) return text + " lies in " + cell_text(mesh, *v.found_in_cell) + ", outside its region";
   return text + " lies outside the mesh";
 }
@@ -121,7 +121,7 @@ std::string describe(const Mesh& mesh, const Voronoi_violation& v) {
 std::string describe(std::span<const Rational_point> points, const Hull_violation& v) {
   std::string text = "hull polygon {";
   for (std::size_t i = 0; i < v.polygon.size(); ++i) text += (i ? " " : "") + std::to_string(v.polygon[i]);
-  return text + "}: point " + std::to_string(v.point) + " " + detail::point_text(points[v.point]) +
+  return text + "}: point " + std::to_string(v.point) + " " + to_exact_string(points[v.point]) +
          " inside its diametral sphere, " + size_text(v.relative_size);
 }
 

@@ -13,8 +13,6 @@
 
 namespace metree::check {
 
-using detail::to_cgal;
-
 namespace {
 
 struct Face_sphere {
@@ -26,19 +24,19 @@ struct Face_sphere {
 
 Face_sphere face_sphere(const Mesh& mesh, Face_ref face) {
   const std::vector<std::uint32_t> vertices = face_vertices(mesh, face);
-  const Point_3 a = to_cgal(mesh.points[vertices[0]]);
-  const Point_3 b = to_cgal(mesh.points[vertices[1]]);
-  const Point_3 c = to_cgal(mesh.points[vertices[2]]);
+  const Point_3 a = to_point_3(mesh.points[vertices[0]]);
+  const Point_3 b = to_point_3(mesh.points[vertices[1]]);
+  const Point_3 c = to_point_3(mesh.points[vertices[2]]);
   if (CGAL::collinear(a, b, c)) {
     Face_sphere result;
     result.problem = vertices.size() == 3 ? Theorem_4_problem::flat_face : Theorem_4_problem::not_concyclic;
     return result;
   }
-  const Rational_point centre = detail::to_rational_point(CGAL::circumcenter(a, b, c));
-  const Rational squared_radius = detail::squared_distance(centre, mesh.points[vertices[0]]);
+  const Rational_point centre = to_rational_point(CGAL::circumcenter(a, b, c));
+  const Rational squared_radius = squared_distance(centre, mesh.points[vertices[0]]);
   if (vertices.size() == 4) {
-    const Point_3 d = to_cgal(mesh.points[vertices[3]]);
-    const Rational d2 = detail::squared_distance(centre, mesh.points[vertices[3]]);
+    const Point_3 d = to_point_3(mesh.points[vertices[3]]);
+    const Rational d2 = squared_distance(centre, mesh.points[vertices[3]]);
     if (!CGAL::coplanar(a, b, c, d) || d2 != squared_radius) {
       Face_sphere result;
       result.problem = Theorem_4_problem::not_concyclic;
@@ -98,13 +96,13 @@ Theorem_4_report theorem_4_violations(const Mesh& mesh) {
     }
     std::vector<std::uint32_t> inside;
     points.visit_ball(found.sphere->centre, found.sphere->squared_radius, [&](std::uint32_t p) {
-      if (detail::squared_distance(found.sphere->centre, mesh.points[p]) < found.sphere->squared_radius) inside.push_back(p);
+      if (squared_distance(found.sphere->centre, mesh.points[p]) < found.sphere->squared_radius) inside.push_back(p);
     });
     std::sort(inside.begin(), inside.end());
     for (std::uint32_t p : inside)
       report.violations.push_back(Theorem_4_violation{
           Theorem_4_problem::point_inside, kind, face, other, p,
-          detail::relative_size(detail::squared_distance(found.sphere->centre, mesh.points[p]), found.sphere->squared_radius)});
+          detail::relative_size(squared_distance(found.sphere->centre, mesh.points[p]), found.sphere->squared_radius)});
   }
   return report;
 }
@@ -117,7 +115,7 @@ std::vector<Hull_violation> hull_theorem_4_violations(std::span<const Rational_p
   if (all.size() > std::numeric_limits<std::uint32_t>::max()) throw Input_error("too many points");
   const auto n = static_cast<std::uint32_t>(all.size());
   std::vector<Point_3> p;
-  for (const Rational_point& q : all) p.push_back(to_cgal(q));
+  for (const Rational_point& q : all) p.push_back(to_point_3(q));
 
   // The facets of the hull: the planes through three points with every point on one closed side, each
   // facet as the sorted set of points on it.
@@ -148,12 +146,12 @@ std::vector<Hull_violation> hull_theorem_4_violations(std::span<const Rational_p
         for (std::size_t c = b + 1; c < m; ++c) {
           const std::uint32_t i = facet[a], j = facet[b], k = facet[c];
           if (CGAL::collinear(p[i], p[j], p[k])) continue;
-          const Rational_point centre = detail::to_rational_point(CGAL::circumcenter(p[i], p[j], p[k]));
-          const Rational r2 = detail::squared_distance(centre, all[i]);
+          const Rational_point centre = to_rational_point(CGAL::circumcenter(p[i], p[j], p[k]));
+          const Rational r2 = squared_distance(centre, all[i]);
           std::vector<std::uint32_t> on_circle;
           bool empty = true;
           for (std::uint32_t l : facet) {
-            const Rational d2 = detail::squared_distance(centre, all[l]);
+            const Rational d2 = squared_distance(centre, all[l]);
             if (d2 < r2) {
               empty = false;
               break;
@@ -162,7 +160,7 @@ std::vector<Hull_violation> hull_theorem_4_violations(std::span<const Rational_p
           }
           if (!empty || !polygons.insert(on_circle).second) continue;
           for (std::uint32_t l = 0; l < n; ++l) {
-            const Rational d2 = detail::squared_distance(centre, all[l]);
+            const Rational d2 = squared_distance(centre, all[l]);
             if (d2 < r2) violations.push_back(Hull_violation{on_circle, l, detail::relative_size(d2, r2)});
           }
         }

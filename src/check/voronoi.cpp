@@ -10,8 +10,6 @@
 
 namespace metree::check {
 
-using detail::to_cgal;
-
 Voronoi_report voronoi_vertices_outside(const Mesh& mesh) {
   validate_mesh(mesh);
   Voronoi_report report;
@@ -32,7 +30,7 @@ Voronoi_report voronoi_vertices_outside(const Mesh& mesh) {
       continue;
     }
     const Rational_point& centre = sphere.sphere->centre;
-    const Point_3 point = to_cgal(centre);
+    const Point_3 point = to_point_3(centre);
     if (convex[c] && detail::side_of_convex(detail::outward_planes(mesh, c), point) <= 0) continue;
     std::vector<std::uint32_t> holders;  // convex cells holding the centre
     cells.visit_point(centre, [&](std::uint32_t d) {

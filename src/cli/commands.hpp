@@ -1,46 +1,48 @@
 #pragma once
-// The subcommands of the metree command line (main.cpp parses, these run).
+// The subcommands of the metree command line (main.cpp parses, these run). Every command only turns its
+// options into the library's typed values, calls the library (metree/pipeline.hpp) and formats what it
+// returns; the defaults are the library's.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "metree/geometry/fit.hpp"
-#include "metree/geometry/refinement_input.hpp"
+#include "metree/pipeline.hpp"
 
 namespace metree::cli {
 
 /// Options shared by the commands that read a device.
 struct Device_options {
   std::string file;
-  Tensor_grid_options grid;
+  geometry::Tensor_grid_options grid;
 };
 
-/// What the refinement options of the command line set; each overrides the file's [refinement].
-struct Refinement_overrides {
+/// The options of the commands that run the pipeline (refine, mesh, solve), as the command line gives
+/// them; to_pipeline_options makes the library's typed values of them.
+struct Pipeline_command_options {
+  Device_options device;
   std::optional<std::string> max_size, min_size;  // "h" or "hx,hy,hz", exact
   std::optional<int> max_depth;
   std::optional<std::uint64_t> max_points;
-  std::optional<std::string> max_asinh_difference;
+  std::optional<std::string> max_asinh_difference;  // exact
   bool isotropic = false;
-  std::string balance = "synchronous";  // or "algorithm2"
-  std::size_t max_smoothing_loops = 200;
-  /// Run the global checkers on the final mesh (--check, --no-check); neither: when it has fewer than
-  /// 10^5 points.
-  bool check = false, no_check = false;
-  /// Stop after Algorithm 2 (refinement and balance only): for devices whose smoothing is too long.
-  bool no_smoothing = false;
-};
-
-struct Output_options {
+  pipeline::Balance_variant balance = pipeline::Balance_variant::synchronous;
+  std::size_t max_smoothing_loops = tessellate::default_max_smoothing_loops;
+  bool check = false, no_check = false;  // --check, --no-check; neither: pipeline::Check_policy::automatic
+  bool no_smoothing = false;             // refine --no-smoothing
   bool quiet = false;
   bool json = false;
 };
 
+/// The library's options for these command-line options, with progress on stderr when it is a terminal
+/// and --quiet is not given. \throws Usage_error for a length or number that is not exact and positive.
+pipeline::Pipeline_options to_pipeline_options(const Pipeline_command_options& options);
+
 /// `metree check MESH`: what the options set (docs/cli.md).
 struct Check_options {
   std::string mesh;
-  std::optional<std::string> tolerance;  // exact decimal or p/q
-  std::optional<std::string> edges, volumes;  // the box-method CSVs of issue 6
+  std::optional<std::string> tolerance;       // exact decimal or p/q
+  std::optional<std::string> edges, volumes;  // the box-method CSVs
   bool json = false;
   bool quiet = false;
 };
@@ -48,7 +50,7 @@ struct Check_options {
 /// `metree mesh FILE`: what its own options set (docs/cli.md).
 struct Mesh_options {
   std::optional<std::string> output;  // -o DIR; default: the file's stem + ".metree" in the current directory
-  std::string msh_version = "4.1";    // or "2.2"
+  io::Msh_version msh_version = pipeline::Mesh_file_options{}.msh_version;
   bool tets_only = false;
 };
 
@@ -56,18 +58,18 @@ struct Mesh_options {
 struct Solve_command_options {
   std::vector<std::string> contacts;  // NAME=V, V an exact decimal or p/q (volts)
   std::optional<std::string> output;  // i,potential CSV
-  std::size_t max_unknowns = 1'000'000;
-  bool json = false;
-  bool quiet = false;
+  std::size_t max_unknowns = solve::Solve_options{}.max_unknowns;
 };
 
 int run_fit(const Device_options& device, int max_depth);
-int run_refine(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output);
+int run_refine(const Pipeline_command_options& options);
 /// Writes the mesh directory; a mesh that fails the checkers is an Internal_error and nothing is written.
-int run_mesh(const Device_options& device, const Refinement_overrides& overrides, const Output_options& output,
-             const Mesh_options& options);
+int run_mesh(const Pipeline_command_options& options, const Mesh_options& mesh_options);
 /// Exit 0 when the mesh is admissible, 1 when not (docs/cli.md).
 int run_check(const Check_options& options);
-int run_solve(const Device_options& device, const Refinement_overrides& overrides, const Solve_command_options& options);
+int run_solve(const Pipeline_command_options& options, const Solve_command_options& solve_options);
+
+/// " (1.23 s)": a stage's elapsed time on the progress lines (stderr only: no output file holds it).
+std::string elapsed(double seconds);
 
 }  // namespace metree::cli

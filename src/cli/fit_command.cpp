@@ -3,14 +3,16 @@
 #include <map>
 
 #include "commands.hpp"
-#include "metree/geometry/device_reader.hpp"
 
 namespace metree::cli {
 
+using element::Element_type;
+
 int run_fit(const Device_options& options, int max_depth) {
-  const Device device = read_device_file(options.file);
-  read_refinement_file(options.file, device);  // every problem of the file is reported, even here
-  const Macro_grid grid = fit_device(device, {options.grid, max_depth});
+  // The whole file is read, so that every problem of it is reported, even here.
+  const pipeline::Pipeline_input input = pipeline::read_pipeline_input(options.file, {options.grid});
+  const geometry::Device& device = input.device;
+  const geometry::Macro_grid grid = geometry::fit_device(device, {options.grid, max_depth});
 
   std::vector<std::map<Element_type, std::size_t>> counts(device.regions.size());
   std::map<Element_type, std::size_t> total;

@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <map>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "metree/element.hpp"
@@ -21,117 +23,158 @@ constexpr int exit_limit = 4;
 constexpr int exit_io = 5;
 constexpr int exit_internal = 6;
 
+/// An option that takes one of the names of `choices` and sets `value` to its value; any other text is
+/// a usage error that lists the names.
+template <class Value>
+CLI::Option* add_choice(CLI::App& command, const std::string& name, Value& value, const std::map<std::string, Value>& choices,
+                        const std::string& help) {
+  std::vector<std::string> names;
+  for (const auto& [choice, unused] : choices) names.push_back(choice);
+  return command.add_option_function<std::string>(name, [&value, choices](const std::string& text) { value = choices.at(text); }, help)
+      ->check(CLI::IsMember(names));
+}
+
 void add_device_options(CLI::App& command, metree::cli::Device_options& options) {
-  command.add_option("FILE", options.file, "the device file (.toml)")->required();
+  command.add_option("FILE", options.file, "the device file (.toml or TetGen .poly)")->required();
   command.add_option("--max-grid-lines", options.grid.max_lines_per_axis,
                      "the most tensor-grid lines per axis before the closure is declared not to terminate")
       ->capture_default_str();
 }
 
-
 /// The refinement and smoothing options shared by every command that runs the pipeline (docs/cli.md).
-void add_refinement_options(CLI::App& command, metree::cli::Refinement_overrides& overrides) {
-  command.add_option("--max-size", overrides.max_size, "split while longer than this: h or hx,hy,hz (micrometres, exact)");
-  command.add_option("--min-size", overrides.min_size, "never split into halves shorter than this: h or hx,hy,hz");
-  command.add_option("--max-depth", overrides.max_depth, "the most levels below a macro-element along an axis (default 20)")
+void add_refinement_options(CLI::App& command, metree::cli::Pipeline_command_options& options) {
+  using metree::pipeline::Balance_variant;
+  add_device_options(command, options.device);
+  command.add_option("--max-size", options.max_size, "split while longer than this: h or hx,hy,hz (micrometres, exact)");
+  command.add_option("--min-size", options.min_size, "never split into halves shorter than this: h or hx,hy,hz");
+  command.add_option("--max-depth", options.max_depth,
+                     "the most levels below a macro-element along an axis (default " + std::to_string(metree::default_max_depth) + ")")
       ->check(CLI::Range(0, metree::max_supported_depth - 2));
-  command.add_option("--max-points", overrides.max_points, "the most points of the forest (default 50000000)")
+  command.add_option("--max-points", options.max_points,
+                     "the most points of the forest (default " + std::to_string(metree::forest::default_max_points) + ")")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}));
-  command.add_option("--max-asinh-difference", overrides.max_asinh_difference,
+  command.add_option("--max-asinh-difference", options.max_asinh_difference,
                      "the doping criterion's limit on |asinh(N(p)/2n_i) - asinh(N(q)/2n_i)| along an edge");
-  command.add_flag("--isotropic", overrides.isotropic, "split every element across all three axes (Omega_oct)");
-  command.add_option("--balance", overrides.balance,
-                     "synchronous (order-independent, the default) or algorithm2 (Algorithm 2 as printed, with a work list)")
-      ->check(CLI::IsMember({"synchronous", "algorithm2"}))
-      ->capture_default_str();
-  command.add_option("--max-smoothing-loops", overrides.max_smoothing_loops,
+  command.add_flag("--isotropic", options.isotropic, "split every element across all three axes (Omega_oct)");
+  const std::map<std::string, Balance_variant> variants{
+      {metree::pipeline::to_string(Balance_variant::synchronous), Balance_variant::synchronous},
+      {metree::pipeline::to_string(Balance_variant::algorithm_2), Balance_variant::algorithm_2}};
+  add_choice(command, "--balance", options.balance, variants,
+             "synchronous (order-independent, the default) or algorithm2 (Algorithm 2 as printed, with a work list)")
+      ->default_str(metree::pipeline::to_string(options.balance));
+  command.add_option("--max-smoothing-loops", options.max_smoothing_loops,
                      "the most passes of Algorithm 3 (make irregular leaves splittable)")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
 }
 
-/// What every command that runs the pipeline (refine, mesh) reads from its command line.
-struct Pipeline_options {
-  metree::cli::Device_options device;
-  metree::cli::Refinement_overrides overrides;
-  metree::cli::Output_options output;
+/// The device, refinement, checker and output options of refine and mesh (docs/cli.md).
+void add_pipeline_options(CLI::App& command, metree::cli::Pipeline_command_options& options) {
+  add_refinement_options(command, options);
+  command.add_flag("--check", options.check,
+                   "run the exact global checkers on the mesh (the default when it has fewer than " +
+                       std::to_string(metree::pipeline::automatic_check_max_points) + " points)");
+  command.add_flag("--no-check", options.no_check, "do not run the global checkers")->excludes("--check");
+  command.add_flag("--quiet,-q", options.quiet, "no progress on the terminal");
+  command.add_flag("--json", options.json, "print the summary as JSON");
+}
+
+/// Every subcommand and what its options set.
+struct Command_line {
+  CLI::App* explain = nullptr;
+  std::string topic;
+  CLI::App* fit = nullptr;
+  metree::cli::Device_options fit_device;
+  int fit_depth = metree::default_max_depth;
+  CLI::App* refine = nullptr;
+  metree::cli::Pipeline_command_options refine_options;
+  CLI::App* mesh = nullptr;
+  metree::cli::Pipeline_command_options mesh_pipeline;
+  metree::cli::Mesh_options mesh_options;
+  CLI::App* check = nullptr;
+  metree::cli::Check_options check_options;
+  CLI::App* solve = nullptr;
+  metree::cli::Pipeline_command_options solve_pipeline;
+  metree::cli::Solve_command_options solve_options;
 };
 
-/// The device, refinement, checker and output options shared by those commands (docs/cli.md).
-void add_pipeline_options(CLI::App& command, Pipeline_options& options) {
-  add_device_options(command, options.device);
-  add_refinement_options(command, options.overrides);
-  command.add_flag("--check", options.overrides.check,
-                   "run the exact global checkers on the mesh (the default when it has fewer than 100000 points)");
-  command.add_flag("--no-check", options.overrides.no_check, "do not run the global checkers")->excludes("--check");
-  command.add_flag("--quiet,-q", options.output.quiet, "no progress on the terminal");
-  command.add_flag("--json", options.output.json, "print the summary as JSON");
+void add_explain_and_fit(CLI::App& app, Command_line& c) {
+  c.explain = app.add_subcommand("explain", "print one of the tables metree is built on");
+  c.explain->add_option("topic", c.topic, "refinement (the split table of Section 3.3) or patterns (the cut patterns of Fig. 13)")
+      ->required()
+      ->check(CLI::IsMember({"refinement", "patterns"}));
+  c.fit = app.add_subcommand("fit", "read a device, check it and fit it with macro-elements (Section 4.2)");
+  add_device_options(*c.fit, c.fit_device);
+  c.fit->add_option("--max-depth", c.fit_depth, "the lattice resolution: the deepest refinement allowed")
+      ->capture_default_str()
+      ->check(CLI::Range(0, metree::max_supported_depth));
+}
+
+void add_refine_and_mesh(CLI::App& app, Command_line& c) {
+  c.refine = app.add_subcommand("refine", "fit, refine by the criteria (Section 4.3) and balance (Algorithm 2)");
+  add_pipeline_options(*c.refine, c.refine_options);
+  c.refine->add_flag("--no-smoothing", c.refine_options.no_smoothing,
+                     "stop after balance (Algorithm 2): no Algorithm 3, no tessellation, no checks");
+
+  using metree::io::Msh_version;
+  c.mesh = app.add_subcommand("mesh", "the whole pipeline, checked, written into DIR: mesh.msh, mesh.vtu, CSVs, summary.json");
+  add_pipeline_options(*c.mesh, c.mesh_pipeline);
+  c.mesh->add_option("-o,--output", c.mesh_options.output, "the output directory (default: the file's stem + .metree, here)");
+  const std::map<std::string, Msh_version> msh_versions{{metree::io::to_string(Msh_version::v4_1), Msh_version::v4_1},
+                                                        {metree::io::to_string(Msh_version::v2_2), Msh_version::v2_2}};
+  add_choice(*c.mesh, "--msh-version", c.mesh_options.msh_version, msh_versions, "the MSH version of mesh.msh: 4.1 or 2.2")
+      ->default_str(metree::io::to_string(c.mesh_options.msh_version));
+  c.mesh->add_flag("--tets-only", c.mesh_options.tets_only,
+                   "cut every pyramid, prism and hexahedron into tetrahedra (each quadrilateral by its diagonal through its smallest-numbered vertex)");
+}
+
+void add_check_and_solve(CLI::App& app, Command_line& c) {
+  c.check = app.add_subcommand("check", "judge any mesh (.msh, .vtu, .node/.ele) exactly: conformity, Delaunay, Theorem 4, Voronoi");
+  auto& check = c.check_options;
+  c.check->add_option("MESH", check.mesh, "the mesh file; a points.csv beside it gives the exact coordinates")->required();
+  c.check->add_option("--tolerance", check.tolerance,
+                      "sphere violations of relative size at most this (exact decimal or p/q) are round-off, not violations");
+  c.check->add_option("--edges", check.edges, "edges.csv (i,j,region,coupling,coupling_exact): report negative couplings");
+  c.check->add_option("--volumes", check.volumes, "volumes.csv (i,region,volume,volume_exact): box volumes per region against the cells'");
+  c.check->add_flag("--json", check.json, "print the report as JSON");
+  c.check->add_flag("--quiet,-q", check.quiet, "print only the verdict");
+
+  c.solve = app.add_subcommand("solve", "solve the Laplace equation with Dirichlet contacts on the box-method matrix (docs/solve.md)");
+  add_refinement_options(*c.solve, c.solve_pipeline);
+  c.solve->add_option("--contact", c.solve_options.contacts, "NAME=V: contact NAME at V volts (exact decimal or p/q), once per contact; others at 0")
+      ->allow_extra_args(false);
+  c.solve->add_option("-o,--output", c.solve_options.output, "write the potentials as i,potential CSV (atomically)");
+  c.solve->add_option("--max-unknowns", c.solve_options.max_unknowns, "the most free points the direct solver takes")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100'000'000}));
+  c.solve->add_flag("--json", c.solve_pipeline.json, "print the result as JSON");
+  c.solve->add_flag("--quiet,-q", c.solve_pipeline.quiet, "no progress on the terminal");
+}
+
+int run_command(const Command_line& c) {
+  using namespace metree::cli;
+  if (*c.explain) {
+    std::cout << (c.topic == "refinement" ? metree::element::explain_refinement() : metree::geometry::explain_cut_patterns());
+    return 0;
+  }
+  if (*c.fit) return run_fit(c.fit_device, c.fit_depth);
+  if (*c.refine) return run_refine(c.refine_options);
+  if (*c.mesh) return run_mesh(c.mesh_pipeline, c.mesh_options);
+  if (*c.check) return run_check(c.check_options);
+  if (*c.solve) return run_solve(c.solve_pipeline, c.solve_options);
+  return exit_usage;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace metree::cli;
   CLI::App app{"metree: exact mixed element tree meshes for the box method"};
   app.set_version_flag("--version,-V", std::string("metree ") + metree::version_string);
   app.require_subcommand(1);
-
-  auto* explain = app.add_subcommand("explain", "print one of the tables metree is built on");
-  std::string topic;
-  explain->add_option("topic", topic, "refinement (the split table of Section 3.3) or patterns (the cut patterns of Fig. 13)")
-      ->required()
-      ->check(CLI::IsMember({"refinement", "patterns"}));
-
-  auto* fit = app.add_subcommand("fit", "read a device, check it and fit it with macro-elements (Section 4.2)");
-  Device_options fit_device;
-  int fit_depth = metree::default_max_depth;
-  add_device_options(*fit, fit_device);
-  fit->add_option("--max-depth", fit_depth, "the lattice resolution: the deepest refinement allowed")
-      ->capture_default_str()
-      ->check(CLI::Range(0, metree::max_supported_depth));
-
-  auto* refine = app.add_subcommand("refine", "fit, refine by the criteria (Section 4.3) and balance (Algorithm 2)");
-  Pipeline_options refine_options;
-  add_pipeline_options(*refine, refine_options);
-  refine->add_flag("--no-smoothing", refine_options.overrides.no_smoothing,
-                   "stop after balance (Algorithm 2): no Algorithm 3, no tessellation, no checks");
-
-  auto* mesh = app.add_subcommand("mesh", "the whole pipeline, checked, written into DIR: mesh.msh, mesh.vtu, CSVs, summary.json");
-  Pipeline_options mesh_pipeline;
-  Mesh_options mesh_options;
-  add_pipeline_options(*mesh, mesh_pipeline);
-  mesh->add_option("-o,--output", mesh_options.output, "the output directory (default: the file's stem + .metree, here)");
-  mesh->add_option("--msh-version", mesh_options.msh_version, "the MSH version of mesh.msh: 4.1 or 2.2")
-      ->check(CLI::IsMember({"4.1", "2.2"}))
-      ->capture_default_str();
-  mesh->add_flag("--tets-only", mesh_options.tets_only,
-                 "cut every pyramid, prism and hexahedron into tetrahedra (each quadrilateral by its diagonal through its smallest-numbered vertex)");
-
-  auto* check = app.add_subcommand("check", "judge any mesh (.msh, .vtu, .node/.ele) exactly: conformity, Delaunay, Theorem 4, Voronoi");
-  Check_options check_options;
-  check->add_option("MESH", check_options.mesh, "the mesh file; a points.csv beside it gives the exact coordinates")->required();
-  check->add_option("--tolerance", check_options.tolerance,
-                    "sphere violations of relative size at most this (exact decimal or p/q) are round-off, not violations");
-  check->add_option("--edges", check_options.edges, "edges.csv (i,j,region,coupling,coupling_exact): report negative couplings");
-  check->add_option("--volumes", check_options.volumes, "volumes.csv (i,region,volume,volume_exact): box volumes per region against the cells'");
-  check->add_flag("--json", check_options.json, "print the report as JSON");
-  check->add_flag("--quiet,-q", check_options.quiet, "print only the verdict");
-
-  auto* solve = app.add_subcommand("solve", "solve the Laplace equation with Dirichlet contacts on the box-method matrix (docs/solve.md)");
-  Device_options solve_device;
-  Refinement_overrides solve_overrides;
-  Solve_command_options solve_options;
-  add_device_options(*solve, solve_device);
-  add_refinement_options(*solve, solve_overrides);
-  solve->add_option("--contact", solve_options.contacts, "NAME=V: contact NAME at V volts (exact decimal or p/q), once per contact; others at 0")
-      ->allow_extra_args(false);
-  solve->add_option("-o,--output", solve_options.output, "write the potentials as i,potential CSV (atomically)");
-  solve->add_option("--max-unknowns", solve_options.max_unknowns, "the most free points the direct solver takes")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100'000'000}));
-  solve->add_flag("--json", solve_options.json, "print the result as JSON");
-  solve->add_flag("--quiet,-q", solve_options.quiet, "no progress on the terminal");
-
+  Command_line command_line;
+  add_explain_and_fit(app, command_line);
+  add_refine_and_mesh(app, command_line);
+  add_check_and_solve(app, command_line);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -139,17 +182,10 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : exit_usage;
   }
 
+  // Library errors to exit statuses (docs/cli.md); every message says what and where.
   try {
-    if (*explain) {
-      std::cout << (topic == "refinement" ? metree::explain_refinement() : metree::explain_cut_patterns());
-      return 0;
-    }
-    if (*fit) return run_fit(fit_device, fit_depth);
-    if (*refine) return run_refine(refine_options.device, refine_options.overrides, refine_options.output);
-    if (*mesh) return run_mesh(mesh_pipeline.device, mesh_pipeline.overrides, mesh_pipeline.output, mesh_options);
-    if (*check) return run_check(check_options);
-    if (*solve) return run_solve(solve_device, solve_overrides, solve_options);
-  } catch (const Usage_error& e) {
+    return run_command(command_line);
+  } catch (const metree::cli::Usage_error& e) {
     std::cerr << "metree: " << e.what() << "\n";
     return exit_usage;
   } catch (const metree::Input_error& e) {
@@ -165,5 +201,4 @@ int main(int argc, char** argv) {
     std::cerr << "metree: internal error: " << e.what() << "\n";
     return exit_internal;
   }
-  return exit_usage;
 }

@@ -1,24 +1,20 @@
-// `metree solve FILE --contact NAME=V ...`: the pipeline to the mesh (pipeline.hpp), its box data (the
-// voronoi stage) and the box-method solver (metree/solve.hpp). The only place that joins them.
+// `metree solve FILE --contact NAME=V ...`: the pipeline to the mesh and its box data, then the
+// box-method solve with the device's contacts (pipeline::solve_contacts, metree/solve.hpp).
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
-#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <sstream>
 
 #include "commands.hpp"
-#include "metree/io.hpp"
 #include "metree/kernel/decimal.hpp"
 #include "metree/kernel/errors.hpp"
-#include "metree/solve.hpp"
-#include "metree/voronoi.hpp"
-#include "pipeline.hpp"
 #include "usage_error.hpp"
 
 namespace metree::cli {
+
 namespace {
 
 // "NAME=V" to the name and the voltage (exact decimal or p/q, then a double: the solve is in doubles).
@@ -46,43 +42,25 @@ std::string to_text(double x) {
   return buffer;
 }
 
-std::string where(const Source_location& location) { return location.file + ":" + std::to_string(location.line); }
-
 }  // namespace
 
-int run_solve(const Device_options& device_options, const Refinement_overrides& overrides, const Solve_command_options& options) {
-  const auto biases = parse_biases(options.contacts);  // usage errors before any work
-  const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
-  const Pipeline_result p = run_pipeline(device_options, overrides, progress);
-  const Device& device = p.device;
+int run_solve(const Pipeline_command_options& options, const Solve_command_options& solve_options) {
+  const auto biases = parse_biases(solve_options.contacts);  // usage errors before any work
+  pipeline::Pipeline_input input = pipeline::read_pipeline_input(options.device.file, {options.device.grid});
+  pipeline::check_contact_names(input, biases);  // and unknown contacts
+  pipeline::Pipeline_options pipeline_options = to_pipeline_options(options);
+  pipeline_options.mesh.check = pipeline::Check_policy::never;
+  const pipeline::Pipeline_result p = pipeline::run_pipeline(std::move(input), pipeline_options);
+  const geometry::Device& device = p.input.device;
+  const Mesh& mesh = *p.meshed.mesh;
+  const auto started = std::chrono::steady_clock::now();
+  const solve::Solution s = pipeline::solve_contacts(p, biases, solve_options.max_unknowns);
+  const double solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  std::vector<solve::Biased_contact> contacts;
-  for (const Contact& c : device.contacts) {
-    const auto bias = biases.find(c.name);
-    contacts.push_back({c.name, c.min, c.max, where(c.location), bias == biases.end() ? 0.0 : bias->second});
-  }
-  for (const auto& [name, voltage] : biases)
-    if (std::none_of(device.contacts.begin(), device.contacts.end(), [&](const Contact& c) { return c.name == name; })) {
-      std::string known;
-      for (const Contact& c : device.contacts) known += (known.empty() ? "" : ", ") + c.name;
-      throw Input_error(device_options.file + ": error[E1206]: --contact " + name + ": the device has no contact '" + name +
-                        "' (its contacts: " + (known.empty() ? "none" : known) + ")");
-    }
-
-  const Mesh& mesh = *p.mesh;
-  Stopwatch clock;
-  const Box_data data = assemble_voronoi_surfaces(mesh);
-  const double voronoi_seconds = clock.lap();
-  solve::Solve_options solve_options;
-  solve_options.max_unknowns = options.max_unknowns;
-  solve_options.source = device_options.file;
-  const solve::Solution s = solve::solve_contacts(mesh, data, contacts, solve_options);
-  const double solve_seconds = clock.lap();
-
-  if (options.output) {
+  if (solve_options.output) {
     std::string csv = "i,potential\n";
     for (std::size_t i = 0; i < s.field.potentials.size(); ++i) csv += std::to_string(i) + "," + to_text(s.field.potentials[i]) + "\n";
-    io::write_file_atomically(*options.output, csv);
+    io::write_file_atomically(*solve_options.output, csv);
   }
 
   double total_current = 0;
@@ -99,8 +77,8 @@ int run_solve(const Device_options& device_options, const Refinement_overrides& 
     j["residual"] = s.field.residual;
     j["m_matrix"] = {{"holds", s.m_matrix.is_m_matrix}, {"reason", s.m_matrix.reason},
                      {"strictly_dominant_rows", s.m_matrix.strictly_dominant_rows}, {"free_rows", s.m_matrix.free_rows}};
-    j["seconds"] = {{"voronoi", voronoi_seconds}, {"solve", solve_seconds}};
-    if (options.output) j["output"] = *options.output;
+    j["seconds"] = {{"voronoi", p.seconds.voronoi}, {"solve", solve_seconds}};
+    if (solve_options.output) j["output"] = *solve_options.output;
     std::cout << j.dump() << "\n";
     return 0;
   }
@@ -116,7 +94,7 @@ int run_solve(const Device_options& device_options, const Refinement_overrides& 
                                              std::to_string(s.m_matrix.free_rows) + " free rows strictly dominant)"
                                        : "no: " + s.m_matrix.reason)
             << "\n";
-  if (options.output) std::cout << "potentials written to " << *options.output << "\n";
+  if (solve_options.output) std::cout << "potentials written to " << *solve_options.output << "\n";
   return 0;
 }
 

@@ -4,7 +4,7 @@
 
 #include "metree/kernel/errors.hpp"
 
-namespace metree {
+namespace metree::element {
 namespace {
 
 // Box corners are numbered c = u + 2v + 4w:
@@ -269,4 +269,4 @@ Element transformed(const Element& e, Cube_symmetry s) {
   return image;
 }
 
-}  // namespace metree
+}  // namespace metree::element

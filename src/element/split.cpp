@@ -2,7 +2,7 @@
 
 #include "metree/kernel/errors.hpp"
 
-namespace metree {
+namespace metree::element {
 namespace {
 
 // Octant bits in local axes: bit i set = upper half along local axis i (u = 1, v = 2, w = 4).
@@ -186,4 +186,4 @@ std::string explain_refinement() {
   return out;
 }
 
-}  // namespace metree
+}  // namespace metree::element

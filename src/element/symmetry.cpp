@@ -1,6 +1,6 @@
 #include "metree/element/symmetry.hpp"
 
-namespace metree {
+namespace metree::element {
 
 std::string Axis_set::to_string(const char* names) const {
   std::string s = "{";
@@ -33,4 +33,4 @@ std::string Cube_symmetry::to_string() const {
   return s + ")";
 }
 
-}  // namespace metree
+}  // namespace metree::element

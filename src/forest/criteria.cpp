@@ -5,8 +5,17 @@
 #include <map>
 
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::forest {
+using element::Axis_set;
+using element::topology;
+using element::vertices;
+using geometry::Device;
+using geometry::Macro_grid;
+using geometry::Refinement_input;
+using geometry::Size_limits;
+
 namespace {
 
 Rational_point physical_point(const Lattice_frame& frame, const Lattice_point& p) {
@@ -19,22 +28,14 @@ std::uint32_t region_index(const Device& device, const std::string& name) {
   throw Input_error("the refinement criteria name an unknown region '" + name + "'");
 }
 
-Rational dot(const Rational_point& a, const Rational_point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-Rational_point cross(const Rational_point& a, const Rational_point& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-Rational_point minus(const Rational_point& a, const Rational_point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-
 // Whether the closed box [lo, hi] and the closed convex polygon meet: the separating axis theorem, with
 // the box's axes, the polygon's normal and the cross products of both sets of edge directions.
 bool box_meets_polygon(const Rational_point& lo, const Rational_point& hi, const std::vector<Rational_point>& polygon) {
   std::vector<Rational_point> axes = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const std::size_t n = polygon.size();
-  axes.push_back(cross(minus(polygon[1], polygon[0]), minus(polygon[2], polygon[0])));
+  axes.push_back(cross(subtract(polygon[1], polygon[0]), subtract(polygon[2], polygon[0])));
   for (std::size_t i = 0; i < n; ++i) {
-    const Rational_point edge = minus(polygon[(i + 1) % n], polygon[i]);
+    const Rational_point edge = subtract(polygon[(i + 1) % n], polygon[i]);
     for (int k = 0; k < 3; ++k) {
       Rational_point e{0, 0, 0};
       e[static_cast<std::size_t>(k)] = 1;
@@ -259,4 +260,4 @@ Axis_request Refinement_criteria::requested(const Forest& forest, Node_index lea
   return r;
 }
 
-}  // namespace metree
+}  // namespace metree::forest

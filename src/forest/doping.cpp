@@ -15,7 +15,11 @@
 
 #include "metree/kernel/errors.hpp"
 
-namespace metree {
+namespace metree::forest {
+using geometry::Dopant_type;
+using geometry::Doping_profile;
+using geometry::Profile_shape;
+
 namespace {
 
 class Real {
@@ -257,4 +261,4 @@ bool Doping_field::asinh_difference_exceeds(const Rational_point& p, const Ratio
   return false;
 }
 
-}  // namespace metree
+}  // namespace metree::forest

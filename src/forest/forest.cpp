@@ -7,7 +7,15 @@
 
 #include "metree/kernel/errors.hpp"
 
-namespace metree {
+namespace metree::forest {
+using element::Axis_set;
+using element::Children;
+using element::Element;
+using element::smallest_closed_superset;
+using element::split;
+using element::validate;
+using element::vertices;
+
 namespace {
 
 constexpr std::size_t max_count = std::numeric_limits<std::uint32_t>::max() - 1;
@@ -175,4 +183,4 @@ Forest_counts Forest::counts() const {
   return c;
 }
 
-}  // namespace metree
+}  // namespace metree::forest

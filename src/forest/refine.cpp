@@ -7,7 +7,11 @@
 #include "metree/kernel/decimal.hpp"
 #include "metree/kernel/errors.hpp"
 
-namespace metree {
+namespace metree::forest {
+using element::Axis_set;
+using element::smallest_closed_superset;
+using geometry::Size_limits;
+
 namespace {
 
 std::string describe(const Leaf_view& leaf) {
@@ -90,4 +94,4 @@ Refine_statistics refine_forest(Forest& forest, const Refinement_criteria& crite
   return statistics;
 }
 
-}  // namespace metree
+}  // namespace metree::forest

@@ -6,15 +6,15 @@
 #include "metree/geometry/device.hpp"
 #include "metree/geometry/device_reader.hpp"
 #include "metree/kernel/decimal.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::forest {
+using geometry::Device_error;
+using geometry::Diagnostic;
+using geometry::read_text_file;
+using geometry::Source_location;
+
 namespace {
-
-Rational squared_distance(const Rational_point& a, const Rational_point& b) {
-  Rational s = 0;
-  for (std::size_t k = 0; k < 3; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
-  return s;
-}
 
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -132,4 +132,4 @@ const Sample_field::Sample& Sample_field::nearest(const Rational_point& p) const
   return samples_[best];
 }
 
-}  // namespace metree
+}  // namespace metree::forest

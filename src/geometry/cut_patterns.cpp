@@ -11,8 +11,17 @@
 #include <tuple>
 
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::geometry {
+using element::all_element_types;
+using element::Element;
+using element::Element_type;
+using element::Lattice_box;
+using element::orientation_count;
+using element::polytope;
+using element::vertices;
+
 namespace {
 
 struct Atom {
@@ -32,10 +41,6 @@ Half_space side_of_plane(int plane, bool upper) {
   return h;
 }
 
-std::string point_string(const Rational_point& p) {
-  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ", " + to_exact_string(p[2]) + ")";
-}
-
 // The arrangement of the six planes in the cube: one cell per side vector of positive volume (each is
 // convex, an intersection of half-spaces), sorted by vertex list.
 std::vector<Atom> build_atoms() {
@@ -48,10 +53,7 @@ std::vector<Atom> build_atoms() {
     a.polytope = cube.intersection(Convex_polytope(std::move(h)));
     if (a.polytope.volume() == 0) continue;
     a.vertices = a.polytope.vertices();
-    Rational_point c{0, 0, 0};
-    for (const auto& p : a.vertices)
-      for (std::size_t i = 0; i < 3; ++i) c[i] += p[i];
-    for (auto& x : c) x /= static_cast<long>(a.vertices.size());
+    const Rational_point c = centroid(a.vertices);
     a.interior = c;
     a.sides = sides;
     if (a.polytope.side_of(c) >= 0) throw Internal_error("cut_patterns: an atom's centroid is not interior");
@@ -171,18 +173,18 @@ unsigned atom_sides(int atom) { return checked_atom(atom).sides; }
 int atom_of(const Rational_point& point) {
   for (const auto& x : point)
     if (x <= 0 || x >= 1)
-      throw Input_error("atom_of: the point " + point_string(point) + " is not strictly inside the unit cell");
+      throw Input_error("atom_of: the point " + to_exact_string(point) + " is not strictly inside the unit cell");
   unsigned sides = 0;
   for (int k = 0; k < diagonal_plane_count; ++k) {
     const Half_space h = diagonal_plane(k);
     const Rational s = h.normal[0] * point[0] + h.normal[1] * point[1] + h.normal[2] * point[2] - h.offset;
     if (s == 0)
-      throw Input_error("atom_of: the point " + point_string(point) + " lies on diagonal plane " + std::to_string(k));
+      throw Input_error("atom_of: the point " + to_exact_string(point) + " lies on diagonal plane " + std::to_string(k));
     if (s > 0) sides |= 1u << k;
   }
   for (int a = 0; a < cut_atom_count; ++a)
     if (atoms()[static_cast<std::size_t>(a)].sides == sides) return a;
-  throw Internal_error("atom_of: no atom has the sides of " + point_string(point));
+  throw Internal_error("atom_of: no atom has the sides of " + to_exact_string(point));
 }
 
 Atom_mask atom_mask(Element_type type, int orientation) {
@@ -217,7 +219,7 @@ std::string explain_cut_patterns() {
       << "Atom a is bit a of an atom set; atoms by their vertices:\n";
   for (int a = 0; a < atom_count(); ++a) {
     out << "  atom " << a << ":";
-    for (const auto& p : atom_vertices(a)) out << " " << point_string(p);
+    for (const auto& p : atom_vertices(a)) out << " " << to_exact_string(p);
     out << "\n";
   }
   // Group by (bricks, prisms, pyramids) of the chosen decomposition, fewest pieces first.
@@ -246,4 +248,4 @@ std::string explain_cut_patterns() {
   return out.str();
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace metree {
+namespace metree::geometry {
 
 std::string to_string(const Diagnostic& d) {
   std::string where = d.location.file.empty() ? "<input>" : d.location.file;
@@ -69,4 +69,4 @@ Region_polyhedron boundary(const Region_shape& shape) {
   return p;
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -16,7 +16,8 @@
 #include "metree/geometry/validation.hpp"
 #include "metree/kernel/decimal.hpp"
 
-namespace metree {
+namespace metree::geometry {
+
 namespace {
 
 using detail::type_name;
@@ -376,15 +377,21 @@ Device read_device_toml(std::string_view text, const std::string& file_name) {
   return device;
 }
 
-Device read_device_file(const std::string& path) {
-  const Source_location where{path, 0, 0};
-  const auto dot = path.rfind('.');
-  const std::string extension = dot == std::string::npos ? std::string() : path.substr(dot);
-  if (extension != ".toml" && extension != ".poly")
-    throw Device_error({{where, "E0110", "cannot read '" + path + "': only .toml and .poly (TetGen) device files are supported"}});
-  const std::string text = read_text_file(path);
-  if (extension == ".poly") return read_device_poly(text, path);
-  return read_device_toml(text, path);
+void require_device_file_name(const std::string& file_name) {
+  if (!file_name.ends_with(".toml") && !file_name.ends_with(".poly"))
+    throw Device_error({{Source_location{file_name, 0, 0}, "E0110",
+                         "cannot read '" + file_name + "': only .toml and .poly (TetGen) device files are supported"}});
 }
 
-}  // namespace metree
+Device read_device(std::string_view text, const std::string& file_name, const Poly_options& poly) {
+  require_device_file_name(file_name);
+  if (file_name.ends_with(".poly")) return read_device_poly(text, file_name, poly);
+  return read_device_toml(text, file_name);
+}
+
+Device read_device_file(const std::string& path, const Poly_options& poly) {
+  require_device_file_name(path);
+  return read_device(read_text_file(path), path, poly);
+}
+
+}  // namespace metree::geometry

@@ -13,7 +13,15 @@
 
 #include "metree/geometry/fit.hpp"
 
-namespace metree {
+namespace metree::geometry {
+using element::Corner_mask;
+using element::Element;
+using element::Element_topology;
+using element::Element_type;
+using element::Lattice_box;
+using element::orientation_of;
+using element::topology;
+
 namespace {
 
 using Face_key = std::vector<Lattice_point>;  // sorted vertices
@@ -116,4 +124,4 @@ std::size_t cut_bricks_along_neighbour_diagonals(std::vector<Macro_element>& ele
   }
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -4,43 +4,14 @@
 #include <cstdio>
 
 #include "metree/geometry/cut_patterns.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::geometry {
+using element::Element;
+using element::Lattice_box;
+
 namespace {
 
-using Vec = std::array<Rational, 3>;
-
-Vec sub(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])};
-}
-Rational dot(const Vec& a, const Vec& b) { return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
-Vec cross(const Vec& a, const Vec& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-
-
-// Where a point of a polygon's plane lies relative to the polygon, in the projection that drops the
-// normal's largest coordinate: -1 inside, 0 on an edge, +1 outside (crossing number, half-open rule).
-int side_in_polygon(const std::vector<Rational_point>& polygon, const Vec& normal, const Rational_point& x) {
-  std::size_t drop = 0;
-  for (std::size_t k = 1; k < 3; ++k)
-    if (abs(normal[k]) > abs(normal[drop])) drop = k;
-  const std::size_t a = (drop + 1) % 3, b = (drop + 2) % 3;
-  bool inside = false;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    const Rational c = (q[a] - p[a]) * (x[b] - p[b]) - (q[b] - p[b]) * (x[a] - p[a]);
-    if (c == 0 && std::min(p[a], q[a]) <= x[a] && x[a] <= std::max(p[a], q[a]) && std::min(p[b], q[b]) <= x[b] &&
-        x[b] <= std::max(p[b], q[b]))
-      return 0;
-    if ((p[b] > x[b]) != (q[b] > x[b])) {
-      const Rational at = p[a] + (x[b] - p[b]) * (q[a] - p[a]) / (q[b] - p[b]);
-      if (x[a] < at) inside = !inside;
-    }
-  }
-  return inside ? -1 : 1;
-}
 
 std::vector<Rational_point> face_polygon(const Region_polyhedron& p, const std::vector<int>& face) {
   std::vector<Rational_point> polygon;
@@ -50,13 +21,13 @@ std::vector<Rational_point> face_polygon(const Region_polyhedron& p, const std::
 
 // Parity of the crossings of the ray point + s * direction (s > 0) with the faces; nothing when the ray
 // touches an edge, a vertex or lies in a face's plane (then another direction is tried).
-std::optional<bool> ray_parity(const Region_polyhedron& p, const Rational_point& point, const Vec& direction) {
+std::optional<bool> ray_parity(const Region_polyhedron& p, const Rational_point& point, const Rational_point& direction) {
   bool odd = false;
   for (const auto& face : p.faces) {
     const auto polygon = face_polygon(p, face);
-    const Vec n = polygon_normal(polygon);
+    const Rational_point n = polygon_normal(polygon);
     const Rational along = dot(n, direction);
-    const Rational height = dot(n, sub(polygon[0], point));  // n . (p0 - point)
+    const Rational height = dot(n, subtract(polygon[0], point));  // n . (p0 - point)
     if (along == 0) {
       if (height == 0) return std::nullopt;  // the ray lies in the face's plane
       continue;
@@ -65,7 +36,7 @@ std::optional<bool> ray_parity(const Region_polyhedron& p, const Rational_point&
     if (s <= 0) continue;
     Rational_point hit;
     for (std::size_t k = 0; k < 3; ++k) hit[k] = point[k] + s * direction[k];
-    const int side = side_in_polygon(polygon, n, hit);
+    const int side = side_of_polygon_3d(polygon, n, hit);
     if (side == 0) return std::nullopt;
     if (side < 0) odd = !odd;
   }
@@ -75,8 +46,8 @@ std::optional<bool> ray_parity(const Region_polyhedron& p, const Rational_point&
 bool on_boundary(const Region_polyhedron& p, const Rational_point& point) {
   for (const auto& face : p.faces) {
     const auto polygon = face_polygon(p, face);
-    const Vec n = polygon_normal(polygon);
-    if (dot(n, sub(point, polygon[0])) == 0 && side_in_polygon(polygon, n, point) <= 0) return true;
+    const Rational_point n = polygon_normal(polygon);
+    if (dot(n, subtract(point, polygon[0])) == 0 && side_of_polygon_3d(polygon, n, point) <= 0) return true;
   }
   return false;
 }
@@ -90,7 +61,7 @@ int side_of(const Region_polyhedron& polyhedron, const Rational_point& point) {
   // segments and lines in the (y, z) plane of directions, and this parabola meets each at most twice,
   // so the loop ends after at most 2 (edges + faces) + vertices + 1 attempts.
   for (long n = 1;; ++n) {
-    const Vec direction{Rational(1), make_rational(n, 97), make_rational(n * n, 89)};
+    const Rational_point direction{Rational(1), make_rational(n, 97), make_rational(n * n, 89)};
     if (const auto odd = ray_parity(polyhedron, point, direction)) return *odd ? -1 : 1;
   }
 }
@@ -102,9 +73,7 @@ Rational volume(const Region_polyhedron& polyhedron) {
   for (const auto& face : polyhedron.faces) {
     const auto polygon = face_polygon(polyhedron, face);
     for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
-      six_volume += dot(Vec{polygon[0][0], polygon[0][1], polygon[0][2]},
-                        cross(Vec{polygon[i][0], polygon[i][1], polygon[i][2]},
-                              Vec{polygon[i + 1][0], polygon[i + 1][1], polygon[i + 1][2]}));
+      six_volume += determinant(polygon[0], polygon[i], polygon[i + 1]);
   }
   return Rational(six_volume / 6);
 }
@@ -124,95 +93,136 @@ Rational physical_volume(const Element& element, const Lattice_frame& frame) {
   return Rational(volume(element) * scale);
 }
 
-Macro_grid fit_device(const Device& device, const Fit_options& options) {
-  const auto faces = boundary_faces(device);
-  const Tensor_grid grid = close_tensor_grid(faces, options.grid);
-  Macro_grid result{Lattice_frame(grid.lines, options.max_depth), {}, grid.passes};
+namespace {
 
-  std::vector<Region_polyhedron> regions;
-  for (const auto& r : device.regions) regions.push_back(boundary(r.shape));
-  // Bounding boxes of the slanted faces: only cells that meet one can hold more than one region part.
-  struct Box {
-    Rational_point lo, hi;
-  };
+// An axis-aligned box: a tensor cell, or the bounding box of a face.
+struct Box {
+  Rational_point lo, hi;
+};
+
+// Bounding boxes of the slanted faces: only cells that meet one can hold more than one region part.
+std::vector<Box> slanted_face_boxes(const std::vector<Grid_face>& faces) {
   std::vector<Box> slanted;
   for (const auto& f : faces) {
-    const Vec n = polygon_normal(f.polygon);
+    const Rational_point n = polygon_normal(f.polygon);
     if ((n[0] == 0) + (n[1] == 0) + (n[2] == 0) != 1) continue;
     Box b{f.polygon[0], f.polygon[0]};
     for (const auto& p : f.polygon)
       for (std::size_t k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
     slanted.push_back(b);
   }
-  auto region_at = [&](const Rational_point& p) -> int {
-    for (std::size_t r = 0; r < regions.size(); ++r)
-      if (side_of(regions[r], p) < 0) return static_cast<int>(r);
-    return -1;
-  };
-
-  const auto too_many_elements = [&] {
-    throw Limit_error("more than " + std::to_string(options.max_macro_elements) +
-                      " macro-elements (raise --max-macro-elements)");
-  };
-  const auto& X = grid.lines;
-  std::vector<Diagnostic> refused;
-  for (std::size_t i = 0; i + 1 < X[0].size(); ++i)
-    for (std::size_t j = 0; j + 1 < X[1].size(); ++j)
-      for (std::size_t k = 0; k + 1 < X[2].size(); ++k) {
-        const std::array<std::size_t, 3> index{i, j, k};
-        Rational_point lo, hi;
-        for (std::size_t a = 0; a < 3; ++a) lo[a] = X[a][index[a]], hi[a] = X[a][index[a] + 1];
-        bool is_cut = false;
-        for (const auto& b : slanted) {
-          bool overlaps = true;
-          for (std::size_t a = 0; a < 3; ++a) overlaps = overlaps && lo[a] < b.hi[a] && b.lo[a] < hi[a];
-          is_cut = is_cut || overlaps;
-        }
-        auto physical = [&](const Rational_point& t) {
-          Rational_point p;
-          for (std::size_t a = 0; a < 3; ++a) p[a] = lo[a] + t[a] * (hi[a] - lo[a]);
-          return p;
-        };
-        std::vector<Atom_mask> parts(regions.size(), 0);
-        if (!is_cut) {
-          const int r = region_at(physical({make_rational(1, 2), make_rational(1, 2), make_rational(1, 2)}));
-          if (r >= 0) parts[static_cast<std::size_t>(r)] = full_atom_mask();
-        } else {
-          for (int atom = 0; atom < atom_count(); ++atom) {
-            const int r = region_at(physical(atom_interior_point(atom)));
-            if (r >= 0) parts[static_cast<std::size_t>(r)] |= Atom_mask{1} << atom;
-          }
-        }
-        Lattice_box box{result.frame.corner(static_cast<std::int64_t>(i), static_cast<std::int64_t>(j), static_cast<std::int64_t>(k)),
-                        result.frame.corner(static_cast<std::int64_t>(i + 1), static_cast<std::int64_t>(j + 1),
-                                            static_cast<std::int64_t>(k + 1))};
-        for (std::size_t r = 0; r < regions.size(); ++r) {
-          if (parts[r] == 0) continue;
-          const auto pieces = decompose(parts[r]);
-          if (!pieces) {
-            const Region& region = device.regions[r];
-            refused.push_back({region.location, "E0601",
-                               "region '" + region.name + "' cannot be fitted by bricks, prisms and pyramids in the "
-                               "tensor cell [" + to_exact_string(lo[0]) + ", " + to_exact_string(hi[0]) + "] x [" +
-                                   to_exact_string(lo[1]) + ", " + to_exact_string(hi[1]) + "] x [" +
-                                   to_exact_string(lo[2]) + ", " + to_exact_string(hi[2]) +
-                                   "]: its part of the cell (atoms 0x" + [&] {
-                                     char hex[16];
-                                     std::snprintf(hex, sizeof hex, "%06x", parts[r]);
-                                     return std::string(hex);
-                                   }() + ") is no union of macro-elements (e.g. a corner tetrahedron, Figure 4)"});
-            continue;
-          }
-          for (const auto& [type, orientation] : *pieces) {
-            if (result.elements.size() >= options.max_macro_elements) too_many_elements();
-            result.elements.push_back({Element{type, static_cast<std::uint8_t>(orientation), box}, static_cast<std::uint32_t>(r)});
-          }
-        }
-      }
-  if (!refused.empty()) throw Device_error(std::move(refused));
-  cut_bricks_along_neighbour_diagonals(result.elements);
-  if (result.elements.size() > options.max_macro_elements) too_many_elements();
-  return result;
+  return slanted;
 }
 
-}  // namespace metree
+// Whether the cell's interior meets the bounding box of a slanted face.
+bool is_cut(const Box& cell, const std::vector<Box>& slanted) {
+  bool cut = false;
+  for (const auto& b : slanted) {
+    bool overlaps = true;
+    for (std::size_t a = 0; a < 3; ++a) overlaps = overlaps && cell.lo[a] < b.hi[a] && b.lo[a] < cell.hi[a];
+    cut = cut || overlaps;
+  }
+  return cut;
+}
+
+// The point of the cell at unit coordinates t.
+Rational_point physical(const Box& cell, const Rational_point& t) {
+  Rational_point p;
+  for (std::size_t a = 0; a < 3; ++a) p[a] = cell.lo[a] + t[a] * (cell.hi[a] - cell.lo[a]);
+  return p;
+}
+
+// The first region whose interior holds p, or -1.
+int region_at(const std::vector<Region_polyhedron>& regions, const Rational_point& p) {
+  for (std::size_t r = 0; r < regions.size(); ++r)
+    if (side_of(regions[r], p) < 0) return static_cast<int>(r);
+  return -1;
+}
+
+// The atoms of the cell that each region holds. A cell that no slanted face cuts lies in one region or
+// none, so its centre decides; otherwise the interior point of each atom does.
+std::vector<Atom_mask> region_parts(const std::vector<Region_polyhedron>& regions, const Box& cell, bool cut) {
+  std::vector<Atom_mask> parts(regions.size(), 0);
+  if (!cut) {
+    const int r = region_at(regions, physical(cell, {make_rational(1, 2), make_rational(1, 2), make_rational(1, 2)}));
+    if (r >= 0) parts[static_cast<std::size_t>(r)] = full_atom_mask();
+  } else {
+    for (int atom = 0; atom < atom_count(); ++atom) {
+      const int r = region_at(regions, physical(cell, atom_interior_point(atom)));
+      if (r >= 0) parts[static_cast<std::size_t>(r)] |= Atom_mask{1} << atom;
+    }
+  }
+  return parts;
+}
+
+// E0601: the region's part of the cell is no union of macro-elements.
+Diagnostic unfittable_part(const Region& region, const Box& cell, Atom_mask part) {
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%06x", part);
+  return {region.location, "E0601",
+          "region '" + region.name + "' cannot be fitted by bricks, prisms and pyramids in the "
+          "tensor cell [" + to_exact_string(cell.lo[0]) + ", " + to_exact_string(cell.hi[0]) + "] x [" +
+              to_exact_string(cell.lo[1]) + ", " + to_exact_string(cell.hi[1]) + "] x [" +
+              to_exact_string(cell.lo[2]) + ", " + to_exact_string(cell.hi[2]) + "]: its part of the cell (atoms 0x" +
+              std::string(hex) + ") is no union of macro-elements (e.g. a corner tetrahedron, Figure 4)"};
+}
+
+[[noreturn]] void throw_too_many_elements(const Fit_options& options) {
+  throw Limit_error("more than " + std::to_string(options.max_macro_elements) + " macro-elements (raise --max-macro-elements)");
+}
+
+// What fitting the cells one by one needs and gathers: the device, its region polyhedra, the boxes of
+// its slanted faces, the macro-elements so far and the refusals (thrown together at the end).
+struct Fit_state {
+  const Device& device;
+  const Fit_options& options;
+  std::vector<Region_polyhedron> regions;
+  std::vector<Box> slanted;
+  Macro_grid result;
+  std::vector<Diagnostic> refused;
+};
+
+// Fits the tensor cell `index` of the grid lines X: the macro-elements of each region's part of it.
+void fit_cell(Fit_state& state, const std::array<std::vector<Rational>, 3>& X, const std::array<std::size_t, 3>& index) {
+  Box cell;
+  for (std::size_t a = 0; a < 3; ++a) cell.lo[a] = X[a][index[a]], cell.hi[a] = X[a][index[a] + 1];
+  const std::vector<Atom_mask> parts = region_parts(state.regions, cell, is_cut(cell, state.slanted));
+  const auto corner = [&](std::size_t d) {  // the cell's lower (d = 0) or upper (d = 1) lattice corner
+    return state.result.frame.corner(static_cast<std::int64_t>(index[0] + d), static_cast<std::int64_t>(index[1] + d),
+                                     static_cast<std::int64_t>(index[2] + d));
+  };
+  const Lattice_box box{corner(0), corner(1)};
+  for (std::size_t r = 0; r < state.regions.size(); ++r) {
+    if (parts[r] == 0) continue;
+    const auto pieces = decompose(parts[r]);
+    if (!pieces) {
+      state.refused.push_back(unfittable_part(state.device.regions[r], cell, parts[r]));
+      continue;
+    }
+    for (const auto& [type, orientation] : *pieces) {
+      if (state.result.elements.size() >= state.options.max_macro_elements) throw_too_many_elements(state.options);
+      state.result.elements.push_back(
+          {Element{type, static_cast<std::uint8_t>(orientation), box}, static_cast<std::uint32_t>(r)});
+    }
+  }
+}
+
+}  // namespace
+
+Macro_grid fit_device(const Device& device, const Fit_options& options) {
+  const auto faces = boundary_faces(device);
+  const Tensor_grid grid = close_tensor_grid(faces, options.grid);
+  Fit_state state{device, options, {}, slanted_face_boxes(faces),
+                  Macro_grid{Lattice_frame(grid.lines, options.max_depth), {}, grid.passes}, {}};
+  for (const auto& r : device.regions) state.regions.push_back(boundary(r.shape));
+  const auto& X = grid.lines;
+  for (std::size_t i = 0; i + 1 < X[0].size(); ++i)
+    for (std::size_t j = 0; j + 1 < X[1].size(); ++j)
+      for (std::size_t k = 0; k + 1 < X[2].size(); ++k) fit_cell(state, X, {i, j, k});
+  if (!state.refused.empty()) throw Device_error(std::move(state.refused));
+  cut_bricks_along_neighbour_diagonals(state.result.elements);
+  if (state.result.elements.size() > options.max_macro_elements) throw_too_many_elements(options);
+  return std::move(state.result);
+}
+
+}  // namespace metree::geometry

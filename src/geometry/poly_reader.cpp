@@ -12,25 +12,10 @@
 #include "metree/geometry/cut_patterns.hpp"
 #include "metree/geometry/validation.hpp"
 #include "metree/kernel/decimal.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::geometry {
 namespace {
-
-using Vec = std::array<Rational, 3>;
-using Point_2 = std::array<Rational, 2>;
-
-Vec sub(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])};
-}
-Rational dot(const Vec& a, const Vec& b) { return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
-Vec cross(const Vec& a, const Vec& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-bool is_zero(const Vec& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
-
-std::string point_string(const Rational_point& p) {
-  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ", " + to_exact_string(p[2]) + ")";
-}
 
 // ---- Parsing ------------------------------------------------------------------------------------
 
@@ -313,62 +298,27 @@ class Parser {
 
 // ---- Facets as exact planar areas -------------------------------------------------------------
 
-Rational orient(const Point_2& a, const Point_2& b, const Point_2& c) {
-  return Rational((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-}
-int sign(const Rational& r) { return r > 0 ? 1 : r < 0 ? -1 : 0; }
-bool on_segment(const Point_2& a, const Point_2& b, const Point_2& p) {
-  return orient(a, b, p) == 0 && std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
-         std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
-}
-// Closed segments ab and cd meet.
-bool segments_meet(const Point_2& a, const Point_2& b, const Point_2& c, const Point_2& d) {
-  const int o1 = sign(orient(a, b, c)), o2 = sign(orient(a, b, d)), o3 = sign(orient(c, d, a)), o4 = sign(orient(c, d, b));
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return on_segment(a, b, c) || on_segment(a, b, d) || on_segment(c, d, a) || on_segment(c, d, b);
-}
-// Segments ab and cd cross at one point interior to both (a proper crossing).
-bool segments_cross(const Point_2& a, const Point_2& b, const Point_2& c, const Point_2& d) {
-  const int o1 = sign(orient(a, b, c)), o2 = sign(orient(a, b, d)), o3 = sign(orient(c, d, a)), o4 = sign(orient(c, d, b));
-  return o1 * o2 < 0 && o3 * o4 < 0;
-}
-
-// -1 strictly inside, 0 on the boundary, +1 outside (crossing number, half-open rule).
-int side_in_polygon(const std::vector<Point_2>& polygon, const Point_2& x) {
-  bool inside = false;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    if (on_segment(p, q, x)) return 0;
-    if ((p[1] > x[1]) != (q[1] > x[1])) {
-      const Rational at = p[0] + (x[1] - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
-      if (x[0] < at) inside = !inside;
-    }
-  }
-  return inside ? -1 : 1;
-}
-
 // A facet's area (TetGen: the polygons bound it, a hole point removes the part of the plane it lies in).
 // Polygons must not cross, so their interiors are nested or disjoint; a point of the plane is in the
 // facet iff some polygon contains it and no hole point lies in exactly the same polygons.
 struct Facet_area {
   int number = 0;  // 1-based, as in TetGen's messages
   int line = 0;
-  Vec normal;
+  Rational_point normal;
   Rational offset;  // normal . x = offset
-  std::size_t a = 0, b = 1;  // the two coordinates kept by the projection
-  std::vector<std::vector<Point_2>> polygons;  // those with at least three corners
+  std::size_t dropped = 2;  // the projection keeps the two other coordinates
+  std::vector<std::vector<Rational_point_2>> polygons;  // those with at least three corners
   std::vector<std::vector<Rational_point>> polygons_3d;
   std::vector<std::vector<bool>> hole_signatures;
   Rational_point lo, hi;  // bounding box
 
-  Point_2 project(const Rational_point& p) const { return {p[a], p[b]}; }
+  Rational_point_2 project(const Rational_point& p) const { return drop_axis(p, dropped); }
 
-  std::vector<bool> signature(const Point_2& x, bool& on_boundary) const {
+  std::vector<bool> signature(const Rational_point_2& x, bool& on_boundary) const {
     std::vector<bool> s(polygons.size(), false);
     on_boundary = false;
     for (std::size_t i = 0; i < polygons.size(); ++i) {
-      const int side = side_in_polygon(polygons[i], x);
+      const int side = side_of_polygon_2d(polygons[i], x);
       on_boundary = on_boundary || side == 0;
       s[i] = side < 0;
     }
@@ -384,8 +334,112 @@ struct Facet_area {
     return std::find(hole_signatures.begin(), hole_signatures.end(), s) == hole_signatures.end();
   }
 
-  bool in_plane(const Rational_point& x) const { return dot(normal, Vec{x[0], x[1], x[2]}) == offset; }
+  bool in_plane(const Rational_point& x) const { return dot(normal, x) == offset; }
 };
+
+// A facet under check: its records, its name in messages ("facet 3") and where its problems go.
+struct Facet_check {
+  const Poly_facet& facet;
+  const std::string& name;
+  Parser& report;
+};
+
+// The first two edges (0-based) of a polygon that meet although they must not: edges that are not
+// neighbours never meet, neighbours meet only at their common corner.
+std::optional<std::pair<std::size_t, std::size_t>> meeting_edges(const std::vector<Rational_point_2>& q) {
+  const std::size_t m = q.size();
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j) {
+      const bool neighbours = j == i + 1 || (i == 0 && j == m - 1);
+      const Rational_point_2 &a0 = q[i], &a1 = q[(i + 1) % m], &b0 = q[j], &b1 = q[(j + 1) % m];
+      bool bad = false;
+      if (!neighbours) {
+        bad = segment_intersection_2d(a0, a1, b0, b1).has_value();
+      } else {
+        // The common corner c; the edges fold back onto each other when the far ends lie on the other edge.
+        const Rational_point_2& far_i = j == i + 1 ? a0 : a1;
+        const Rational_point_2& far_j = j == i + 1 ? b1 : b0;
+        const Rational_point_2& c = j == i + 1 ? a1 : a0;
+        bad = is_on_segment_2d(c, far_i, far_j) || is_on_segment_2d(c, far_j, far_i);
+      }
+      if (bad) return std::pair{i, j};
+    }
+  return std::nullopt;
+}
+
+// Checks polygon p of the facet (distinct corners, non-zero area, in the plane of the facet's first
+// polygon, simple) and adds it to `area`; returns false after reporting what is wrong with it.
+bool add_polygon(const Facet_check& check, std::size_t p, const std::vector<Rational_point>& nodes, Facet_area& area) {
+  const Poly_facet& f = check.facet;
+  std::vector<Rational_point> v;
+  for (int i : f.polygons[p]) v.push_back(nodes[static_cast<std::size_t>(i)]);
+  const std::string polygon_name = check.name + " polygon " + std::to_string(p + 1);
+  std::set<int> distinct(f.polygons[p].begin(), f.polygons[p].end());
+  if (distinct.size() != f.polygons[p].size()) {
+    check.report.error(f.polygon_lines[p], "E0706", "polygon repeats a corner (" + polygon_name + ")");
+    return false;
+  }
+  const Rational_point n = polygon_normal(v);
+  if (is_zero(n)) {
+    check.report.error(f.polygon_lines[p], "E0706", "polygon has zero area (" + polygon_name + ")");
+    return false;
+  }
+  if (area.polygons_3d.empty()) {
+    area.normal = n;
+    area.offset = dot(n, v[0]);
+    area.dropped = dominant_axis(n);
+  }
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!area.in_plane(v[i])) {
+      check.report.error(f.polygon_lines[p], "E0705", "facet is not planar: point " + to_exact_string(v[i]) +
+                                                          " is off the plane of its first polygon (" + polygon_name + ")");
+      return false;
+    }
+  std::vector<Rational_point_2> q;
+  for (const auto& x : v) q.push_back(area.project(x));
+  if (const auto edges = meeting_edges(q)) {
+    check.report.error(f.polygon_lines[p], "E0706", "polygon is not simple: edges " + std::to_string(edges->first + 1) + " and " +
+                                                        std::to_string(edges->second + 1) + " meet (" + polygon_name + ")");
+    return false;
+  }
+  area.polygons.push_back(std::move(q));
+  area.polygons_3d.push_back(std::move(v));
+  return true;
+}
+
+// Whether two polygons of the facet cross each other (they must be nested or disjoint).
+bool polygons_cross(const Facet_area& area) {
+  for (std::size_t p = 0; p < area.polygons.size(); ++p)
+    for (std::size_t r = p + 1; r < area.polygons.size(); ++r) {
+      const auto &P = area.polygons[p], &R = area.polygons[r];
+      for (std::size_t i = 0; i < P.size(); ++i)
+        for (std::size_t j = 0; j < R.size(); ++j)
+          if (segments_cross_2d(P[i], P[(i + 1) % P.size()], R[j], R[(j + 1) % R.size()])) return true;
+    }
+  return false;
+}
+
+// Adds the signature of each facet hole point, projected orthogonally onto the facet's plane, to `area`;
+// returns false after reporting a hole point that projects onto a polygon's edge.
+bool add_hole_signatures(const Facet_check& check, Facet_area& area) {
+  const Poly_facet& f = check.facet;
+  const Rational_point& n = area.normal;
+  const Rational nn = dot(n, n);
+  for (std::size_t h = 0; h < f.holes.size(); ++h) {
+    const Rational_point& x = f.holes[h];
+    const Rational t = (dot(n, x) - area.offset) / nn;
+    const Rational_point foot{Rational(x[0] - t * n[0]), Rational(x[1] - t * n[1]), Rational(x[2] - t * n[2])};
+    bool edge = false;
+    auto s = area.signature(area.project(foot), edge);
+    if (edge) {
+      check.report.error(f.hole_lines[h], "E0709", "facet hole point projects onto a polygon's edge (" + check.name + ", hole " +
+                                                       std::to_string(h + 1) + " at " + to_exact_string(x) + ")");
+      return false;
+    }
+    area.hole_signatures.push_back(std::move(s));
+  }
+  return true;
+}
 
 // Checks facet `f` and returns its area, or nothing after reporting what is wrong with it.
 std::optional<Facet_area> facet_area(const Poly_facet& f, int number, const std::vector<Rational_point>& nodes,
@@ -393,105 +447,29 @@ std::optional<Facet_area> facet_area(const Poly_facet& f, int number, const std:
   const std::string name = "facet " + std::to_string(number);
   for (const auto& polygon : f.polygons)
     if (std::find(polygon.begin(), polygon.end(), -1) != polygon.end()) return std::nullopt;  // reported (E0704)
+  const Facet_check check{f, name, report};
   Facet_area area;
   area.number = number;
   area.line = f.line;
   for (std::size_t p = 0; p < f.polygons.size(); ++p) {
     if (f.polygons[p].size() < 3) continue;  // a point or a segment: it only constrains TetGen's mesh
-    std::vector<Rational_point> v;
-    for (int i : f.polygons[p]) v.push_back(nodes[static_cast<std::size_t>(i)]);
-    const std::string polygon_name = name + " polygon " + std::to_string(p + 1);
-    std::set<int> distinct(f.polygons[p].begin(), f.polygons[p].end());
-    if (distinct.size() != f.polygons[p].size()) {
-      report.error(f.polygon_lines[p], "E0706", "polygon repeats a corner (" + polygon_name + ")");
-      return std::nullopt;
-    }
-    const Vec n = polygon_normal(v);
-    if (is_zero(n)) {
-      report.error(f.polygon_lines[p], "E0706", "polygon has zero area (" + polygon_name + ")");
-      return std::nullopt;
-    }
-    if (area.polygons_3d.empty()) {
-      area.normal = n;
-      area.offset = dot(n, Vec{v[0][0], v[0][1], v[0][2]});
-      std::size_t drop = 0;
-      for (std::size_t k = 1; k < 3; ++k)
-        if (abs(n[k]) > abs(n[drop])) drop = k;
-      area.a = (drop + 1) % 3, area.b = (drop + 2) % 3;
-    }
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!area.in_plane(v[i])) {
-        report.error(f.polygon_lines[p], "E0705", "facet is not planar: point " + point_string(v[i]) + " is off the plane of its first polygon (" + polygon_name + ")");
-        return std::nullopt;
-      }
-    std::vector<Point_2> q;
-    for (const auto& x : v) q.push_back(area.project(x));
-    // Simple: edges that are not neighbours never meet; neighbours meet only at their common corner.
-    const std::size_t m = q.size();
-    for (std::size_t i = 0; i < m; ++i)
-      for (std::size_t j = i + 1; j < m; ++j) {
-        const bool neighbours = j == i + 1 || (i == 0 && j == m - 1);
-        const Point_2 &a0 = q[i], &a1 = q[(i + 1) % m], &b0 = q[j], &b1 = q[(j + 1) % m];
-        bool bad = false;
-        if (!neighbours) {
-          bad = segments_meet(a0, a1, b0, b1);
-        } else {
-          // The common corner c; the edges fold back onto each other when the far ends lie on the other edge.
-          const Point_2& far_i = j == i + 1 ? a0 : a1;
-          const Point_2& far_j = j == i + 1 ? b1 : b0;
-          const Point_2& c = j == i + 1 ? a1 : a0;
-          bad = on_segment(c, far_i, far_j) || on_segment(c, far_j, far_i);
-        }
-        if (bad) {
-          report.error(f.polygon_lines[p], "E0706", "polygon is not simple: edges " + std::to_string(i + 1) + " and " +
-                                                        std::to_string(j + 1) + " meet (" + polygon_name + ")");
-          return std::nullopt;
-        }
-      }
-    area.polygons.push_back(std::move(q));
-    area.polygons_3d.push_back(std::move(v));
+    if (!add_polygon(check, p, nodes, area)) return std::nullopt;
   }
   if (area.polygons.empty()) {
     report.error(f.line, "E0705", "facet has no polygon with three or more corners, so no area (" + name + ")");
     return std::nullopt;
   }
-  const Vec& n = area.normal;
+  const Rational_point& n = area.normal;
   if (n[0] != 0 && n[1] != 0 && n[2] != 0) {
-    Vec d = n;  // the primitive integer direction, as E0413 writes it
-    mpz_class g = 0, l = 1;
-    for (const auto& c : d) l = lcm(l, mpz_class(c.get_den()));
-    for (auto& c : d) c *= l, g = gcd(g, mpz_class(c.get_num()));
-    for (auto& c : d) c /= g;
     report.error(f.line, "E0707", "facet cannot be fitted by bricks, prisms and pyramids: its normal has three non-zero components (" +
-                                      name + ", normal " + point_string(d) + ")");
+                                      name + ", normal " + to_exact_string(primitive_direction(n)) + ")");
     return std::nullopt;
   }
-  // Polygons of one facet must not cross each other.
-  for (std::size_t p = 0; p < area.polygons.size(); ++p)
-    for (std::size_t r = p + 1; r < area.polygons.size(); ++r) {
-      const auto &P = area.polygons[p], &R = area.polygons[r];
-      for (std::size_t i = 0; i < P.size(); ++i)
-        for (std::size_t j = 0; j < R.size(); ++j)
-          if (segments_cross(P[i], P[(i + 1) % P.size()], R[j], R[(j + 1) % R.size()])) {
-            report.error(f.line, "E0706", "two polygons of the facet cross each other (" + name + ")");
-            return std::nullopt;
-          }
-    }
-  const Rational nn = dot(n, n);
-  for (std::size_t h = 0; h < f.holes.size(); ++h) {
-    // The orthogonal projection of the hole point onto the facet's plane.
-    const Rational_point& x = f.holes[h];
-    const Rational t = (dot(n, Vec{x[0], x[1], x[2]}) - area.offset) / nn;
-    const Rational_point foot{Rational(x[0] - t * n[0]), Rational(x[1] - t * n[1]), Rational(x[2] - t * n[2])};
-    bool edge = false;
-    auto s = area.signature(area.project(foot), edge);
-    if (edge) {
-      report.error(f.hole_lines[h], "E0709", "facet hole point projects onto a polygon's edge (" + name + ", hole " +
-                                                 std::to_string(h + 1) + " at " + point_string(x) + ")");
-      return std::nullopt;
-    }
-    area.hole_signatures.push_back(std::move(s));
+  if (polygons_cross(area)) {
+    report.error(f.line, "E0706", "two polygons of the facet cross each other (" + name + ")");
+    return std::nullopt;
   }
+  if (!add_hole_signatures(check, area)) return std::nullopt;
   area.lo = area.hi = area.polygons_3d[0][0];
   for (const auto& polygon : area.polygons_3d)
     for (const auto& x : polygon)
@@ -638,7 +616,7 @@ class Cell_space {
     if (cell_facets_[cell].empty()) return false;
     std::array<Rational_point, 3> v;
     for (std::size_t i = 0; i < 3; ++i) v[i] = physical(cell, face.unit[i]);
-    const Vec n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+    const Rational_point n = cross(subtract(v[1], v[0]), subtract(v[2], v[0]));
     Rational_point centroid;
     for (std::size_t k = 0; k < 3; ++k) centroid[k] = (v[0][k] + v[1][k] + v[2][k]) / 3;
     for (std::size_t f : cell_facets_[cell]) {
@@ -699,6 +677,153 @@ class Cell_space {
   std::vector<std::vector<std::size_t>> cell_facets_;
 };
 
+// Stands for the space beyond the grid's box, which a point on the box's boundary touches.
+constexpr std::size_t outside_part = SIZE_MAX;
+
+// The parts of the grid's box: atoms joined across every atom face that no facet covers. A part is open,
+// outside the PLC, when one of its atoms has an uncovered face on the grid's outer boundary.
+struct Flood_fill {
+  const Cell_space& space;
+  Union_find parts;
+  std::vector<bool> open;  // by atom; at a part's root, whether the part is open
+
+  std::size_t atom_total() const { return open.size(); }
+
+  // The parts whose closure contains p, and outside_part when p lies on or beyond the box's boundary.
+  std::set<std::size_t> roots_at(const Rational_point& p) {
+    std::set<std::size_t> roots;
+    for (std::size_t a : space.atoms_at(p)) roots.insert(parts.find(a));
+    for (std::size_t k = 0; k < 3; ++k)
+      if (p[k] <= space.lines()[k].front() || p[k] >= space.lines()[k].back()) roots.insert(outside_part);
+    return roots;
+  }
+  bool is_outside(std::size_t root) const { return root == outside_part || open[root]; }
+};
+
+Flood_fill flood_fill(const Cell_space& space) {
+  const std::size_t atom_total = space.cell_count() * cut_atom_count;
+  Flood_fill fill{space, Union_find(atom_total), std::vector<bool>(atom_total, false)};
+  for (std::size_t atom = 0; atom < atom_total; ++atom) {
+    const auto& faces = atom_table().faces[atom % cut_atom_count];
+    for (int j = 0; j < 4; ++j) {
+      const auto other = space.across(atom, j);
+      if (other && *other < atom) continue;  // done from the other side
+      const bool is_covered = space.covered(atom / cut_atom_count, faces[static_cast<std::size_t>(j)]);
+      if (is_covered) continue;
+      if (other) fill.parts.unite(atom, *other);
+      else fill.open[atom] = true;
+    }
+  }
+  for (std::size_t atom = 0; atom < atom_total; ++atom)
+    if (fill.open[atom]) fill.open[fill.parts.find(atom)] = true;
+  return fill;
+}
+
+// The part a region point lies in, or nothing after reporting it outside the PLC (E0708) or on a facet
+// (E0709).
+std::optional<std::size_t> part_at(Flood_fill& fill, const Rational_point& p, int line, const std::string& what, Parser& parser) {
+  const auto roots = fill.roots_at(p);
+  if (std::all_of(roots.begin(), roots.end(), [&](std::size_t root) { return fill.is_outside(root); })) {
+    parser.error(line, "E0708", what + " is not enclosed by facets: it lies outside the PLC or the PLC is open around it (at " + to_exact_string(p) + ")");
+    return std::nullopt;
+  }
+  if (roots.size() > 1) {
+    parser.error(line, "E0709", what + " lies on a facet (at " + to_exact_string(p) + ")");
+    return std::nullopt;
+  }
+  return *roots.begin();
+}
+
+// What an enclosed part is: a region of the attribute of its region point, or removed by a volume hole
+// point (with the line of either).
+struct Part_label {
+  std::optional<Rational> attribute;
+  int line = 0;
+  bool hole = false;
+};
+using Part_labels = std::map<std::size_t, Part_label>;  // by the part's root
+
+// Labels the enclosed parts: volume hole points remove theirs, region points give theirs an attribute.
+Part_labels label_parts(const Poly_file& poly, Flood_fill& fill, Parser& parser) {
+  Part_labels labels;
+  const auto is_outside = [&](std::size_t root) { return fill.is_outside(root); };
+  for (const auto& h : poly.holes) {
+    // A hole point outside the PLC removes nothing (as in TetGen); on a facet it is ambiguous.
+    const auto roots = fill.roots_at(h.point);
+    if (roots.size() > 1 && !std::all_of(roots.begin(), roots.end(), is_outside)) {
+      parser.error(h.line, "E0709", "volume hole point lies on a facet (at " + to_exact_string(h.point) + ")");
+    } else if (roots.size() == 1 && !is_outside(*roots.begin())) {
+      labels[*roots.begin()].hole = true, labels[*roots.begin()].line = h.line;
+    }
+  }
+  for (const auto& r : poly.regions) {
+    const auto part = part_at(fill, r.point, r.line, "region point of attribute " + to_exact_string(r.attribute), parser);
+    if (!part) continue;
+    auto& label = labels[*part];
+    if (label.hole) {
+      parser.error(r.line, "E0711", "region point lies in the part removed by the volume hole point of line " + std::to_string(label.line) +
+                                        " (at " + to_exact_string(r.point) + ")");
+    } else if (label.attribute && *label.attribute != r.attribute) {
+      parser.error(r.line, "E0711", "region points of attributes " + to_exact_string(*label.attribute) + " (line " + std::to_string(label.line) +
+                                        ") and " + to_exact_string(r.attribute) + " lie in the same enclosed part (at " + to_exact_string(r.point) + ")");
+    } else if (!label.attribute) {
+      label.attribute = r.attribute, label.line = r.line;
+    }
+  }
+  return labels;
+}
+
+// The enclosed parts (those not open) in order of their first atom, with each atom's index in that order
+// (SIZE_MAX in an open part) and the atoms of each.
+struct Enclosed_parts {
+  std::vector<std::size_t> roots;
+  std::vector<std::size_t> part_index;
+  std::vector<std::vector<std::size_t>> atoms;
+};
+
+Enclosed_parts enclosed_parts(Flood_fill& fill) {
+  Enclosed_parts enclosed;
+  enclosed.part_index.assign(fill.atom_total(), SIZE_MAX);
+  for (std::size_t atom = 0; atom < fill.atom_total(); ++atom) {
+    const std::size_t root = fill.parts.find(atom);
+    if (fill.open[root]) continue;
+    if (enclosed.part_index[root] == SIZE_MAX) enclosed.part_index[root] = enclosed.roots.size(), enclosed.roots.push_back(root);
+    enclosed.part_index[atom] = enclosed.part_index[root];
+  }
+  enclosed.atoms.resize(enclosed.roots.size());
+  for (std::size_t atom = 0; atom < fill.atom_total(); ++atom)
+    if (enclosed.part_index[atom] != SIZE_MAX) enclosed.atoms[enclosed.part_index[atom]].push_back(atom);
+  return enclosed;
+}
+
+// Enclosed parts without a label: with a region list each needs a region or hole point (E0712), without
+// one they get attribute 0.
+void label_remaining_parts(const Poly_file& poly, const Enclosed_parts& enclosed, const Cell_space& space, Part_labels& labels,
+                           Parser& parser) {
+  for (std::size_t root : enclosed.roots) {
+    auto& label = labels[root];
+    if (label.hole || label.attribute) continue;
+    if (poly.has_region_list) {
+      const Rational_point inside = space.physical(root / cut_atom_count, atom_interior_point(static_cast<int>(root % cut_atom_count)));
+      parser.error(poly.facet_list_line, "E0712", "an enclosed part of the PLC has neither a region point nor a volume hole point (at " +
+                                                      to_exact_string(inside) + "); add one to the region or hole list");
+    } else {
+      label.attribute = Rational(0);
+    }
+  }
+}
+
+// The roots of the parts that become regions: in the order of the region list, then of the parts.
+std::vector<std::size_t> region_order(const Poly_file& poly, const Enclosed_parts& enclosed, Part_labels& labels) {
+  std::vector<std::size_t> order;
+  for (const auto& r : poly.regions)
+    for (std::size_t root : enclosed.roots)
+      if (labels[root].attribute && labels[root].line == r.line && std::find(order.begin(), order.end(), root) == order.end()) order.push_back(root);
+  for (std::size_t root : enclosed.roots)
+    if (labels[root].attribute && std::find(order.begin(), order.end(), root) == order.end()) order.push_back(root);
+  return order;
+}
+
 // ---- Region boundaries --------------------------------------------------------------------------
 
 // A panel: a cell face (key: axis, line index, the cell's two other indices) or a diagonal rectangle
@@ -707,7 +832,7 @@ using Panel_key = std::array<std::size_t, 5>;
 
 struct Panel {
   std::array<Rational_point, 4> corners;  // physical, cyclic
-  Vec outward;                            // a vector pointing out of the region
+  Rational_point outward;                            // a vector pointing out of the region
   std::vector<Rational_point> centroids;  // of the region's boundary atom faces in it
   std::size_t total = 0;                  // atom faces in the whole panel: 4 or 6
   std::size_t cell = 0;
@@ -722,279 +847,242 @@ std::string cell_string(const Cell_space& space, std::size_t cell) {
 }
 
 bool strictly_in_triangle(const Rational_point& a, const Rational_point& b, const Rational_point& c, const Rational_point& x) {
-  const Vec n = cross(sub(b, a), sub(c, a));
-  const Vec s1 = cross(sub(b, a), sub(x, a)), s2 = cross(sub(c, b), sub(x, b)), s3 = cross(sub(a, c), sub(x, c));
+  const Rational_point n = cross(subtract(b, a), subtract(c, a));
+  const Rational_point s1 = cross(subtract(b, a), subtract(x, a)), s2 = cross(subtract(c, b), subtract(x, b)), s3 = cross(subtract(a, c), subtract(x, c));
   return dot(n, s1) > 0 && dot(n, s2) > 0 && dot(n, s3) > 0;
+}
+
+// Where an atom face lies: the key of its panel, the panel's corners in unit coordinates of the cell and
+// a vector pointing out of the atom across it.
+struct Panel_place {
+  Panel_key key{};
+  std::array<Rational_point, 4> unit_corners;
+  Rational_point outward{0, 0, 0};
+};
+
+Panel_place panel_place(const Cell_space& space, std::size_t cell, int a, const Atom_face& f) {
+  Panel_place place;
+  if (f.axis >= 0) {
+    const auto c = space.cell_of(cell);
+    const std::size_t axis = static_cast<std::size_t>(f.axis), u = (axis + 1) % 3, v = (axis + 2) % 3;
+    place.key = {axis, c[axis] + static_cast<std::size_t>(f.side), c[u], c[v], static_cast<std::size_t>(f.side)};
+    for (int m = 0; m < 4; ++m) {
+      Rational_point t;
+      t[axis] = f.side;
+      t[u] = (m == 1 || m == 2) ? 1 : 0;
+      t[v] = (m >= 2) ? 1 : 0;
+      place.unit_corners[static_cast<std::size_t>(m)] = t;
+    }
+    place.outward[axis] = f.side ? 1 : -1;
+  } else {
+    const Half_space h = diagonal_plane(f.diagonal);
+    const bool above = (atom_sides(a) >> f.diagonal) & 1u;  // the atom is on the side normal . t >= offset
+    place.key = {3 + static_cast<std::size_t>(f.diagonal), cell, 0, 0, above ? 0u : 1u};
+    place.unit_corners = diagonal_corners(f.diagonal);
+    // The physical normal of the plane: the unit normal divided by the cell's extents.
+    const Rational_point lo = space.physical(cell, {0, 0, 0}), hi = space.physical(cell, {1, 1, 1});
+    for (std::size_t k = 0; k < 3; ++k) place.outward[k] = h.normal[k] / (hi[k] - lo[k]) * (above ? -1 : 1);
+  }
+  return place;
+}
+
+// The centroid of an atom face, in unit coordinates of its cell.
+Rational_point unit_centroid(const Atom_face& f) {
+  Rational_point centroid;
+  for (std::size_t k = 0; k < 3; ++k) {
+    Rational s = 0;
+    for (const auto& p : f.unit) s += p[k];
+    centroid[k] = s / 3;
+  }
+  return centroid;
+}
+
+// The boundary atom faces of enclosed part `me`, gathered by panel: the faces of its atoms across which
+// lies another part or the outside of the grid.
+std::map<Panel_key, Panel> boundary_panels(const Cell_space& space, const Enclosed_parts& enclosed, std::size_t me) {
+  std::map<Panel_key, Panel> panels;
+  for (std::size_t atom : enclosed.atoms[me]) {
+    const std::size_t cell = atom / cut_atom_count;
+    const int a = static_cast<int>(atom % cut_atom_count);
+    for (int j = 0; j < 4; ++j) {
+      const auto other = space.across(atom, j);
+      if (other && enclosed.part_index[*other] == me) continue;
+      const Atom_face& f = atom_table().faces[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)];
+      const Panel_place place = panel_place(space, cell, a, f);
+      Panel& panel = panels[place.key];
+      if (panel.total == 0) {
+        panel.total = f.axis >= 0 ? 4 : 6;
+        panel.cell = cell;
+        for (std::size_t m = 0; m < 4; ++m) panel.corners[m] = space.physical(cell, place.unit_corners[m]);
+        panel.outward = place.outward;
+      }
+      panel.centroids.push_back(space.physical(cell, unit_centroid(f)));
+    }
+  }
+  return panels;
+}
+
+// The part of the panel on the region's boundary when it is the whole rectangle or one of its halves;
+// empty otherwise, as anything else needs a vertex that is no grid vertex, which no macro-element has.
+std::vector<Rational_point> panel_polygon(const Panel& panel) {
+  std::vector<Rational_point> polygon;
+  if (panel.centroids.size() == panel.total) {
+    polygon.assign(panel.corners.begin(), panel.corners.end());
+  } else if (panel.centroids.size() * 2 == panel.total) {
+    for (std::size_t omit = 0; omit < 4 && polygon.empty(); ++omit) {
+      std::vector<Rational_point> t;
+      for (std::size_t m = 0; m < 4; ++m)
+        if (m != omit) t.push_back(panel.corners[m]);
+      if (std::all_of(panel.centroids.begin(), panel.centroids.end(),
+                      [&](const Rational_point& x) { return strictly_in_triangle(t[0], t[1], t[2], x); }))
+        polygon = t;
+    }
+  }
+  return polygon;
+}
+
+// A labelled enclosed part as a region: its name and material, the line of its messages and its index
+// among the enclosed parts.
+struct Region_part {
+  std::string name, material;
+  int line = 0;
+  std::size_t index = 0;
+};
+
+// Attribute N gives material region_N; from the second part of one material on, the name has a suffix
+// .2, .3, ... (`uses` counts the parts of each material so far).
+Region_part region_part(const Part_label& label, std::size_t index, int facet_list_line, std::map<std::string, int>& uses) {
+  const std::string material = "region_" + to_exact_string(*label.attribute);
+  const int use = ++uses[material];
+  const std::string name = use == 1 ? material : material + "." + std::to_string(use);
+  return {name, material, label.line > 0 ? label.line : facet_list_line, index};
+}
+
+// The region's boundary polyhedron, its panels' polygons oriented outward, or nothing after reporting the
+// first panel that is neither whole nor half (E0713).
+std::optional<Polyhedron_shape> region_boundary(const Region_part& region, const std::map<Panel_key, Panel>& panels,
+                                                const Cell_space& space, Parser& parser) {
+  Polyhedron_shape shape;
+  std::map<Rational_point, int> vertex_index;
+  auto vertex = [&](const Rational_point& p) {
+    const auto [it, added] = vertex_index.emplace(p, static_cast<int>(shape.vertices.size()));
+    if (added) shape.vertices.push_back(p);
+    return it->second;
+  };
+  for (const auto& [key, panel] : panels) {
+    std::vector<Rational_point> polygon = panel_polygon(panel);
+    if (polygon.empty()) {
+      parser.error(region.line, "E0713", "the boundary of region '" + region.name +
+                                             "' cannot be made of whole faces and diagonal halves of the tensor cell " +
+                                             cell_string(space, panel.cell) +
+                                             ", so no bricks, prisms and pyramids fill the region there (e.g. a corner tetrahedron, Figure 4)");
+      return std::nullopt;
+    }
+    if (dot(polygon_normal(polygon), panel.outward) < 0) std::reverse(polygon.begin(), polygon.end());
+    std::vector<int> face;
+    for (const auto& p : polygon) face.push_back(vertex(p));
+    shape.faces.push_back(std::move(face));
+  }
+  return shape;
+}
+
+// ---- The steps of read_device_poly --------------------------------------------------------------
+
+// Throws every diagnostic so far, sorted by line.
+[[noreturn]] void throw_diagnostics(Parser& parser) {
+  auto d = std::move(parser.diagnostics());
+  std::stable_sort(d.begin(), d.end(), [](const Diagnostic& x, const Diagnostic& y) { return x.location.line < y.location.line; });
+  throw Device_error(std::move(d));
+}
+
+// Parses the file; a structural problem stops the parser, any problem stops the reading.
+Poly_file parse(Parser& parser, std::string_view text) {
+  Poly_file poly;
+  try {
+    poly = parser.read(text);
+  } catch (const Stop&) {
+    throw_diagnostics(parser);
+  }
+  if (!parser.diagnostics().empty()) throw_diagnostics(parser);
+  return poly;
+}
+
+// The area of every facet; there must be at least one.
+std::vector<Facet_area> facet_areas(const Poly_file& poly, Parser& parser) {
+  std::vector<Facet_area> areas;
+  for (std::size_t f = 0; f < poly.facets.size(); ++f)
+    if (auto area = facet_area(poly.facets[f], static_cast<int>(f + 1), poly.nodes, parser)) areas.push_back(std::move(*area));
+  if (!parser.diagnostics().empty()) throw_diagnostics(parser);
+  if (areas.empty()) {
+    parser.error(poly.facet_list_line, "E0712", "the PLC has no facet, so it encloses nothing");
+    throw_diagnostics(parser);
+  }
+  return areas;
+}
+
+// The closed tensor grid of the facets' polygons: it must span a volume, in at most options.max_cells cells.
+Tensor_grid facet_grid(const std::vector<Facet_area>& areas, int facet_list_line, const Poly_options& options, Parser& parser) {
+  std::vector<Grid_face> grid_faces;
+  for (const auto& area : areas)
+    for (std::size_t p = 0; p < area.polygons_3d.size(); ++p)
+      grid_faces.push_back({area.polygons_3d[p], "facet " + std::to_string(area.number) + " polygon " + std::to_string(p + 1)});
+  Tensor_grid grid = close_tensor_grid(grid_faces, options.grid);  // Limit_error for Figure 12
+  for (const auto& X : grid.lines)
+    if (X.size() < 2) {
+      parser.error(facet_list_line, "E0712", "the facets lie in one plane, so they enclose nothing");
+      throw_diagnostics(parser);
+    }
+  std::size_t cells = 1;
+  for (const auto& X : grid.lines) {
+    cells *= X.size() - 1;
+    if (cells > options.max_cells) {
+      parser.error(facet_list_line, "E0714", "the tensor grid of the facets has more than " + std::to_string(options.max_cells) +
+                                                 " cells (" + std::to_string(grid.lines[0].size()) + " x " + std::to_string(grid.lines[1].size()) +
+                                                 " x " + std::to_string(grid.lines[2].size()) + " lines); simplify the PLC");
+      throw_diagnostics(parser);
+    }
+  }
+  return grid;
+}
+
+// A device without regions, named after the file's stem.
+Device device_named_after(const std::string& file_name) {
+  Device device;
+  std::string stem = file_name.substr(file_name.find_last_of('/') == std::string::npos ? 0 : file_name.find_last_of('/') + 1);
+  if (const auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+  for (char& c : stem)
+    if (!is_valid_name(std::string(1, c))) c = '_';
+  device.name = stem.empty() ? "device" : stem;
+  device.location = Source_location{file_name, 1, 0};
+  return device;
 }
 
 }  // namespace
 
 Device read_device_poly(std::string_view text, const std::string& file_name, const Poly_options& options) {
   Parser parser(text, file_name);
-  auto fail = [&]() -> Device {
-    auto d = std::move(parser.diagnostics());
-    std::stable_sort(d.begin(), d.end(), [](const Diagnostic& x, const Diagnostic& y) { return x.location.line < y.location.line; });
-    throw Device_error(std::move(d));
-  };
-  Poly_file poly;
-  try {
-    poly = parser.read(text);
-  } catch (const Stop&) {
-    return fail();
-  }
-  if (!parser.diagnostics().empty()) return fail();
-
-  std::vector<Facet_area> areas;
-  for (std::size_t f = 0; f < poly.facets.size(); ++f)
-    if (auto area = facet_area(poly.facets[f], static_cast<int>(f + 1), poly.nodes, parser)) areas.push_back(std::move(*area));
-  if (!parser.diagnostics().empty()) return fail();
-  if (areas.empty()) {
-    parser.error(poly.facet_list_line, "E0712", "the PLC has no facet, so it encloses nothing");
-    return fail();
-  }
-
-  std::vector<Grid_face> grid_faces;
-  for (const auto& area : areas)
-    for (std::size_t p = 0; p < area.polygons_3d.size(); ++p)
-      grid_faces.push_back({area.polygons_3d[p], "facet " + std::to_string(area.number) + " polygon " + std::to_string(p + 1)});
-  const Tensor_grid grid = close_tensor_grid(grid_faces, options.grid);  // Limit_error for Figure 12
-  for (const auto& X : grid.lines)
-    if (X.size() < 2) {
-      parser.error(poly.facet_list_line, "E0712", "the facets lie in one plane, so they enclose nothing");
-      return fail();
-    }
-  {
-    std::size_t cells = 1;
-    for (const auto& X : grid.lines) {
-      cells *= X.size() - 1;
-      if (cells > options.max_cells) {
-        parser.error(poly.facet_list_line, "E0714", "the tensor grid of the facets has more than " + std::to_string(options.max_cells) +
-                                                        " cells (" + std::to_string(grid.lines[0].size()) + " x " + std::to_string(grid.lines[1].size()) +
-                                                        " x " + std::to_string(grid.lines[2].size()) + " lines); simplify the PLC");
-        return fail();
-      }
-    }
-  }
-
-  // Flood fill: atoms joined across every atom face that no facet covers. Atoms with an uncovered face
-  // on the grid's outer boundary are outside the PLC.
+  const Poly_file poly = parse(parser, text);
+  const std::vector<Facet_area> areas = facet_areas(poly, parser);
+  const Tensor_grid grid = facet_grid(areas, poly.facet_list_line, options, parser);
   const Cell_space space(grid, areas);
-  const std::size_t atom_total = space.cell_count() * cut_atom_count;
-  Union_find parts(atom_total);
-  std::vector<bool> open(atom_total, false);
-  for (std::size_t atom = 0; atom < atom_total; ++atom) {
-    const auto& faces = atom_table().faces[atom % cut_atom_count];
-    for (int j = 0; j < 4; ++j) {
-      const auto other = space.across(atom, j);
-      if (other && *other < atom) continue;  // done from the other side
-      const bool is_covered = space.covered(atom / cut_atom_count, faces[static_cast<std::size_t>(j)]);
-      if (is_covered) continue;
-      if (other) parts.unite(atom, *other);
-      else open[atom] = true;
-    }
-  }
-  for (std::size_t atom = 0; atom < atom_total; ++atom)
-    if (open[atom]) open[parts.find(atom)] = true;
-  // The parts whose closure contains a point; `outside` stands for the space beyond the grid's box,
-  // which a point on the box's boundary touches.
-  constexpr std::size_t outside = SIZE_MAX;
-  auto roots_at = [&](const Rational_point& p) {
-    std::set<std::size_t> roots;
-    for (std::size_t a : space.atoms_at(p)) roots.insert(parts.find(a));
-    for (std::size_t k = 0; k < 3; ++k)
-      if (p[k] <= space.lines()[k].front() || p[k] >= space.lines()[k].back()) roots.insert(outside);
-    return roots;
-  };
-  auto is_outside = [&](std::size_t root) { return root == outside || open[root]; };
+  Flood_fill fill = flood_fill(space);
+  Part_labels labels = label_parts(poly, fill, parser);
+  const Enclosed_parts enclosed = enclosed_parts(fill);
+  label_remaining_parts(poly, enclosed, space, labels, parser);
+  if (!parser.diagnostics().empty()) throw_diagnostics(parser);
 
-  // The part a point lies in; reports seeds outside the PLC, on a facet.
-  auto part_at = [&](const Rational_point& p, int line, const std::string& what) -> std::optional<std::size_t> {
-    const auto roots = roots_at(p);
-    if (std::all_of(roots.begin(), roots.end(), is_outside)) {
-      parser.error(line, "E0708", what + " is not enclosed by facets: it lies outside the PLC or the PLC is open around it (at " + point_string(p) + ")");
-      return std::nullopt;
-    }
-    if (roots.size() > 1) {
-      parser.error(line, "E0709", what + " lies on a facet (at " + point_string(p) + ")");
-      return std::nullopt;
-    }
-    return *roots.begin();
-  };
-
-  // Attributes of the enclosed parts: from region points, holes remove their parts.
-  struct Part_label {
-    std::optional<Rational> attribute;
-    int line = 0;
-    bool hole = false;
-  };
-  std::map<std::size_t, Part_label> labels;
-  for (const auto& h : poly.holes) {
-    // A hole point outside the PLC removes nothing (as in TetGen); on a facet it is ambiguous.
-    const auto roots = roots_at(h.point);
-    if (roots.size() > 1 && !std::all_of(roots.begin(), roots.end(), is_outside)) {
-      parser.error(h.line, "E0709", "volume hole point lies on a facet (at " + point_string(h.point) + ")");
-    } else if (roots.size() == 1 && !is_outside(*roots.begin())) {
-      labels[*roots.begin()].hole = true, labels[*roots.begin()].line = h.line;
-    }
+  Device device = device_named_after(file_name);
+  std::map<std::string, int> uses;  // the parts of each material so far
+  for (std::size_t root : region_order(poly, enclosed, labels)) {
+    const Region_part region = region_part(labels[root], enclosed.part_index[root], poly.facet_list_line, uses);
+    if (auto shape = region_boundary(region, boundary_panels(space, enclosed, region.index), space, parser))
+      device.regions.push_back(
+          Region{region.name, region.material, std::move(*shape), Source_location{file_name, region.line, 0}});
   }
-  for (const auto& r : poly.regions) {
-    const auto part = part_at(r.point, r.line, "region point of attribute " + to_exact_string(r.attribute));
-    if (!part) continue;
-    auto& label = labels[*part];
-    if (label.hole) {
-      parser.error(r.line, "E0711", "region point lies in the part removed by the volume hole point of line " + std::to_string(label.line) +
-                                        " (at " + point_string(r.point) + ")");
-    } else if (label.attribute && *label.attribute != r.attribute) {
-      parser.error(r.line, "E0711", "region points of attributes " + to_exact_string(*label.attribute) + " (line " + std::to_string(label.line) +
-                                        ") and " + to_exact_string(r.attribute) + " lie in the same enclosed part (at " + point_string(r.point) + ")");
-    } else if (!label.attribute) {
-      label.attribute = r.attribute, label.line = r.line;
-    }
-  }
-  // Every enclosed part in order of its first atom.
-  std::vector<std::size_t> enclosed;
-  std::vector<std::size_t> part_index(atom_total, SIZE_MAX);
-  for (std::size_t atom = 0; atom < atom_total; ++atom) {
-    const std::size_t root = parts.find(atom);
-    if (open[root]) continue;
-    if (part_index[root] == SIZE_MAX) part_index[root] = enclosed.size(), enclosed.push_back(root);
-    part_index[atom] = part_index[root];
-  }
-  for (std::size_t root : enclosed) {
-    auto& label = labels[root];
-    if (label.hole || label.attribute) continue;
-    if (poly.has_region_list) {
-      const Rational_point inside = space.physical(root / cut_atom_count, atom_interior_point(static_cast<int>(root % cut_atom_count)));
-      parser.error(poly.facet_list_line, "E0712", "an enclosed part of the PLC has neither a region point nor a volume hole point (at " +
-                                                      point_string(inside) + "); add one to the region or hole list");
-    } else {
-      label.attribute = Rational(0);
-    }
-  }
-  if (!parser.diagnostics().empty()) return fail();
-
-  // Regions in the order of the region list (then of the parts); repeated attributes get suffixes.
-  std::vector<std::size_t> order;
-  for (const auto& r : poly.regions)
-    for (std::size_t root : enclosed)
-      if (labels[root].attribute && labels[root].line == r.line && std::find(order.begin(), order.end(), root) == order.end()) order.push_back(root);
-  for (std::size_t root : enclosed)
-    if (labels[root].attribute && std::find(order.begin(), order.end(), root) == order.end()) order.push_back(root);
-
-  Device device;
-  {
-    std::string stem = file_name.substr(file_name.find_last_of('/') == std::string::npos ? 0 : file_name.find_last_of('/') + 1);
-    if (const auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
-    for (char& c : stem)
-      if (!is_valid_name(std::string(1, c))) c = '_';
-    device.name = stem.empty() ? "device" : stem;
-    device.location = Source_location{file_name, 1, 0};
-  }
-  std::map<std::string, int> uses;
-  std::vector<std::vector<std::size_t>> atoms_of(enclosed.size());
-  for (std::size_t atom = 0; atom < atom_total; ++atom)
-    if (part_index[atom] != SIZE_MAX) atoms_of[part_index[atom]].push_back(atom);
-
-  for (std::size_t root : order) {
-    const auto& label = labels[root];
-    const std::string material = "region_" + to_exact_string(*label.attribute);
-    const int use = ++uses[material];
-    const std::string name = use == 1 ? material : material + "." + std::to_string(use);
-    const int line = label.line > 0 ? label.line : poly.facet_list_line;
-    const std::size_t me = part_index[root];
-
-    // The region's boundary atom faces, gathered by panel.
-    std::map<Panel_key, Panel> panels;
-    for (std::size_t atom : atoms_of[me]) {
-      const std::size_t cell = atom / cut_atom_count;
-      const int a = static_cast<int>(atom % cut_atom_count);
-      for (int j = 0; j < 4; ++j) {
-        const auto other = space.across(atom, j);
-        if (other && part_index[*other] == me) continue;
-        const Atom_face& f = atom_table().faces[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)];
-        Panel_key key{};
-        const auto c = space.cell_of(cell);
-        std::array<Rational_point, 4> unit_corners;
-        Vec outward{0, 0, 0};
-        if (f.axis >= 0) {
-          const std::size_t axis = static_cast<std::size_t>(f.axis), u = (axis + 1) % 3, v = (axis + 2) % 3;
-          key = {axis, c[axis] + static_cast<std::size_t>(f.side), c[u], c[v], static_cast<std::size_t>(f.side)};
-          for (int m = 0; m < 4; ++m) {
-            Rational_point t;
-            t[axis] = f.side;
-            t[u] = (m == 1 || m == 2) ? 1 : 0;
-            t[v] = (m >= 2) ? 1 : 0;
-            unit_corners[static_cast<std::size_t>(m)] = t;
-          }
-          outward[axis] = f.side ? 1 : -1;
-        } else {
-          const Half_space h = diagonal_plane(f.diagonal);
-          const bool above = (atom_sides(a) >> f.diagonal) & 1u;  // the atom is on the side normal . t >= offset
-          key = {3 + static_cast<std::size_t>(f.diagonal), cell, 0, 0, above ? 0u : 1u};
-          unit_corners = diagonal_corners(f.diagonal);
-          // The physical normal of the plane: the unit normal divided by the cell's extents.
-          const Rational_point lo = space.physical(cell, {0, 0, 0}), hi = space.physical(cell, {1, 1, 1});
-          for (std::size_t k = 0; k < 3; ++k) outward[k] = h.normal[k] / (hi[k] - lo[k]) * (above ? -1 : 1);
-        }
-        Panel& panel = panels[key];
-        if (panel.total == 0) {
-          panel.total = f.axis >= 0 ? 4 : 6;
-          panel.cell = cell;
-          for (std::size_t m = 0; m < 4; ++m) panel.corners[m] = space.physical(cell, unit_corners[m]);
-          panel.outward = outward;
-        }
-        Rational_point centroid;
-        for (std::size_t k = 0; k < 3; ++k) {
-          Rational s = 0;
-          for (const auto& p : f.unit) s += p[k];
-          centroid[k] = s / 3;
-        }
-        panel.centroids.push_back(space.physical(cell, centroid));
-      }
-    }
-
-    // Each panel becomes the whole rectangle or one of its halves; anything else needs a vertex that is
-    // no grid vertex, which no macro-element has.
-    Polyhedron_shape shape;
-    std::map<Rational_point, int> vertex_index;
-    auto vertex = [&](const Rational_point& p) {
-      const auto [it, added] = vertex_index.emplace(p, static_cast<int>(shape.vertices.size()));
-      if (added) shape.vertices.push_back(p);
-      return it->second;
-    };
-    bool unfittable = false;
-    for (auto& [key, panel] : panels) {
-      std::vector<Rational_point> polygon;
-      if (panel.centroids.size() == panel.total) {
-        polygon.assign(panel.corners.begin(), panel.corners.end());
-      } else if (panel.centroids.size() * 2 == panel.total) {
-        for (std::size_t omit = 0; omit < 4 && polygon.empty(); ++omit) {
-          std::vector<Rational_point> t;
-          for (std::size_t m = 0; m < 4; ++m)
-            if (m != omit) t.push_back(panel.corners[m]);
-          if (std::all_of(panel.centroids.begin(), panel.centroids.end(),
-                          [&](const Rational_point& x) { return strictly_in_triangle(t[0], t[1], t[2], x); }))
-            polygon = t;
-        }
-      }
-      if (polygon.empty()) {
-        if (!unfittable)
-          parser.error(line, "E0713", "the boundary of region '" + name + "' cannot be made of whole faces and diagonal halves of the tensor cell " +
-                                          cell_string(space, panel.cell) + ", so no bricks, prisms and pyramids fill the region there (e.g. a corner tetrahedron, Figure 4)");
-        unfittable = true;
-        continue;
-      }
-      if (dot(polygon_normal(polygon), panel.outward) < 0) std::reverse(polygon.begin(), polygon.end());
-      std::vector<int> face;
-      for (const auto& p : polygon) face.push_back(vertex(p));
-      shape.faces.push_back(std::move(face));
-    }
-    if (!unfittable) device.regions.push_back(Region{name, material, std::move(shape), Source_location{file_name, line, 0}});
-  }
-  if (!parser.diagnostics().empty()) return fail();
+  if (!parser.diagnostics().empty()) throw_diagnostics(parser);
   for (auto& d : validate_device(device)) parser.diagnostics().push_back(std::move(d));
-  if (!parser.diagnostics().empty()) return fail();
+  if (!parser.diagnostics().empty()) throw_diagnostics(parser);
   return device;
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

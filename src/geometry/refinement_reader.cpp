@@ -8,7 +8,7 @@
 #include "metree/geometry/refinement_input.hpp"
 #include "toml_reader.hpp"
 
-namespace metree {
+namespace metree::geometry {
 namespace {
 
 using detail::type_name;
@@ -131,7 +131,7 @@ class Refinement_reader : public detail::Toml_reader {
                             "box", "interface", "field"},
                         "[refinement]");
     r.limits = limits(k, 0, 1, "[refinement]", t);
-    if (k[2]) r.max_depth = static_cast<int>(integer(*k[2], "[refinement] max_depth", 0, max_refinement_depth).value_or(20));
+    if (k[2]) r.max_depth = static_cast<int>(integer(*k[2], "[refinement] max_depth", 0, max_refinement_depth).value_or(default_max_depth));
     if (k[3]) r.max_points = static_cast<std::uint64_t>(integer(*k[3], "[refinement] max_points", 1, 4'000'000'000).value_or(1));
     if (k[4]) r.max_asinh_difference = positive(*k[4], "[refinement] max_asinh_difference");
     if (k[5]) r.intrinsic_density = positive(*k[5], "[refinement] intrinsic_density").value_or(r.intrinsic_density);
@@ -240,6 +240,14 @@ class Refinement_reader : public detail::Toml_reader {
     return f;
   }
 
+  // A [[doping]] table being read: the table, the node of each known key (in the order of doping()'s key
+  // list, null when absent) and the profile's name in messages.
+  struct Doping_table {
+    const toml::table& table;
+    const std::vector<const toml::node*>& nodes;
+    const std::string& context;
+  };
+
   std::optional<Doping_profile> doping(const toml::table& t, std::size_t index) {
     Doping_profile p;
     p.location = location(t);
@@ -248,38 +256,62 @@ class Refinement_reader : public detail::Toml_reader {
     const auto k = keys(t, {"name", "type", "profile", "concentration", "axis", "position", "std_dev", "depth", "value",
                             "length", "window", "lateral_std_dev", "regions"},
                         context);
+    const Doping_table d{t, k, context};
+    // Both steps run, so that one profile's problems are all reported.
+    const bool kind_ok = doping_kind(d, p);
+    const bool extent_ok = doping_extent(d, p);
+    bool ok = kind_ok && extent_ok;
+    if (ok) ok = shape_parameters_fit(p, k, context);
+    if (!ok) return std::nullopt;
+    return p;
+  }
+
+  // The index in `options` of the string at key `key`, or -1 after reporting it missing or none of them.
+  int choice(const Doping_table& d, std::size_t key, std::initializer_list<std::string_view> options, const std::string& what) {
+    if (!d.nodes[key]) {
+      missing(d.table, what, d.context);
+      return -1;
+    }
+    const auto s = string(*d.nodes[key], d.context + " " + what);
+    if (!s) return -1;
+    int i = 0;
+    std::string list;
+    for (auto o : options) {
+      if (*s == o) return i;
+      list += (i++ ? ", " : "") + std::string("\"") + std::string(o) + "\"";
+    }
+    error(location(*d.nodes[key]), "E0901", d.context + " " + what + " must be one of " + list + ", not \"" + *s + "\"");
+    return -1;
+  }
+
+  // Reads the profile's name, dopant type, shape and peak concentration; returns whether all are valid.
+  bool doping_kind(const Doping_table& d, Doping_profile& p) {
+    const auto& k = d.nodes;
     bool ok = true;
     if (k[0]) {
-      if (auto s = string(*k[0], context + " name")) p.name = *s; else ok = false;
+      if (auto s = string(*k[0], d.context + " name")) p.name = *s; else ok = false;
     }
-    auto choice = [&](std::size_t key, std::initializer_list<std::string_view> options, const std::string& what) -> int {
-      if (!k[key]) {
-        missing(t, what, context);
-        return -1;
-      }
-      const auto s = string(*k[key], context + " " + what);
-      if (!s) return -1;
-      int i = 0;
-      std::string list;
-      for (auto o : options) {
-        if (*s == o) return i;
-        list += (i++ ? ", " : "") + std::string("\"") + std::string(o) + "\"";
-      }
-      error(location(*k[key]), "E0901", context + " " + what + " must be one of " + list + ", not \"" + *s + "\"");
-      return -1;
-    };
-    const int type = choice(1, {"donor", "acceptor"}, "type");
-    const int shape = choice(2, {"constant", "gaussian", "erfc"}, "profile");
+    const int type = choice(d, 1, {"donor", "acceptor"}, "type");
+    const int shape = choice(d, 2, {"constant", "gaussian", "erfc"}, "profile");
     ok = ok && type >= 0 && shape >= 0;
     if (type >= 0) p.type = static_cast<Dopant_type>(type);
     if (shape >= 0) p.shape = static_cast<Profile_shape>(shape);
     if (k[3]) {
-      auto c = positive(*k[3], context + " concentration");
+      auto c = positive(*k[3], d.context + " concentration");
       if (c) p.concentration = *c; else ok = false;
     } else {
-      missing(t, "concentration", context);
+      missing(d.table, "concentration", d.context);
       ok = false;
     }
+    return ok;
+  }
+
+  // Reads where the profile lies and how it falls off: axis, position, the shape's lengths, window,
+  // lateral spread and regions; returns whether all are valid.
+  bool doping_extent(const Doping_table& d, Doping_profile& p) {
+    const auto& k = d.nodes;
+    const std::string& context = d.context;
+    bool ok = true;
     if (k[4]) {
       const auto s = string(*k[4], context + " axis");
       if (s && (*s == "x" || *s == "y" || *s == "z")) {
@@ -317,9 +349,7 @@ class Refinement_reader : public detail::Toml_reader {
         ok = false;
       }
     }
-    if (ok) ok = shape_parameters_fit(p, k, context);
-    if (!ok) return std::nullopt;
-    return p;
+    return ok;
   }
 
   // Each profile shape takes exactly its own parameters.
@@ -365,9 +395,14 @@ Refinement_and_doping read_refinement_toml(std::string_view text, const std::str
   return result;
 }
 
+Refinement_and_doping read_refinement(std::string_view text, const std::string& file_name, const Device& device) {
+  if (!file_name.ends_with(".toml")) return {};
+  return read_refinement_toml(text, file_name, device);
+}
+
 Refinement_and_doping read_refinement_file(const std::string& path, const Device& device) {
-  if (path.size() < 5 || path.substr(path.size() - 5) != ".toml") return {};
+  if (!path.ends_with(".toml")) return {};
   return read_refinement_toml(read_text_file(path), path, device);
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-namespace metree {
+namespace metree::geometry {
 namespace {
 
 using Lines = std::array<std::set<Rational>, 3>;
@@ -131,4 +131,4 @@ bool is_closed(const Tensor_grid& grid, const std::vector<Grid_face>& faces) {
   return pass.added[0].empty() && pass.added[1].empty() && pass.added[2].empty();
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

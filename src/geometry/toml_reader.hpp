@@ -15,7 +15,7 @@
 #include "metree/geometry/device.hpp"
 #include "metree/kernel/decimal.hpp"
 
-namespace metree::detail {
+namespace metree::geometry::detail {
 
 /// Parses TOML text, refusing first what toml++ 3.3.0 cannot parse safely (device_reader.cpp says why).
 /// \throws Device_error (E0101) with line and column.
@@ -191,4 +191,4 @@ class Toml_reader {
   std::vector<Diagnostic> diagnostics_;
 };
 
-}  // namespace metree::detail
+}  // namespace metree::geometry::detail

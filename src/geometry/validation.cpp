@@ -16,8 +16,9 @@
 #include <utility>
 
 #include "metree/kernel/decimal.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 bool is_valid_name(const std::string& name) {
   if (name.empty()) return false;
@@ -29,95 +30,15 @@ bool is_valid_name(const std::string& name) {
 
 namespace {
 
-using Point_2d = std::array<Rational, 2>;
-using Vec = Rational_point;
-
-// ---- Small exact vector algebra ------------------------------------------------------------------
-
-Vec sub(const Vec& a, const Vec& b) { return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])}; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-Rational dot(const Vec& a, const Vec& b) { return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
-bool is_zero(const Vec& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
-
-int sign(const Rational& r) { return sgn(r); }
-
-// Twice the signed area of the triangle abc: > 0 counter-clockwise, 0 collinear.
-Rational orientation(const Point_2d& a, const Point_2d& b, const Point_2d& c) {
-  return Rational((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-}
-
-std::string format_point(const Vec& p) {
-  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ", " + to_exact_string(p[2]) + ")";
-}
-std::string format_point(const Point_2d& p) {
-  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ")";
-}
-
-// The direction of `v` as the primitive integer vector (coprime components), for messages.
-Vec primitive_direction(const Vec& v) {
-  mpz_class l = 1;
-  for (const auto& c : v) l = lcm(l, c.get_den());
-  std::array<mpz_class, 3> n;
-  mpz_class g = 0;
-  for (std::size_t k = 0; k < 3; ++k) {
-    n[k] = v[k].get_num() * (l / v[k].get_den());
-    g = gcd(g, n[k]);
-  }
-  if (g == 0) return v;
-  return {Rational(n[0] / g), Rational(n[1] / g), Rational(n[2] / g)};
-}
 
 // Newell's normal of a face given by vertex indices (polygon_normal of the kernel).
-Vec newell_normal(const std::vector<Rational_point>& vertices, const std::vector<int>& face) {
+Rational_point newell_normal(const std::vector<Rational_point>& vertices, const std::vector<int>& face) {
   std::vector<Rational_point> polygon;
   for (int i : face) polygon.push_back(vertices[static_cast<std::size_t>(i)]);
   return polygon_normal(polygon);
 }
 
-// The axis dropped to project a plane with normal n one-to-one onto a coordinate plane.
-int projection_axis(const Vec& n) {
-  int best = 0;
-  for (int k = 1; k < 3; ++k)
-    if (abs(n[static_cast<std::size_t>(k)]) > abs(n[static_cast<std::size_t>(best)])) best = k;
-  return best;
-}
-Point_2d project(const Vec& p, int dropped) {
-  const int a = dropped == 0 ? 1 : 0, b = dropped == 2 ? 1 : 2;
-  return {p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)]};
-}
-
 // ---- Polygons -----------------------------------------------------------------------------------
-
-// Whether p lies on the closed segment ab, given that a, b, p are collinear.
-bool is_within(const Point_2d& a, const Point_2d& b, const Point_2d& p) {
-  return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
-         p[1] <= std::max(a[1], b[1]);
-}
-
-// A common point of the closed segments ab and cd, if they meet.
-std::optional<Point_2d> segment_intersection(const Point_2d& a, const Point_2d& b, const Point_2d& c,
-                                             const Point_2d& d) {
-  // Disjoint bounding boxes: no common point (cheap comparisons before the orientation products).
-  for (std::size_t k = 0; k < 2; ++k)
-    if (std::max(a[k], b[k]) < std::min(c[k], d[k]) || std::max(c[k], d[k]) < std::min(a[k], b[k])) return std::nullopt;
-  const int o1 = sign(orientation(a, b, c)), o2 = sign(orientation(a, b, d));
-  const int o3 = sign(orientation(c, d, a)), o4 = sign(orientation(c, d, b));
-  if (o1 * o2 < 0 && o3 * o4 < 0) {
-    // Proper crossing: a + t (b - a) with t = cross(c - a, d - c) / cross(b - a, d - c).
-    const Rational num = (c[0] - a[0]) * (d[1] - c[1]) - (c[1] - a[1]) * (d[0] - c[0]);
-    const Rational den = (b[0] - a[0]) * (d[1] - c[1]) - (b[1] - a[1]) * (d[0] - c[0]);
-    const Rational t = num / den;
-    return Point_2d{Rational(a[0] + t * (b[0] - a[0])), Rational(a[1] + t * (b[1] - a[1]))};
-  }
-  if (o1 == 0 && is_within(a, b, c)) return c;
-  if (o2 == 0 && is_within(a, b, d)) return d;
-  if (o3 == 0 && is_within(c, d, a)) return a;
-  if (o4 == 0 && is_within(c, d, b)) return b;
-  return std::nullopt;
-}
-
 
 enum class Polygon_problem { too_few, repeated, collinear, self_intersecting, zero_area };
 
@@ -129,27 +50,27 @@ struct Polygon_finding {
 // The problems of a polygon, in the order of the checks: fewer than three vertices; repeated
 // consecutive vertices; three collinear consecutive vertices; then zero area and self-intersection
 // (two edges that are not neighbours share a point), both reported when they hold.
-std::vector<Polygon_finding> polygon_problems(const std::vector<Point_2d>& polygon) {
+std::vector<Polygon_finding> polygon_problems(const std::vector<Rational_point_2>& polygon) {
   std::vector<Polygon_finding> found;
   const std::size_t n = polygon.size();
   if (n < 3) return {{Polygon_problem::too_few, std::to_string(n) + " vertices"}};
   for (std::size_t i = 0; i < n; ++i)
     if (polygon[i] == polygon[(i + 1) % n])
       found.push_back({Polygon_problem::repeated, "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
-                                                      " at " + format_point(polygon[i])});
+                                                      " at " + to_exact_string(polygon[i])});
   if (!found.empty()) return found;
   for (std::size_t i = 0; i < n; ++i)
-    if (orientation(polygon[(i + n - 1) % n], polygon[i], polygon[(i + 1) % n]) == 0)
-      found.push_back({Polygon_problem::collinear, "vertex " + std::to_string(i) + " at " + format_point(polygon[i]) +
+    if (orientation_2d(polygon[(i + n - 1) % n], polygon[i], polygon[(i + 1) % n]) == 0)
+      found.push_back({Polygon_problem::collinear, "vertex " + std::to_string(i) + " at " + to_exact_string(polygon[i]) +
                                                        " is collinear with its neighbours"});
   if (!found.empty()) return found;
   if (twice_signed_area(polygon) == 0) found.push_back({Polygon_problem::zero_area, "signed area 0"});
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
-      if (auto p = segment_intersection(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n])) {
+      if (auto p = segment_intersection_2d(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n])) {
         found.push_back({Polygon_problem::self_intersecting, "edges " + std::to_string(i) + " and " +
-                                                                 std::to_string(j) + " meet at " + format_point(*p)});
+                                                                 std::to_string(j) + " meet at " + to_exact_string(*p)});
         return found;
       }
     }
@@ -157,10 +78,10 @@ std::vector<Polygon_finding> polygon_problems(const std::vector<Point_2d>& polyg
 }
 
 // Triangulation of a simple polygon by ear clipping (exact): index triples into `polygon`.
-std::vector<std::array<int, 3>> triangulate(const std::vector<Point_2d>& polygon) {
+std::vector<std::array<int, 3>> triangulate(const std::vector<Rational_point_2>& polygon) {
   std::vector<int> rest(polygon.size());
   std::iota(rest.begin(), rest.end(), 0);
-  const int orientation_sign = sign(twice_signed_area(polygon));
+  const int orientation_sign = sgn(twice_signed_area(polygon));
   std::vector<std::array<int, 3>> triangles;
   while (rest.size() > 3) {
     bool clipped = false;
@@ -168,14 +89,14 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point_2d>& polygon
       const int a = rest[(i + rest.size() - 1) % rest.size()], b = rest[i], c = rest[(i + 1) % rest.size()];
       const auto &pa = polygon[static_cast<std::size_t>(a)], &pb = polygon[static_cast<std::size_t>(b)],
                  &pc = polygon[static_cast<std::size_t>(c)];
-      if (sign(orientation(pa, pb, pc)) != orientation_sign) continue;  // reflex or flat corner
+      if (sgn(orientation_2d(pa, pb, pc)) != orientation_sign) continue;  // reflex or flat corner
       bool is_ear = true;
       for (int v : rest) {
         if (v == a || v == b || v == c) continue;
         const auto& p = polygon[static_cast<std::size_t>(v)];
         // Inside or on the boundary of the candidate ear: not an ear.
-        if (sign(orientation(pa, pb, p)) * orientation_sign >= 0 && sign(orientation(pb, pc, p)) * orientation_sign >= 0 &&
-            sign(orientation(pc, pa, p)) * orientation_sign >= 0) {
+        if (sgn(orientation_2d(pa, pb, p)) * orientation_sign >= 0 && sgn(orientation_2d(pb, pc, p)) * orientation_sign >= 0 &&
+            sgn(orientation_2d(pc, pa, p)) * orientation_sign >= 0) {
           is_ear = false;
           break;
         }
@@ -189,22 +110,6 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point_2d>& polygon
   }
   triangles.push_back({rest[0], rest[1], rest[2]});
   return triangles;
-}
-
-// -1 strictly inside, 0 on the boundary, +1 outside a polygon (any orientation, simple or not: even-odd).
-int side_of_polygon(const std::vector<Point_2d>& polygon, const Point_2d& q) {
-  bool inside = false;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& a = polygon[i];
-    const auto& b = polygon[(i + 1) % polygon.size()];
-    if (orientation(a, b, q) == 0 && is_within(a, b, q)) return 0;
-    if ((a[1] > q[1]) != (b[1] > q[1])) {
-      // The edge crosses the horizontal line through q; is the crossing right of q?
-      const Rational o = orientation(a, b, q);
-      if ((o > 0) == (b[1] > a[1])) inside = !inside;
-    }
-  }
-  return inside ? -1 : 1;
 }
 
 // ---- Diagnostics --------------------------------------------------------------------------------
@@ -224,7 +129,7 @@ class Reporter {
   std::size_t count_ = 0;
 };
 
-void check_polygon(const std::vector<Point_2d>& polygon, Reporter& report) {
+void check_polygon(const std::vector<Rational_point_2>& polygon, Reporter& report) {
   for (const auto& f : polygon_problems(polygon)) switch (f.problem) {
       case Polygon_problem::too_few: report("E0304", "polygon has fewer than three vertices", f.detail); break;
       case Polygon_problem::repeated: report("E0305", "polygon repeats a vertex", f.detail); break;
@@ -241,105 +146,127 @@ const char* axis_name(std::size_t k) { return k == 0 ? "x" : k == 1 ? "y" : "z";
 // At most this many diagnostics of one kind per region, so that a broken polyhedron does not flood.
 constexpr int max_reports_per_kind = 5;
 
-// Checks a polyhedron except for the fitness of its faces (E0413), which it collects in `unfit_faces`;
-// returns whether it passed.
-bool check_polyhedron_shape(const Polyhedron_shape& shape, Reporter& report, std::vector<std::string>& unfit_faces) {
-  const auto& vertices = shape.vertices;
-  const auto& faces = shape.faces;
-  const std::size_t before = report.count();
-  if (vertices.size() > max_shape_vertices || faces.size() > max_polyhedron_faces) {
-    report("E0111", "polyhedron too large: at most " + std::to_string(max_shape_vertices) + " vertices and " +
-                        std::to_string(max_polyhedron_faces) + " faces are supported",
-           std::to_string(vertices.size()) + " vertices, " + std::to_string(faces.size()) + " faces");
-    return false;
-  }
-  const auto face_label = [](std::size_t f) { return "face " + std::to_string(f); };
+std::string face_label(std::size_t f) { return "face " + std::to_string(f); }
 
-  // Faces one by one: indices, size, repeated vertices, planarity, simplicity, fitness. A face that
-  // cannot be fitted (E0413) does not stop the other checks: it is collected in `unfit_faces`.
-  std::vector<std::vector<std::array<int, 3>>> face_triangles(faces.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const auto& face = faces[f];
-    bool ok = true;
-    for (int i : face)
-      if (i < 0 || static_cast<std::size_t>(i) >= vertices.size()) {
-        report("E0401", "face index out of range: " + std::to_string(i) + " with " + std::to_string(vertices.size()) +
-                            " vertices", face_label(f));
-        ok = false;
-      }
-    if (!ok) continue;
-    if (face.size() < 3) {
-      report("E0402", "face has fewer than three vertices", face_label(f) + ", " + std::to_string(face.size()) + " vertices");
-      continue;
-    }
-    std::set<int> seen;
-    for (int i : face)
-      if (!seen.insert(i).second) {
-        report("E0403", "face uses a vertex twice", face_label(f) + ", vertex " + std::to_string(i));
-        ok = false;
-        break;
-      }
-    for (std::size_t i = 0; ok && i < face.size(); ++i)
-      if (vertices[static_cast<std::size_t>(face[i])] == vertices[static_cast<std::size_t>(face[(i + 1) % face.size()])]) {
-        report("E0403", "face has two vertices at the same point",
-               face_label(f) + ", at " + format_point(vertices[static_cast<std::size_t>(face[i])]));
-        ok = false;
-      }
-    if (!ok) continue;
-    // The plane through the first three vertices that are not collinear.
-    const auto& p0 = vertices[static_cast<std::size_t>(face[0])];
-    Vec plane_normal{0, 0, 0};
-    for (std::size_t i = 1; i + 1 < face.size() && is_zero(plane_normal); ++i)
-      plane_normal = cross(sub(vertices[static_cast<std::size_t>(face[i])], p0),
-                           sub(vertices[static_cast<std::size_t>(face[i + 1])], p0));
-    if (is_zero(plane_normal)) {
-      report("E0405", "face is degenerate: all its vertices are collinear", face_label(f));
-      continue;
-    }
-    for (int i : face)
-      if (dot(plane_normal, sub(vertices[static_cast<std::size_t>(i)], p0)) != 0) {
-        report("E0404", "face is not planar", face_label(f) + ", vertex " + std::to_string(i) + " at " +
-                                                   format_point(vertices[static_cast<std::size_t>(i)]) +
-                                                   " is off the plane of its first vertices");
-        ok = false;
-        break;
-      }
-    if (!ok) continue;
-    const int dropped = projection_axis(plane_normal);
-    std::vector<Point_2d> projected;
-    for (int i : face) projected.push_back(project(vertices[static_cast<std::size_t>(i)], dropped));
-    for (const auto& problem : polygon_problems(projected)) {
-      report("E0405", "face is not a simple polygon of non-zero area",
-             face_label(f) + ", " + problem.detail + " (projected to the plane without " +
-                 axis_name(static_cast<std::size_t>(dropped)) + ")");
+// A face's triangles as triples of vertex indices; an edge (lo, hi) with the faces that use it, each with
+// whether it runs from lo to hi.
+using Face_triangulation = std::vector<std::array<int, 3>>;
+using Edge_uses = std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, bool>>>;
+
+// Whether the polyhedron is within the supported numbers of vertices and faces (E0111).
+bool check_polyhedron_size(const Polyhedron_shape& shape, Reporter& report) {
+  if (shape.vertices.size() <= max_shape_vertices && shape.faces.size() <= max_polyhedron_faces) return true;
+  report("E0111", "polyhedron too large: at most " + std::to_string(max_shape_vertices) + " vertices and " +
+                      std::to_string(max_polyhedron_faces) + " faces are supported",
+         std::to_string(shape.vertices.size()) + " vertices, " + std::to_string(shape.faces.size()) + " faces");
+  return false;
+}
+
+// Whether face f's vertices are valid indices, at least three, used once each and with no two neighbours
+// at the same point (E0401 to E0403).
+bool check_face_vertices(const Polyhedron_shape& shape, std::size_t f, Reporter& report) {
+  const auto& vertices = shape.vertices;
+  const auto& face = shape.faces[f];
+  bool ok = true;
+  for (int i : face)
+    if (i < 0 || static_cast<std::size_t>(i) >= vertices.size()) {
+      report("E0401", "face index out of range: " + std::to_string(i) + " with " + std::to_string(vertices.size()) +
+                          " vertices", face_label(f));
       ok = false;
     }
-    if (!ok) continue;
-    const Vec n = newell_normal(vertices, face);
-    if (n[0] != 0 && n[1] != 0 && n[2] != 0)
-      unfit_faces.push_back(face_label(f) + ", normal " + format_point(primitive_direction(n)));
-    for (const auto& t : triangulate(projected))
-      face_triangles[f].push_back({face[static_cast<std::size_t>(t[0])], face[static_cast<std::size_t>(t[1])],
-                                   face[static_cast<std::size_t>(t[2])]});
-  }
-  if (report.count() != before) return false;
-  if (faces.empty()) {
-    report("E0406", "polyhedron is not closed: it has no faces");
+  if (!ok) return false;
+  if (face.size() < 3) {
+    report("E0402", "face has fewer than three vertices", face_label(f) + ", " + std::to_string(face.size()) + " vertices");
     return false;
   }
+  std::set<int> seen;
+  for (int i : face)
+    if (!seen.insert(i).second) {
+      report("E0403", "face uses a vertex twice", face_label(f) + ", vertex " + std::to_string(i));
+      return false;
+    }
+  for (std::size_t i = 0; i < face.size(); ++i)
+    if (vertices[static_cast<std::size_t>(face[i])] == vertices[static_cast<std::size_t>(face[(i + 1) % face.size()])]) {
+      report("E0403", "face has two vertices at the same point",
+             face_label(f) + ", at " + to_exact_string(vertices[static_cast<std::size_t>(face[i])]));
+      return false;
+    }
+  return true;
+}
 
-  // Topology: every edge in exactly two faces, once in each direction; one fan around each vertex.
-  std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, bool>>> edges;  // (lo, hi) -> (face, lo->hi)
+// The normal of the plane through face f's first three vertices that are not collinear, or nothing after
+// reporting that all are collinear (E0405) or that a vertex is off that plane (E0404).
+std::optional<Rational_point> face_plane_normal(const Polyhedron_shape& shape, std::size_t f, Reporter& report) {
+  const auto& vertices = shape.vertices;
+  const auto& face = shape.faces[f];
+  const auto& p0 = vertices[static_cast<std::size_t>(face[0])];
+  Rational_point plane_normal{0, 0, 0};
+  for (std::size_t i = 1; i + 1 < face.size() && is_zero(plane_normal); ++i)
+    plane_normal = cross(subtract(vertices[static_cast<std::size_t>(face[i])], p0),
+                         subtract(vertices[static_cast<std::size_t>(face[i + 1])], p0));
+  if (is_zero(plane_normal)) {
+    report("E0405", "face is degenerate: all its vertices are collinear", face_label(f));
+    return std::nullopt;
+  }
+  for (int i : face)
+    if (dot(plane_normal, subtract(vertices[static_cast<std::size_t>(i)], p0)) != 0) {
+      report("E0404", "face is not planar", face_label(f) + ", vertex " + std::to_string(i) + " at " +
+                                                 to_exact_string(vertices[static_cast<std::size_t>(i)]) +
+                                                 " is off the plane of its first vertices");
+      return std::nullopt;
+    }
+  return plane_normal;
+}
+
+// Checks face f: indices, size, repeated vertices, planarity, simplicity; returns its triangulation, or
+// nothing after reporting. A face that cannot be fitted (E0413) does not stop the other checks: it is
+// collected in `unfit_faces`.
+std::optional<Face_triangulation> check_face(const Polyhedron_shape& shape, std::size_t f, Reporter& report,
+                                             std::vector<std::string>& unfit_faces) {
+  if (!check_face_vertices(shape, f, report)) return std::nullopt;
+  const auto plane_normal = face_plane_normal(shape, f, report);
+  if (!plane_normal) return std::nullopt;
+  const auto& vertices = shape.vertices;
+  const auto& face = shape.faces[f];
+  const std::size_t dropped = dominant_axis(*plane_normal);
+  std::vector<Rational_point_2> projected;
+  for (int i : face) projected.push_back(drop_axis(vertices[static_cast<std::size_t>(i)], dropped));
+  bool ok = true;
+  for (const auto& problem : polygon_problems(projected)) {
+    report("E0405", "face is not a simple polygon of non-zero area",
+           face_label(f) + ", " + problem.detail + " (projected to the plane without " +
+               axis_name(static_cast<std::size_t>(dropped)) + ")");
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  const Rational_point n = newell_normal(vertices, face);
+  if (n[0] != 0 && n[1] != 0 && n[2] != 0)
+    unfit_faces.push_back(face_label(f) + ", normal " + to_exact_string(primitive_direction(n)));
+  Face_triangulation triangles;
+  for (const auto& t : triangulate(projected))
+    triangles.push_back({face[static_cast<std::size_t>(t[0])], face[static_cast<std::size_t>(t[1])],
+                         face[static_cast<std::size_t>(t[2])]});
+  return triangles;
+}
+
+Edge_uses edge_uses(const std::vector<std::vector<int>>& faces) {
+  Edge_uses edges;
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (std::size_t i = 0; i < faces[f].size(); ++i) {
       const int a = faces[f][i], b = faces[f][(i + 1) % faces[f].size()];
       edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
     }
+  return edges;
+}
+
+// Whether every edge lies in exactly two faces, once in each direction (E0406, E0407, E0409).
+bool check_edges(const std::vector<Rational_point>& vertices, const Edge_uses& edges, Reporter& report) {
+  const std::size_t before = report.count();
   int open = 0, non_manifold = 0, misoriented = 0;
   for (const auto& [edge, uses] : edges) {
     const std::string where = "edge (" + std::to_string(edge.first) + ", " + std::to_string(edge.second) + ") from " +
-                              format_point(vertices[static_cast<std::size_t>(edge.first)]) + " to " +
-                              format_point(vertices[static_cast<std::size_t>(edge.second)]);
+                              to_exact_string(vertices[static_cast<std::size_t>(edge.first)]) + " to " +
+                              to_exact_string(vertices[static_cast<std::size_t>(edge.second)]);
     if (uses.size() == 1) {
       if (++open <= max_reports_per_kind)
         report("E0406", "polyhedron is not closed: an edge belongs to one face only",
@@ -354,57 +281,65 @@ bool check_polyhedron_shape(const Polyhedron_shape& shape, Reporter& report, std
                where);
     }
   }
-  if (report.count() != before) return false;
-  {
-    // Around vertex v, faces f and g are linked when they share an edge (v, w). The faces around v form
-    // one fan when these links connect them all.
-    std::vector<std::vector<std::size_t>> incident(vertices.size());
-    for (std::size_t f = 0; f < faces.size(); ++f)
-      for (int v : faces[f]) incident[static_cast<std::size_t>(v)].push_back(f);
-    int reported = 0;
-    for (std::size_t v = 0; v < vertices.size(); ++v) {
-      if (incident[v].empty()) {
-        if (++reported <= max_reports_per_kind)
-          report("E0414", "vertex is not used by any face", "vertex " + std::to_string(v) + " at " + format_point(vertices[v]));
-        continue;
-      }
-      std::map<std::size_t, std::size_t> parent;
-      for (std::size_t f : incident[v]) parent[f] = f;
-      const auto find = [&parent](std::size_t f) {
-        while (parent[f] != f) f = parent[f] = parent[parent[f]];
-        return f;
-      };
-      for (const auto& [edge, uses] : edges)
-        if (static_cast<std::size_t>(edge.first) == v || static_cast<std::size_t>(edge.second) == v)
-          parent[find(uses[0].first)] = find(uses[1].first);
-      std::set<std::size_t> roots;
-      for (std::size_t f : incident[v]) roots.insert(find(f));
-      if (roots.size() > 1 && ++reported <= max_reports_per_kind)
-        report("E0408", "non-manifold vertex: the faces around it form " + std::to_string(roots.size()) + " separate fans",
-               "vertex " + std::to_string(v) + " at " + format_point(vertices[v]));
+  return report.count() == before;
+}
+
+// Whether every vertex is used (E0414) and the faces around it form one fan (E0408). Around vertex v,
+// faces f and g are linked when they share an edge (v, w); they form one fan when these links connect
+// them all.
+bool check_vertex_fans(const Polyhedron_shape& shape, const Edge_uses& edges, Reporter& report) {
+  const auto& vertices = shape.vertices;
+  const std::size_t before = report.count();
+  std::vector<std::vector<std::size_t>> incident(vertices.size());
+  for (std::size_t f = 0; f < shape.faces.size(); ++f)
+    for (int v : shape.faces[f]) incident[static_cast<std::size_t>(v)].push_back(f);
+  int reported = 0;
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    if (incident[v].empty()) {
+      if (++reported <= max_reports_per_kind)
+        report("E0414", "vertex is not used by any face", "vertex " + std::to_string(v) + " at " + to_exact_string(vertices[v]));
+      continue;
     }
-  }
-  if (report.count() != before) return false;
-  {
-    // One shell: the faces are connected through their edges (nested or separate shells are refused,
-    // each shell must be a region of its own).
-    std::vector<std::size_t> parent(faces.size());
-    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    std::map<std::size_t, std::size_t> parent;
+    for (std::size_t f : incident[v]) parent[f] = f;
     const auto find = [&parent](std::size_t f) {
       while (parent[f] != f) f = parent[f] = parent[parent[f]];
       return f;
     };
-    for (const auto& [edge, uses] : edges) parent[find(uses[0].first)] = find(uses[1].first);
-    std::size_t shells = 0;
-    for (std::size_t f = 0; f < faces.size(); ++f) shells += find(f) == f ? 1 : 0;
-    if (shells > 1) {
-      report("E0415", "polyhedron has " + std::to_string(shells) +
-                          " separate shells: give each shell a region of its own (holes are not supported)");
-      return false;
-    }
+    for (const auto& [edge, uses] : edges)
+      if (static_cast<std::size_t>(edge.first) == v || static_cast<std::size_t>(edge.second) == v)
+        parent[find(uses[0].first)] = find(uses[1].first);
+    std::set<std::size_t> roots;
+    for (std::size_t f : incident[v]) roots.insert(find(f));
+    if (roots.size() > 1 && ++reported <= max_reports_per_kind)
+      report("E0408", "non-manifold vertex: the faces around it form " + std::to_string(roots.size()) + " separate fans",
+             "vertex " + std::to_string(v) + " at " + to_exact_string(vertices[v]));
   }
+  return report.count() == before;
+}
 
-  // Volume by the divergence theorem over the face triangles: positive for outward orientation.
+// Whether the faces are connected through their edges (E0415): nested or separate shells are refused,
+// each shell must be a region of its own.
+bool check_one_shell(std::size_t face_count, const Edge_uses& edges, Reporter& report) {
+  std::vector<std::size_t> parent(face_count);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto find = [&parent](std::size_t f) {
+    while (parent[f] != f) f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  for (const auto& [edge, uses] : edges) parent[find(uses[0].first)] = find(uses[1].first);
+  std::size_t shells = 0;
+  for (std::size_t f = 0; f < face_count; ++f) shells += find(f) == f ? 1 : 0;
+  if (shells <= 1) return true;
+  report("E0415", "polyhedron has " + std::to_string(shells) +
+                      " separate shells: give each shell a region of its own (holes are not supported)");
+  return false;
+}
+
+// Whether the volume is positive (E0410, E0411), by the divergence theorem over the face triangles:
+// positive for outward orientation.
+bool check_volume(const std::vector<Rational_point>& vertices, const std::vector<Face_triangulation>& face_triangles,
+                  Reporter& report) {
   Rational six_volume = 0;
   for (const auto& triangles : face_triangles)
     for (const auto& t : triangles)
@@ -419,8 +354,15 @@ bool check_polyhedron_shape(const Polyhedron_shape& shape, Reporter& report, std
                         ": its faces are oriented inward (they must be counter-clockwise seen from outside)");
     return false;
   }
+  return true;
+}
 
-  // Self-intersection: triangles of two faces without a common vertex must be disjoint.
+// Whether the polyhedron does not intersect itself (E0412): triangles of two faces without a common
+// vertex must be disjoint.
+bool check_no_self_intersection(const Polyhedron_shape& shape, const std::vector<Face_triangulation>& face_triangles,
+                                Reporter& report) {
+  const auto& vertices = shape.vertices;
+  const auto& faces = shape.faces;
   const auto to_point = [&vertices](int i) {
     const auto& v = vertices[static_cast<std::size_t>(i)];
     return Point_3(v[0], v[1], v[2]);
@@ -436,11 +378,31 @@ bool check_polyhedron_shape(const Polyhedron_shape& shape, Reporter& report, std
           if (!CGAL::do_intersect(a, b)) continue;
           report("E0412", "polyhedron intersects itself: faces " + std::to_string(f) + " and " + std::to_string(g) +
                               " meet although they share no vertex",
-                 "near " + format_point(vertices[static_cast<std::size_t>(s[0])]));
+                 "near " + to_exact_string(vertices[static_cast<std::size_t>(s[0])]));
           return false;
         }
     }
   return true;
+}
+
+// Checks a polyhedron except for the fitness of its faces (E0413), which it collects in `unfit_faces`;
+// returns whether it passed. Each step runs only when the ones before passed: faces one by one, then
+// the topology (edges, vertex fans, one shell), the volume and self-intersection.
+bool check_polyhedron_shape(const Polyhedron_shape& shape, Reporter& report, std::vector<std::string>& unfit_faces) {
+  if (!check_polyhedron_size(shape, report)) return false;
+  const std::size_t before = report.count();
+  std::vector<Face_triangulation> face_triangles(shape.faces.size());
+  for (std::size_t f = 0; f < shape.faces.size(); ++f)
+    if (auto triangles = check_face(shape, f, report, unfit_faces)) face_triangles[f] = std::move(*triangles);
+  if (report.count() != before) return false;
+  if (shape.faces.empty()) {
+    report("E0406", "polyhedron is not closed: it has no faces");
+    return false;
+  }
+  const Edge_uses edges = edge_uses(shape.faces);
+  return check_edges(shape.vertices, edges, report) && check_vertex_fans(shape, edges, report) &&
+         check_one_shell(shape.faces.size(), edges, report) && check_volume(shape.vertices, face_triangles, report) &&
+         check_no_self_intersection(shape, face_triangles, report);
 }
 
 // Checks a polyhedron; returns whether it is valid and every face can be fitted.
@@ -473,7 +435,7 @@ Solid make_solid(const Region& region) {
     }
   s.is_convex = true;
   for (const auto& face : s.boundary.faces) {
-    const Vec n = primitive_direction(newell_normal(vs, face));
+    const Rational_point n = primitive_direction(newell_normal(vs, face));
     const Rational offset = dot(n, vs[static_cast<std::size_t>(face[0])]);
     s.face_planes.push_back({n, offset});
     for (const auto& v : vs)
@@ -487,7 +449,7 @@ Solid make_solid(const Region& region) {
 // A plane through p contains at most two directions of the moment curve, so few k are ever abandoned.
 bool is_inside(const Solid& solid, const Rational_point& p) {
   for (long k = 1;; ++k) {
-    const Vec d{Rational(1), Rational(k), Rational(k * k)};
+    const Rational_point d{Rational(1), Rational(k), Rational(k * k)};
     bool degenerate = false, inside = false;
     for (std::size_t f = 0; f < solid.boundary.faces.size() && !degenerate; ++f) {
       const auto& plane = solid.face_planes[f];
@@ -495,24 +457,16 @@ bool is_inside(const Solid& solid, const Rational_point& p) {
       if (nd == 0) continue;  // parallel, and p is off the plane
       const Rational t = (plane.offset - dot(plane.normal, p)) / nd;
       if (t <= 0) continue;
-      const Vec q{Rational(p[0] + t * d[0]), Rational(p[1] + t * d[1]), Rational(p[2] + t * d[2])};
-      const int dropped = projection_axis(plane.normal);
-      std::vector<Point_2d> polygon;
-      for (int i : solid.boundary.faces[f]) polygon.push_back(project(solid.boundary.vertices[static_cast<std::size_t>(i)], dropped));
-      const int side = side_of_polygon(polygon, project(q, dropped));
+      const Rational_point q{Rational(p[0] + t * d[0]), Rational(p[1] + t * d[1]), Rational(p[2] + t * d[2])};
+      const std::size_t dropped = dominant_axis(plane.normal);
+      std::vector<Rational_point_2> polygon;
+      for (int i : solid.boundary.faces[f]) polygon.push_back(drop_axis(solid.boundary.vertices[static_cast<std::size_t>(i)], dropped));
+      const int side = side_of_polygon_2d(polygon, drop_axis(q, dropped));
       if (side == 0) degenerate = true;
       if (side < 0) inside = !inside;
     }
     if (!degenerate) return inside;
   }
-}
-
-Rational_point centroid(const std::vector<Rational_point>& points) {
-  Rational_point c{0, 0, 0};
-  for (const auto& p : points)
-    for (std::size_t k = 0; k < 3; ++k) c[k] += p[k];
-  for (auto& x : c) x /= static_cast<long>(points.size());
-  return c;
 }
 
 struct Overlap {
@@ -580,7 +534,7 @@ Overlap find_overlap(const Solid& a, const Solid& b) {
     for (std::size_t i = cell.next_plane; i < planes.size() && !split; ++i) {
       bool below = false, above = false;
       for (const auto& v : vs) {
-        const int s = sign(Rational(dot(planes[i].normal, v) - planes[i].offset));
+        const int s = sgn(Rational(dot(planes[i].normal, v) - planes[i].offset));
         below = below || s < 0;
         above = above || s > 0;
       }
@@ -675,9 +629,9 @@ std::vector<Diagnostic> validate_device(const Device& device) {
       else if (overlap.witness)
         out.push_back({b.location, "E0501",
                        "regions overlap in a volume (regions '" + a.name + "' and '" + b.name + "', at " +
-                           format_point(*overlap.witness) + ")"});
+                           to_exact_string(*overlap.witness) + ")"});
     }
   return out;
 }
 
-}  // namespace metree
+}  // namespace metree::geometry

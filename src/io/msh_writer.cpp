@@ -15,7 +15,7 @@ using detail::to_double_text;
 
 /// A physical surface: the boundary of one region or the interface of two.
 struct Surface_group {
-  check::Face_kind kind;
+  Face_kind kind;
   std::uint32_t region, other_region;
   auto key() const { return std::tuple(kind, region, other_region); }
 };
@@ -32,13 +32,13 @@ struct Msh_layout {
     region_count = static_cast<std::uint32_t>(mesh.region_names.size());
     for (const Cell& cell : mesh.cells) region_count = std::max(region_count, cell.region + 1);
     for (std::uint32_t r = 0; r < region_count; ++r) names.push_back(region_name(mesh, r));
-    std::map<std::tuple<check::Face_kind, std::uint32_t, std::uint32_t>, std::size_t> index;
+    std::map<std::tuple<Face_kind, std::uint32_t, std::uint32_t>, std::size_t> index;
     for (const Tagged_face& f : faces) index.try_emplace(std::tuple(f.kind, f.region, f.other_region), 0);
     for (auto& [key, i] : index) {
       i = groups.size();
       const auto [kind, region, other] = key;
       groups.push_back({kind, region, other});
-      names.push_back(kind == check::Face_kind::boundary ? "boundary:" + region_name(mesh, region)
+      names.push_back(kind == Face_kind::boundary ? "boundary:" + region_name(mesh, region)
                                                          : "interface:" + region_name(mesh, region) + ":" + region_name(mesh, other));
     }
     for (const Tagged_face& f : faces) group_of_face.push_back(index.at(std::tuple(f.kind, f.region, f.other_region)));
@@ -58,7 +58,7 @@ void write_coordinates(std::ostream& out, const Rational_point& p) {
 }
 
 void write_face_nodes(std::ostream& out, const Mesh& mesh, const Tagged_face& face) {
-  for (std::uint32_t v : check::face_vertices(mesh, face.face)) out << " " << v + 1;
+  for (std::uint32_t v : face_vertices(mesh, face.face)) out << " " << v + 1;
   out << "\n";
 }
 
@@ -152,8 +152,10 @@ std::string msh_2_2(const Mesh& mesh, const Msh_layout& layout) {
 
 }  // namespace
 
+const char* to_string(Msh_version version) { return version == Msh_version::v2_2 ? "2.2" : "4.1"; }
+
 std::string write_msh(const Mesh& mesh, Msh_version version) {
-  check::validate_mesh(mesh);
+  validate_mesh(mesh);
   detail::require_writable_names(mesh);
   const Msh_layout layout(mesh);
   return version == Msh_version::v4_1 ? msh_4_1(mesh, layout) : msh_2_2(mesh, layout);

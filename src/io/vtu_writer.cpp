@@ -18,7 +18,7 @@ void open_array(std::ostream& out, const char* type, const std::string& name, co
 }  // namespace
 
 std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_data) {
-  check::validate_mesh(mesh);
+  validate_mesh(mesh);
   detail::require_writable_names(mesh);
   for (const Point_data& data : point_data)
     if (data.values.size() != mesh.points.size())

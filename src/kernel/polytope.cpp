@@ -7,26 +7,9 @@
 namespace metree {
 namespace {
 
-Rational dot(const std::array<Rational, 3>& a, const Rational_point& b) {
-  return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
-
-Rational det3(const std::array<Rational, 3>& a, const std::array<Rational, 3>& b, const std::array<Rational, 3>& c) {
-  return Rational(a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                  a[2] * (b[0] * c[1] - b[1] * c[0]));
-}
-
-Rational_point minus(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])};
-}
-
-std::array<Rational, 3> cross(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-
 // The point where three planes meet, by Cramer's rule; none when their normals are dependent.
 std::optional<Rational_point> meet(const Half_space& p, const Half_space& q, const Half_space& r) {
-  const Rational d = det3(p.normal, q.normal, r.normal);
+  const Rational d = determinant(p.normal, q.normal, r.normal);
   if (d == 0) return std::nullopt;
   // Cramer: the k-th unknown is the determinant with column k replaced by the offsets, over d.
   Rational_point x;
@@ -36,7 +19,7 @@ std::optional<Rational_point> meet(const Half_space& p, const Half_space& q, con
                                                     {p.normal[1], q.normal[1], r.normal[1]},
                                                     {p.normal[2], q.normal[2], r.normal[2]}}};
     columns[k] = rhs;
-    x[k] = det3(columns[0], columns[1], columns[2]) / d;
+    x[k] = determinant(columns[0], columns[1], columns[2]) / d;
   }
   return x;
 }
@@ -133,38 +116,16 @@ Rational Convex_polytope::volume() const {
     if (affine_dimension(polygon) < 2) continue;
     polygon = angular_order(std::move(polygon), h.normal);
     for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
-      six_volume += abs(det3(minus(polygon[0], centre), minus(polygon[i], centre), minus(polygon[i + 1], centre)));
+      six_volume += abs(determinant(subtract(polygon[0], centre), subtract(polygon[i], centre), subtract(polygon[i + 1], centre)));
   }
   return Rational(six_volume / 6);
-}
-
-std::array<Rational, 3> polygon_normal(const std::vector<Rational_point>& polygon) {
-  std::array<Rational, 3> n{0, 0, 0};
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    n[0] += (p[1] - q[1]) * (p[2] + q[2]);
-    n[1] += (p[2] - q[2]) * (p[0] + q[0]);
-    n[2] += (p[0] - q[0]) * (p[1] + q[1]);
-  }
-  return n;
-}
-
-Rational twice_signed_area(const std::vector<std::array<Rational, 2>>& polygon) {
-  Rational area = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const auto& p = polygon[i];
-    const auto& q = polygon[(i + 1) % polygon.size()];
-    area += p[0] * q[1] - p[1] * q[0];
-  }
-  return area;
 }
 
 int affine_dimension(const std::vector<Rational_point>& points) {
   if (points.empty()) return -1;
   const auto& o = points[0];
   std::vector<Rational_point> d;
-  for (const auto& p : points) d.push_back(minus(p, o));
+  for (const auto& p : points) d.push_back(subtract(p, o));
   int dim = 0;
   // Find one non-zero direction, then one not parallel to it, then one off their plane.
   std::optional<Rational_point> e1, e2;
@@ -174,7 +135,7 @@ int affine_dimension(const std::vector<Rational_point>& points) {
     } else if (!e2) {
       const auto c = cross(*e1, x);
       if (c[0] != 0 || c[1] != 0 || c[2] != 0) e2 = x, dim = 2;
-    } else if (det3(*e1, *e2, x) != 0) {
+    } else if (determinant(*e1, *e2, x) != 0) {
       return 3;
     }
   }

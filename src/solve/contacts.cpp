@@ -6,13 +6,10 @@
 
 #include "metree/kernel/errors.hpp"
 #include "metree/solve.hpp"
+#include "metree/kernel/vector.hpp"
 
 namespace metree::solve {
 namespace {
-
-std::string point_text(const Rational_point& p) {
-  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ", " + to_exact_string(p[2]) + ")";
-}
 
 bool is_in_box(const Rational_point& p, const Rational_point& min, const Rational_point& max) {
   for (std::size_t a = 0; a < 3; ++a)
@@ -73,13 +70,13 @@ Solution solve_contacts(const Mesh& mesh, const Box_data& data, const std::vecto
       if (is_in_box(mesh.points[p], contact.min, contact.max)) r.points.push_back(p);
     if (r.points.empty())
       throw Input_error(contact.where + ": error[E1201]: contact '" + contact.name + "' selects no boundary point: its box " +
-                        point_text(contact.min) + " to " + point_text(contact.max) +
+                        to_exact_string(contact.min) + " to " + to_exact_string(contact.max) +
                         " meets no boundary of the device (a flat box must lie in a boundary face)");
     for (const auto p : r.points) {
       if (owner[p] >= 0)
         throw Input_error(contact.where + ": error[E1202]: contacts '" + contacts[static_cast<std::size_t>(owner[p])].name +
                           "' and '" + contact.name + "' share the boundary point " + std::to_string(p) + " at " +
-                          point_text(mesh.points[p]));
+                          to_exact_string(mesh.points[p]));
       owner[p] = static_cast<long>(c);
       fixed[p] = contact.voltage;
     }
@@ -93,7 +90,7 @@ Solution solve_contacts(const Mesh& mesh, const Box_data& data, const std::vecto
     const auto& part = floating.front();
     throw Input_error(options.source + ": error[E1203]: no contact reaches the part of the device in region(s) " +
                       region_names_of(mesh, part) + " (" + std::to_string(part.size()) + " points, e.g. point " +
-                      std::to_string(part.front()) + " at " + point_text(mesh.points[part.front()]) +
+                      std::to_string(part.front()) + " at " + to_exact_string(mesh.points[part.front()]) +
                       "): its potential is undetermined; add a contact there" +
                       (floating.size() > 1 ? " (and to " + std::to_string(floating.size() - 1) + " more such parts)" : ""));
   }

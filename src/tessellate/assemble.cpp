@@ -4,7 +4,10 @@
 #include "metree/kernel/errors.hpp"
 #include "metree/tessellate.hpp"
 
-namespace metree {
+namespace metree::tessellate {
+using forest::Forest;
+using forest::Forest_node;
+
 
 Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
                    std::vector<std::string> region_names, Tessellation_counts* counts) {
@@ -51,4 +54,4 @@ Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellatio
   return mesh;
 }
 
-}  // namespace metree
+}  // namespace metree::tessellate

@@ -16,7 +16,7 @@
 #include "leaf_geometry.hpp"
 #include "metree/kernel/errors.hpp"
 
-namespace metree::tessellate_detail {
+namespace metree::tessellate::detail {
 namespace {
 
 const Point& at(const std::vector<Point>& points, int i) { return points[static_cast<std::size_t>(i)]; }
@@ -154,4 +154,4 @@ bool cut_in_every_numbering(const std::vector<Point>& points, const std::vector<
   });
 }
 
-}  // namespace metree::tessellate_detail
+}  // namespace metree::tessellate::detail

@@ -13,7 +13,7 @@
 #include "leaf_geometry.hpp"
 #include "metree/kernel/errors.hpp"
 
-namespace metree::tessellate_detail {
+namespace metree::tessellate::detail {
 namespace {
 
 using Vertex_base = CGAL::Triangulation_vertex_base_with_info_3<int, Epick>;
@@ -113,4 +113,4 @@ std::vector<std::vector<int>> hull_faces(const std::vector<Point>& points, const
   return faces;
 }
 
-}  // namespace metree::tessellate_detail
+}  // namespace metree::tessellate::detail

@@ -10,7 +10,7 @@
 
 #include "metree/kernel/mesh.hpp"
 
-namespace metree::tessellate_detail {
+namespace metree::tessellate::detail {
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Epick::Point_3;
@@ -44,4 +44,4 @@ std::vector<Final_cell> final_cells(const std::vector<Point>& points, const std:
 bool cut_in_every_numbering(const std::vector<Point>& points, const std::vector<int>& cell,
                             const std::vector<std::vector<int>>& ranks);
 
-}  // namespace metree::tessellate_detail
+}  // namespace metree::tessellate::detail

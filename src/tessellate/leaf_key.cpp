@@ -9,7 +9,22 @@
 #include "metree/kernel/errors.hpp"
 #include "metree/tessellate.hpp"
 
-namespace metree {
+namespace metree::tessellate {
+using element::all_element_types;
+using element::Cube_symmetry;
+using element::Element;
+using element::Element_topology;
+using element::Element_type;
+using element::Lattice_box;
+using element::orientation_count;
+using element::side_of;
+using element::topology;
+using element::vertices;
+using forest::Forest;
+using forest::Forest_node;
+using forest::Lattice_point_hash;
+using forest::Node_index;
+
 namespace {
 
 // The element of this type and orientation in the box [0, 2]^3: its lattice positions are the
@@ -266,4 +281,4 @@ Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index l
   return element_key(forest.node(leaf).element, frame, [&](const Lattice_point& q) { return forest.contains_point(q); });
 }
 
-}  // namespace metree
+}  // namespace metree::tessellate

@@ -25,7 +25,19 @@
 #include "metree/kernel/errors.hpp"
 #include "metree/tessellate.hpp"
 
-namespace metree {
+namespace metree::tessellate {
+using balance::balance_synchronous;
+using element::Axis_set;
+using element::Children;
+using element::Element;
+using element::smallest_closed_superset;
+using element::split;
+using element::vertices;
+using forest::Forest;
+using forest::Forest_node;
+using forest::no_node;
+using forest::Node_index;
+
 namespace {
 
 std::int64_t squared_edge_length(const Leaf_key& key, Leaf_position midpoint) {
@@ -265,4 +277,4 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
   return stats;
 }
 
-}  // namespace metree
+}  // namespace metree::tessellate

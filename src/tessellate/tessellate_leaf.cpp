@@ -9,10 +9,14 @@
 #include "metree/kernel/number.hpp"
 #include "metree/tessellate.hpp"
 
-namespace metree {
+namespace metree::tessellate {
+using element::Corner_mask;
+using element::Cube_symmetry;
+using element::element_of_corners;
+
 namespace {
 
-using namespace tessellate_detail;
+using namespace detail;
 
 // A face of a cell lies on the hull of S when no point of S is strictly on the far side of its plane.
 bool on_hull(const std::vector<Point>& points, const std::vector<int>& face) {
@@ -51,86 +55,99 @@ std::vector<std::vector<int>> numberings_of_images(const std::vector<Leaf_positi
   return ranks;
 }
 
-}  // namespace
+/// The points of S with their positions, in increasing position order (the global lexicographic order).
+struct Leaf_points {
+  std::vector<Leaf_position> positions;
+  std::vector<Point> points;
 
-Leaf_tessellation tessellate_leaf(const Leaf_key& key) {
+  std::vector<Leaf_position> to_positions(const std::vector<int>& indices) const {
+    std::vector<Leaf_position> out;
+    for (const int i : indices) out.push_back(positions[static_cast<std::size_t>(i)]);
+    return out;
+  }
+};
+
+Leaf_points leaf_points(const Leaf_key& key) {
   for (const auto h : key.half_extents) {
     if (h <= 0) throw Input_error("tessellate: a leaf key's half-extents must be positive");
     if (h >= (std::int64_t{1} << 50)) throw Limit_error("tessellate: a leaf key's half-extents must be below 2^50");
   }
-  std::vector<Leaf_position> positions;
-  std::vector<Point> points;
+  Leaf_points s;
   for (Leaf_position p = 0; p < leaf_position_count; ++p) {
     if ((key.points >> p & 1u) == 0) continue;
     const auto o = leaf_position_offsets(p);
-    positions.push_back(p);
-    points.emplace_back(static_cast<double>(o[0] * key.half_extents[0]), static_cast<double>(o[1] * key.half_extents[1]),
-                        static_cast<double>(o[2] * key.half_extents[2]));
+    s.positions.push_back(p);
+    s.points.emplace_back(static_cast<double>(o[0] * key.half_extents[0]), static_cast<double>(o[1] * key.half_extents[1]),
+                          static_cast<double>(o[2] * key.half_extents[2]));
   }
-  if (points.size() < 4) throw Input_error("tessellate: a leaf key needs at least four points");
-  const auto to_positions = [&](const std::vector<int>& indices) {
-    std::vector<Leaf_position> out;
-    for (const int i : indices) out.push_back(positions[static_cast<std::size_t>(i)]);
-    return out;
-  };
-
+  if (s.points.size() < 4) throw Input_error("tessellate: a leaf key needs at least four points");
   // The corners say which element this is (every type and orientation has its own corner set).
   Corner_mask corners = 0;
-  for (const auto p : positions) {
+  for (const auto p : s.positions) {
     const auto o = leaf_position_offsets(p);
     if (o[0] != 1 && o[1] != 1 && o[2] != 1) corners |= static_cast<Corner_mask>(1u << (o[0] / 2 + 2 * (o[1] / 2) + 4 * (o[2] / 2)));
   }
-  const auto element = element_of_corners(corners);
-  if (!element) throw Input_error("tessellate: a leaf key's corners are no macro-element");
+  if (!element_of_corners(corners)) throw Input_error("tessellate: a leaf key's corners are no macro-element");
+  return s;
+}
 
+/// A hull polygon of the subdivision: its edges, and Theorem 4's test of its diametral sphere against S.
+void add_hull_face(const Leaf_points& s, const std::vector<int>& face, std::set<std::array<Leaf_position, 2>>& hull_edges,
+                   Leaf_tessellation& result) {
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const Leaf_position a = s.positions[static_cast<std::size_t>(face[i])];
+    const Leaf_position b = s.positions[static_cast<std::size_t>(face[(i + 1) % face.size()])];
+    hull_edges.insert({std::min(a, b), std::max(a, b)});
+  }
+  const auto& points = s.points;
+  const Point &a = points[static_cast<std::size_t>(face[0])], &b = points[static_cast<std::size_t>(face[1])],
+              &c = points[static_cast<std::size_t>(face[2])];
+  for (std::size_t p = 0; p < points.size(); ++p)
+    if (CGAL::side_of_bounded_sphere(a, b, c, points[p]) == CGAL::ON_BOUNDED_SIDE) {
+      auto polygon = s.to_positions(face);
+      std::sort(polygon.begin(), polygon.end());
+      result.violations.push_back({polygon, s.positions[p]});
+    }
+}
+
+/// Definition 6 directly: the Delaunay cells whose circumcentre, exact, lies strictly outside the leaf.
+/// The leaf is the hull of S: its facets are the hull polygons, so the test is against their planes.
+std::vector<std::size_t> centres_outside(const std::vector<Point>& points, const std::vector<std::vector<int>>& subdivision) {
+  std::vector<Point_3> exact;
+  for (const auto& p : points) exact.emplace_back(Rational(p.x()), Rational(p.y()), Rational(p.z()));
+  std::vector<Plane_3> facets;  // counter-clockwise from outside: the positive side is outside
+  for (const auto& cell : subdivision)
+    for (const auto& face : hull_faces(points, cell))
+      if (on_hull(points, face))
+        facets.emplace_back(exact[static_cast<std::size_t>(face[0])], exact[static_cast<std::size_t>(face[1])],
+                            exact[static_cast<std::size_t>(face[2])]);
+  std::vector<std::size_t> outside;
+  for (std::size_t index = 0; index < subdivision.size(); ++index) {
+    const auto v = spanning_vertices(points, subdivision[index]);
+    const Point_3 centre = CGAL::circumcenter(exact[v[0]], exact[v[1]], exact[v[2]], exact[v[3]]);
+    if (std::any_of(facets.begin(), facets.end(), [&](const Plane_3& f) { return f.has_on_positive_side(centre); }))
+      outside.push_back(index);
+  }
+  return outside;
+}
+
+}  // namespace
+
+Leaf_tessellation tessellate_leaf(const Leaf_key& key) {
+  const Leaf_points s = leaf_points(key);
   Leaf_tessellation result;
   std::set<std::array<Leaf_position, 2>> hull_edges;
-  const auto subdivision = delaunay_subdivision(points);
-  const auto numberings = numberings_of_images(positions);
+  const auto subdivision = delaunay_subdivision(s.points);
+  const auto numberings = numberings_of_images(s.positions);
   for (const auto& cell : subdivision) {
-    result.delaunay_cells.push_back(to_positions(cell));
-    const auto pieces = final_cells(points, cell);
-    if (pieces.empty() || !cut_in_every_numbering(points, cell, numberings)) result.uncut_cells.push_back(to_positions(cell));
-    for (const auto& final_cell : pieces) result.cells.push_back({final_cell.type, to_positions(final_cell.vertices)});
-    for (const auto& face : hull_faces(points, cell)) {
-      if (!on_hull(points, face)) continue;
-      for (std::size_t i = 0; i < face.size(); ++i) {
-        const Leaf_position a = positions[static_cast<std::size_t>(face[i])];
-        const Leaf_position b = positions[static_cast<std::size_t>(face[(i + 1) % face.size()])];
-        hull_edges.insert({std::min(a, b), std::max(a, b)});
-      }
-      const Point &a = points[static_cast<std::size_t>(face[0])], &b = points[static_cast<std::size_t>(face[1])],
-                  &c = points[static_cast<std::size_t>(face[2])];
-      for (std::size_t s = 0; s < points.size(); ++s)
-        if (CGAL::side_of_bounded_sphere(a, b, c, points[s]) == CGAL::ON_BOUNDED_SIDE) {
-          auto polygon = to_positions(face);
-          std::sort(polygon.begin(), polygon.end());
-          result.violations.push_back({polygon, positions[s]});
-        }
-    }
+    result.delaunay_cells.push_back(s.to_positions(cell));
+    const auto pieces = final_cells(s.points, cell);
+    if (pieces.empty() || !cut_in_every_numbering(s.points, cell, numberings)) result.uncut_cells.push_back(s.to_positions(cell));
+    for (const auto& final_cell : pieces) result.cells.push_back({final_cell.type, s.to_positions(final_cell.vertices)});
+    for (const auto& face : hull_faces(s.points, cell))
+      if (on_hull(s.points, face)) add_hull_face(s, face, hull_edges, result);
   }
-  if (result.violations.empty()) {
-    // Definition 6 directly: each Delaunay cell's circumcentre, exact, inside or on the leaf. The leaf
-    // is the hull of S: its facets are the hull polygons, so the test is against their planes.
-    std::vector<Point_3> exact;
-    for (const auto& p : points) exact.emplace_back(Rational(p.x()), Rational(p.y()), Rational(p.z()));
-    std::vector<Plane_3> facets;
-    for (const auto& cell : subdivision)
-      for (const auto& face : hull_faces(points, cell))
-        if (on_hull(points, face)) {
-          const std::size_t a = static_cast<std::size_t>(face[0]), b = static_cast<std::size_t>(face[1]),
-                            c = static_cast<std::size_t>(face[2]);
-          facets.emplace_back(exact[a], exact[b], exact[c]);  // counter-clockwise from outside: the
-        }                                                     // positive side is outside
-    std::size_t index = 0;
-    for (const auto& cell : subdivision) {
-      const auto v = spanning_vertices(points, cell);
-      const Point_3 centre = CGAL::circumcenter(exact[v[0]], exact[v[1]], exact[v[2]], exact[v[3]]);
-      if (std::any_of(facets.begin(), facets.end(), [&](const Plane_3& f) { return f.has_on_positive_side(centre); }))
-        result.centres_outside.push_back(index);
-      ++index;
-    }
-  }
+  if (result.violations.empty()) result.centres_outside = centres_outside(s.points, subdivision);
   result.hull_edges.assign(hull_edges.begin(), hull_edges.end());
   std::sort(result.cells.begin(), result.cells.end(), [](const Leaf_cell& x, const Leaf_cell& y) {
     return std::tie(x.type, x.vertices) < std::tie(y.type, y.vertices);
@@ -150,4 +167,4 @@ const Leaf_tessellation& Tessellation_cache::get(const Leaf_key& key) {
   return table_.emplace(key, tessellate_leaf(key)).first->second;
 }
 
-}  // namespace metree
+}  // namespace metree::tessellate

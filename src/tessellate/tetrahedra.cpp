@@ -11,18 +11,16 @@
 #include <string>
 
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/vector.hpp"
 #include "metree/tessellate.hpp"
 
-namespace metree {
+namespace metree::tessellate {
 namespace {
 
 // Six times the signed volume of (a, b, c, d): positive when the tetrahedron is positively oriented in
 // Gmsh's sense (d on the side from which (a, b, c) runs counter-clockwise).
 Rational orientation(const Rational_point& a, const Rational_point& b, const Rational_point& c, const Rational_point& d) {
-  const Rational ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
-  const Rational vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
-  const Rational wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
-  return ux * (vy * wz - vz * wy) - uy * (vx * wz - vz * wx) + uz * (vx * wy - vy * wx);
+  return determinant(subtract(b, a), subtract(c, a), subtract(d, a));
 }
 
 }  // namespace
@@ -63,4 +61,4 @@ Mesh cut_into_tetrahedra(const Mesh& mesh) {
   return out;
 }
 
-}  // namespace metree
+}  // namespace metree::tessellate

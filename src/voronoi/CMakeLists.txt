@@ -1,1 +1,3 @@
-target_sources(metree PRIVATE voronoi.cpp)
+# Assemble_Voronoi_Surfaces: exact box-method data of a Delaunay mesh (docs/voronoi.md; Section 4.5).
+# It needs only the kernel's plain mesh data, not the forest that made the mesh.
+metree_stage_library(voronoi SOURCES voronoi.cpp USES kernel)

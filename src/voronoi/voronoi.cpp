@@ -14,11 +14,11 @@
 
 #include "metree/kernel/errors.hpp"
 #include "metree/kernel/number.hpp"
+#include "metree/kernel/vector.hpp"
 
-namespace metree {
+namespace metree::voronoi {
 namespace {
 
-Point_3 to_cgal(const Rational_point& p) { return Point_3(p[0], p[1], p[2]); }
 
 std::string cell_name(std::size_t cell) { return "cell " + std::to_string(cell); }
 
@@ -27,7 +27,7 @@ std::string cell_name(std::size_t cell) { return "cell " + std::to_string(cell);
 Point_3 cell_circumcentre(const Mesh& mesh, std::size_t index) {
   const Cell& cell = mesh.cells[index];
   std::vector<Point_3> p;
-  for (const std::uint32_t v : cell.vertices) p.push_back(to_cgal(mesh.points[v]));
+  for (const std::uint32_t v : cell.vertices) p.push_back(to_point_3(mesh.points[v]));
   // The first four vertices that span a tetrahedron, in order of appearance.
   for (std::size_t a = 0; a < p.size(); ++a)
     for (std::size_t b = a + 1; b < p.size(); ++b)
@@ -94,11 +94,11 @@ Box_data assemble_voronoi_surfaces(const Mesh& mesh) {
       std::uint8_t off_face = 0;  // a local vertex not on the face (convex cells: not on its plane)
       while (std::find(face.vertices.begin(), face.vertices.begin() + face.size, off_face) != face.vertices.begin() + face.size)
         ++off_face;
-      const Point_3 r = to_cgal(mesh.points[cell.vertices[off_face]]);
+      const Point_3 r = to_point_3(mesh.points[cell.vertices[off_face]]);
       for (std::size_t s = 0; s < face.size; ++s) {
         const std::uint32_t a = cell.vertices[face.vertices[s]], b = cell.vertices[face.vertices[(s + 1) % face.size]];
         const std::uint32_t q = cell.vertices[face.vertices[(s + 2) % face.size]];
-        const Rational piece = face_piece(to_cgal(mesh.points[a]), to_cgal(mesh.points[b]), to_cgal(mesh.points[q]), r, c_K);
+        const Rational piece = face_piece(to_point_3(mesh.points[a]), to_point_3(mesh.points[b]), to_point_3(mesh.points[q]), r, c_K);
         couplings[{std::min(a, b), std::max(a, b), cell.region}] += piece;
       }
     }
@@ -125,4 +125,4 @@ Box_data assemble_voronoi_surfaces(const Mesh& mesh) {
   return data;
 }
 
-}  // namespace metree
+}  // namespace metree::voronoi

@@ -7,11 +7,16 @@
 #include <algorithm>
 #include <map>
 
-#include "../forest/forest_generators.hpp"
+#include "metree/testing/forest_generators.hpp"
 #include "metree/balance.hpp"
 #include "metree/forest.hpp"
 #include "metree/kernel/errors.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
+using namespace metree::forest;
+using namespace metree::balance;
 
 namespace metree {
 namespace {
@@ -46,7 +51,7 @@ RC_GTEST_PROP(ForestProperties, LeavesTileTheRoots, ()) {
   const auto c = *forest_case();
   Forest forest(c.roots);
   apply_steps(forest, *random_steps());
-  balance(forest);
+  balance::balance(forest);
   Rational roots = 0, leaves = 0;
   for (const auto& root : c.roots) roots += volume(root.element);
   for (const Node_index leaf : forest.leaves()) {
@@ -64,7 +69,7 @@ RC_GTEST_PROP(BalanceProperties, BalanceMakesTheForestOneIrregular, ()) {
   Forest forest(c.roots);
   apply_steps(forest, *random_steps());
   RC_CLASSIFY(!overrefined_leaves(forest).empty(), "needed balancing");
-  const auto statistics = balance(forest);
+  const auto statistics = balance::balance(forest);
   RC_CLASSIFY(statistics.passes > 2, "more than two rounds");
   RC_ASSERT(overrefined_leaves(forest).empty());
 }
@@ -73,10 +78,10 @@ RC_GTEST_PROP(BalanceProperties, BalanceMakesTheForestOneIrregular, ()) {
 RC_GTEST_PROP(BalanceProperties, BalanceIsIdempotent, ()) {
   Forest forest((*forest_case()).roots);
   apply_steps(forest, *random_steps());
-  balance(forest);
+  balance::balance(forest);
   const auto nodes = forest.nodes();
   const auto points = forest.point_count();
-  const auto again = balance(forest);
+  const auto again = balance::balance(forest);
   RC_ASSERT(forest.nodes() == nodes);
   RC_ASSERT(forest.point_count() == points);
   RC_ASSERT(again.splits == 0u);
@@ -90,7 +95,7 @@ RC_GTEST_PROP(BalanceProperties, WorkListEqualsReference, ()) {
   Forest fast(c.roots);
   apply_steps(fast, *random_steps());
   Forest reference = fast;
-  const auto f = balance(fast);
+  const auto f = balance::balance(fast);
   const auto r = balance_reference(reference);
   RC_CLASSIFY(f.splits > 0, "split something");
   RC_ASSERT(fast.nodes() == reference.nodes());
@@ -108,7 +113,7 @@ RC_GTEST_PROP(BalanceProperties, BalanceSplitsOnlyWhereAnEdgeIsOverRefined, ()) 
   const std::size_t before = forest.node_count();
   std::vector<bool> was_leaf(before);
   for (std::size_t n = 0; n < before; ++n) was_leaf[n] = forest.node(static_cast<Node_index>(n)).is_leaf();
-  balance(forest);
+  balance::balance(forest);
   for (std::size_t n = 0; n < forest.node_count(); ++n) {
     const auto index = static_cast<Node_index>(n);
     const Forest_node& node = forest.node(index);
@@ -178,8 +183,8 @@ RC_GTEST_PROP(BalanceProperties, AlgorithmTwoOnTheImageIsOneIrregular, ()) {
   Forest forest(c.roots);
   const auto applied = apply_steps(forest, *random_steps());
   Forest image = transformed_forest(c.roots, applied, s);
-  balance(forest);
-  balance(image);
+  balance::balance(forest);
+  balance::balance(image);
   RC_ASSERT(overrefined_leaves(image).empty());
   RC_CLASSIFY(sorted_leaves(image) != transformed_leaves(forest, s), "order-dependent result");
 }

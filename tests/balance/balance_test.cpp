@@ -4,6 +4,10 @@
 #include "metree/balance.hpp"
 #include "metree/forest.hpp"
 
+using namespace metree::element;
+using namespace metree::forest;
+using namespace metree::balance;
+
 namespace metree {
 namespace {
 
@@ -29,7 +33,7 @@ TEST(Balance, SplitsTheNeighbourOfADeepRefinement) {
   forest.refine(first, Axis_set::of(1));                        // the lower half again
   EXPECT_EQ(overrefined_leaves(forest), (std::vector<Node_index>{1}));
   EXPECT_EQ(overrefined_edge_axes(forest, 1), Axis_set::of(1));
-  const auto statistics = balance(forest);
+  const auto statistics = balance::balance(forest);
   EXPECT_TRUE(overrefined_leaves(forest).empty());
   EXPECT_EQ(forest.node(1).split_axes, Axis_set::of(1));
   EXPECT_EQ(statistics.splits, 1u);
@@ -40,7 +44,7 @@ TEST(Balance, AlreadyOneIrregularForestIsLeftAlone) {
   Forest forest = two_bricks_along_x();
   forest.refine(0, Axis_set::all());
   const auto nodes = forest.nodes();
-  const auto statistics = balance(forest);
+  const auto statistics = balance::balance(forest);
   EXPECT_EQ(forest.nodes(), nodes);
   EXPECT_EQ(statistics.passes, 1u);
   EXPECT_EQ(statistics.splits, 0u);
@@ -54,7 +58,7 @@ TEST(Balance, WorkListAndReferenceAgreeOnARipple) {
   Node_index leaf = 1;
   for (int k = 0; k < 4; ++k) leaf = fast.refine(leaf, Axis_set::all());  // child 0: the corner at (side, 0, 0)
   Forest reference = fast;
-  const auto f = balance(fast);
+  const auto f = balance::balance(fast);
   const auto r = balance_reference(reference);
   EXPECT_EQ(fast.nodes(), reference.nodes());
   EXPECT_EQ(f.passes, r.passes);
@@ -75,7 +79,7 @@ TEST(Balance, DiagonalEdgesRequestBothAxes) {
       forest.refine(child, Axis_set::of(0));
       break;
     }
-  balance(forest);
+  balance::balance(forest);
   EXPECT_TRUE(overrefined_leaves(forest).empty());
 }
 
@@ -87,7 +91,7 @@ TEST(Balance, DocumentationExample) {
   const Node_index first = forest.refine(0, Axis_set::of(1));  // the left brick across y
   forest.refine(first, Axis_set::of(1));                        // its lower half again: a quarter point on
                                                                 // the right brick's y edges at x = edge
-  const Balance_statistics s = balance(forest);                 // splits the right brick across y
+  const Balance_statistics s = balance::balance(forest);                 // splits the right brick across y
   EXPECT_TRUE(overrefined_leaves(forest).empty());
   EXPECT_EQ(s.splits, 1u);
   EXPECT_EQ(s.passes, 2u);

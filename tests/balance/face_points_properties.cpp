@@ -8,9 +8,14 @@
 #include <algorithm>
 #include <string>
 
-#include "../forest/forest_generators.hpp"
+#include "metree/testing/forest_generators.hpp"
 #include "metree/balance.hpp"
 #include "metree/forest.hpp"
+#include "metree/kernel/vector.hpp"
+
+using namespace metree::element;
+using namespace metree::forest;
+using namespace metree::balance;
 
 namespace metree {
 namespace {
@@ -21,22 +26,15 @@ using testing::random_steps;
 
 Rational_point exact(const Lattice_point& p) { return {Rational(p[0]), Rational(p[1]), Rational(p[2])}; }
 
-Rational_point difference(const Rational_point& a, const Rational_point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-
-Rational_point cross(const Rational_point& a, const Rational_point& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-Rational dot(const Rational_point& a, const Rational_point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // Whether p lies on the closed convex polygon (vertices in order), exactly.
 bool on_polygon(const std::vector<Lattice_point>& polygon, const Lattice_point& p) {
   const Rational_point q = exact(p), a = exact(polygon[0]);
-  const Rational_point normal = cross(difference(exact(polygon[1]), a), difference(exact(polygon[2]), a));
-  if (sgn(dot(normal, difference(q, a))) != 0) return false;
+  const Rational_point normal = cross(subtract(exact(polygon[1]), a), subtract(exact(polygon[2]), a));
+  if (sgn(dot(normal, subtract(q, a))) != 0) return false;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Rational_point u = exact(polygon[i]), v = exact(polygon[(i + 1) % polygon.size()]);
-    if (sgn(dot(normal, cross(difference(v, u), difference(q, u)))) < 0) return false;
+    if (sgn(dot(normal, cross(subtract(v, u), subtract(q, u)))) < 0) return false;
   }
   return true;
 }
@@ -72,7 +70,7 @@ RC_GTEST_PROP(BalanceProperties, LeafFacesCarryOnlyCornersMidpointsAndCentres, (
   Forest forest(c.roots);
   apply_steps(forest, *random_steps());
   const bool synchronous = *rc::gen::arbitrary<bool>();
-  if (synchronous) balance_synchronous(forest); else balance(forest);
+  if (synchronous) balance_synchronous(forest); else balance::balance(forest);
   RC_CLASSIFY(synchronous, "synchronous");
   const auto found = unexpected_face_points(forest);
   if (!found.empty()) {
@@ -94,7 +92,7 @@ TEST(BalanceProperties, FacePointCheckerFindsAQuarterPoint) {
       break;
     }
   EXPECT_FALSE(unexpected_face_points(forest).empty());
-  balance(forest);
+  balance::balance(forest);
   EXPECT_TRUE(unexpected_face_points(forest).empty());
 }
 

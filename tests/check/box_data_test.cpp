@@ -3,7 +3,7 @@
 // compared on random meshes in tests/voronoi (VOR-9).
 #include <gtest/gtest.h>
 
-#include "meshes.hpp"
+#include "metree/testing/meshes.hpp"
 #include "metree/check.hpp"
 
 namespace metree::check {

@@ -7,8 +7,9 @@
 
 #include <algorithm>
 
-#include "check_generators.hpp"
+#include "metree/testing/check_generators.hpp"
 #include "metree/check.hpp"
+
 
 namespace metree::check {
 namespace {

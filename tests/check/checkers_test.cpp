@@ -3,9 +3,10 @@
 
 #include <algorithm>
 
-#include "meshes.hpp"
+#include "metree/testing/meshes.hpp"
 #include "metree/check.hpp"
 #include "metree/kernel/errors.hpp"
+
 
 namespace metree::check {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "check_generators.hpp"
+#include "metree/testing/check_generators.hpp"
 #include "metree/check.hpp"
 
 namespace metree::check {

@@ -24,7 +24,7 @@ set_tests_properties(cli.limit.smoothing_loops PROPERTIES LABELS cli)
 set(mosfet ${PROJECT_SOURCE_DIR}/examples/mosfet.toml)
 add_test(NAME cli.refine.json COMMAND metree_cli refine ${mosfet} --json --max-size 0.5)
 set_tests_properties(cli.refine.json PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "^{\"device\": \"mosfet\", .*\"leaves\": [1-9][0-9]*, ")
+  PASS_REGULAR_EXPRESSION "^{\"device\":\"mosfet\",.*\"leaves\":[1-9][0-9]*,")
 # Only the refinement is isotropic: Algorithm 3 on the octree is the same code as on every example
 # (cli.refine.*), and took 160 s of the test run here.
 add_test(NAME cli.refine.isotropic COMMAND metree_cli refine ${mosfet} --isotropic --max-asinh-difference 100 --no-smoothing --quiet)
@@ -83,6 +83,8 @@ set_tests_properties(cli.usage.no_command cli.usage.unknown_topic cli.explain.re
 # data, --json; failing runs (exit 3, exit 4) leave no directory and an existing one as it was.
 set(mesh_test ${CMAKE_CURRENT_SOURCE_DIR}/mesh_test.cmake)
 set(mesh_out ${CMAKE_CURRENT_BINARY_DIR}/mesh)
+# The runs below write into it concurrently: it must exist before any of them starts.
+file(MAKE_DIRECTORY ${mesh_out})
 set(mesh_files "edges.csv|mesh.msh|mesh.vtu|points.csv|summary.json|volumes.csv")
 set(examples ${PROJECT_SOURCE_DIR}/examples)
 foreach(case IN ITEMS "pyramid|${examples}/pyramid.toml" "pyramid_again|${examples}/pyramid.toml"

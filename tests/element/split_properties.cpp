@@ -8,8 +8,11 @@
 
 #include "metree/element.hpp"
 #include "metree/kernel.hpp"
-#include "../support/generators.hpp"
-#include "../support/split_oracles.hpp"
+#include "metree/testing/generators.hpp"
+#include "metree/testing/split_oracles.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace metree {
 namespace {

@@ -16,6 +16,8 @@
 #include "metree/element.hpp"
 #include "metree/kernel.hpp"
 
+using namespace metree::element;
+
 namespace metree {
 namespace {
 

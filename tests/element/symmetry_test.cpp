@@ -5,7 +5,9 @@
 #include <set>
 
 #include "metree/element.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::element;
 
 namespace metree {
 namespace {

@@ -9,20 +9,16 @@
 
 #include "metree/element.hpp"
 #include "metree/kernel.hpp"
+#include "metree/kernel/vector.hpp"
+
+using namespace metree::element;
 
 namespace metree {
 namespace {
 
-using Vec = std::array<Rational, 3>;
+using Vec = Rational_point;
 
-Vec sub(const Lattice_point& a, const Lattice_point& b) {
-  return {Rational(static_cast<long>(a[0] - b[0])), Rational(static_cast<long>(a[1] - b[1])),
-          Rational(static_cast<long>(a[2] - b[2]))};
-}
-Vec cross(const Vec& a, const Vec& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-Rational dot(const Vec& a, const Vec& b) { return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
+Vec sub(const Lattice_point& a, const Lattice_point& b) { return subtract(to_rational(a), to_rational(b)); }
 
 // A box that is not a cube, so that a swapped axis in a table changes the geometry.
 constexpr Lattice_box test_box{Lattice_point{{0, 0, 0}}, Lattice_point{{2, 4, 6}}};

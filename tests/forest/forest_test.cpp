@@ -6,6 +6,9 @@
 #include "metree/forest.hpp"
 #include "metree/kernel/errors.hpp"
 
+using namespace metree::element;
+using namespace metree::forest;
+
 namespace metree {
 namespace {
 

@@ -7,9 +7,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
 #include "metree/balance.hpp"
 #include "refinement_support.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
+using namespace metree::forest;
+using namespace metree::balance;
 
 namespace metree::testing {
 namespace {

@@ -7,10 +7,14 @@
 #include <cmath>
 #include <optional>
 
-#include "forest_generators.hpp"
+#include "metree/testing/forest_generators.hpp"
 #include "metree/forest.hpp"
 
 namespace metree::testing {
+using namespace metree::element;
+using namespace metree::geometry;
+using namespace metree::forest;
+
 
 struct Refinement_case {
   Forest_case forest_case;

@@ -9,6 +9,10 @@
 #include "metree/geometry/device_reader.hpp"
 #include "refinement_support.hpp"
 
+using namespace metree::element;
+using namespace metree::geometry;
+using namespace metree::forest;
+
 namespace metree::testing {
 namespace {
 

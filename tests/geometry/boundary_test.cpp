@@ -5,29 +5,19 @@
 #include <algorithm>
 
 #include "metree/geometry/device.hpp"
+#include "metree/kernel/vector.hpp"
+
+using namespace metree::geometry;
 
 namespace metree {
 namespace {
 
-using Vec = std::array<Rational, 3>;
-Vec sub(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])};
-}
-Vec cross(const Vec& a, const Vec& b) {
-  return {Rational(a[1] * b[2] - a[2] * b[1]), Rational(a[2] * b[0] - a[0] * b[2]), Rational(a[0] * b[1] - a[1] * b[0])};
-}
-Rational dot(const Vec& a, const Vec& b) { return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
+using Vec = Rational_point;
 
-// Newell's normal of a planar polygon: its direction follows the cycle's orientation.
 Vec newell_normal(const Region_polyhedron& p, const std::vector<int>& face) {
-  Vec n{0, 0, 0};
-  for (std::size_t i = 0; i < face.size(); ++i) {
-    const auto& u = p.vertices[static_cast<std::size_t>(face[i])];
-    const auto& v = p.vertices[static_cast<std::size_t>(face[(i + 1) % face.size()])];
-    const Vec c = cross(Vec{u[0], u[1], u[2]}, Vec{v[0], v[1], v[2]});
-    for (std::size_t k = 0; k < 3; ++k) n[k] += c[k];
-  }
-  return n;
+  std::vector<Rational_point> polygon;
+  for (const int i : face) polygon.push_back(p.vertices[static_cast<std::size_t>(i)]);
+  return polygon_normal(polygon);
 }
 
 void expect_outward(const Region_polyhedron& p) {
@@ -37,11 +27,11 @@ void expect_outward(const Region_polyhedron& p) {
     const auto& origin = p.vertices[static_cast<std::size_t>(face[0])];
     bool some_inside = false;
     for (const auto& v : p.vertices) {
-      const Rational side = dot(n, sub(v, origin));
+      const Rational side = dot(n, subtract(v, origin));
       EXPECT_LE(side, 0) << "a face does not point outward";
       some_inside = some_inside || side < 0;
     }
-    for (int i : face) EXPECT_EQ(dot(n, sub(p.vertices[static_cast<std::size_t>(i)], origin)), 0) << "non-planar face";
+    for (int i : face) EXPECT_EQ(dot(n, subtract(p.vertices[static_cast<std::size_t>(i)], origin)), 0) << "non-planar face";
     EXPECT_TRUE(some_inside);
   }
 }

@@ -18,7 +18,10 @@
 
 #include "metree/geometry/cut_patterns.hpp"
 #include "metree/kernel/errors.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace metree {
 namespace {

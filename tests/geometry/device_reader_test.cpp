@@ -9,6 +9,8 @@
 #include "metree/geometry/device_reader.hpp"
 #include "metree/kernel/decimal.hpp"
 
+using namespace metree::geometry;
+
 namespace metree {
 namespace {
 

@@ -6,7 +6,10 @@
 #include <algorithm>
 
 #include "metree/geometry/fit.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace metree {
 namespace {

@@ -6,22 +6,19 @@
 #include <map>
 
 #include "metree/geometry/fit.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/devices.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace metree {
 namespace {
 
-Rational q(long p, long d = 1) { return make_rational(p, d); }
-
-Region box_region(std::string name, Rational_point lo, Rational_point hi) {
-  return Region{std::move(name), "Silicon", Box_shape{lo, hi}, {}};
-}
-Region extrusion_region(std::string name, int axis, Rational from, Rational to, std::vector<std::array<Rational, 2>> polygon) {
-  return Region{std::move(name), "Oxide", Extrusion_shape{axis, std::move(from), std::move(to), std::move(polygon)}, {}};
-}
-Region polyhedron_region(std::string name, std::vector<Rational_point> v, std::vector<std::vector<int>> f) {
-  return Region{std::move(name), "Silicon", Polyhedron_shape{std::move(v), std::move(f)}, {}};
-}
+using testing::box_region;
+using testing::extrusion_region;
+using testing::polyhedron_region;
+using testing::q;
 
 std::map<Element_type, int> count_types(const Macro_grid& g) {
   std::map<Element_type, int> c;

@@ -9,8 +9,11 @@
 
 #include "metree/geometry/device_reader.hpp"
 #include "metree/geometry/fit.hpp"
-#include "../support/generators.hpp"
-#include "macro_grid_oracles.hpp"
+#include "metree/testing/generators.hpp"
+#include "metree/testing/macro_grid_oracles.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace metree {
 namespace {

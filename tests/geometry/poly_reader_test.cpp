@@ -13,8 +13,11 @@
 #include "metree/geometry/device_reader.hpp"
 #include "metree/geometry/fit.hpp"
 #include "metree/geometry/poly_reader.hpp"
-#include "../support/generators.hpp"
-#include "macro_grid_oracles.hpp"
+#include "metree/testing/generators.hpp"
+#include "metree/testing/macro_grid_oracles.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
 
 namespace metree {
 namespace {

@@ -6,21 +6,17 @@
 #include <rapidcheck/gtest.h>
 
 #include "metree/geometry/tensor_grid.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/devices.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::geometry;
 
 namespace metree {
 namespace {
 
-Rational q(long p, long d = 1) { return make_rational(p, d); }
-
-Region box_region(std::string name, Rational_point lo, Rational_point hi) {
-  return Region{std::move(name), "Silicon", Box_shape{lo, hi}, {}};
-}
-
-Region extrusion_region(std::string name, int axis, Rational from, Rational to,
-                        std::vector<std::array<Rational, 2>> polygon) {
-  return Region{std::move(name), "Oxide", Extrusion_shape{axis, std::move(from), std::move(to), std::move(polygon)}, {}};
-}
+using testing::box_region;
+using testing::extrusion_region;
+using testing::q;
 
 std::vector<Rational> values(std::initializer_list<Rational> v) { return v; }
 

@@ -13,7 +13,9 @@
 #include "metree/geometry/refinement_input.hpp"
 #include "metree/geometry/validation.hpp"
 #include "metree/kernel/decimal.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
+
+using namespace metree::geometry;
 
 namespace metree {
 namespace {

@@ -3,7 +3,7 @@ metree_stage_tests(io ${metree_io_test_sources})
 
 # The real clients (docs/io.md, "Tests"): the sample mesh written by metree, read by meshio and gmsh.
 add_executable(metree_io_write_samples write_samples.cpp)
-target_link_libraries(metree_io_write_samples PRIVATE metree::metree metree_warnings)
+target_link_libraries(metree_io_write_samples PRIVATE metree_testing metree_warnings)
 set(samples ${CMAKE_CURRENT_BINARY_DIR}/samples)
 add_test(NAME io.clients.write_samples COMMAND metree_io_write_samples ${samples})
 set_tests_properties(io.clients.write_samples PROPERTIES LABELS io FIXTURES_SETUP io_samples)

@@ -9,7 +9,8 @@
 #include "metree/check.hpp"
 #include "metree/io.hpp"
 #include "metree/kernel/errors.hpp"
-#include "sample_mesh.hpp"
+#include "metree/testing/sample_mesh.hpp"
+
 
 namespace metree::io {
 namespace {
@@ -41,7 +42,7 @@ TEST(Io, MshNamesRegionsAndSurfaces) {
 TEST(Io, TaggedFacesOfTheSample) {
   // Interface silicon|oxide: the hexahedron's faces x = 1 (against a pyramid) and y = 1 (against both prisms).
   std::size_t interface = 0, boundary = 0;
-  for (const Tagged_face& f : tagged_faces(testing::sample_mesh())) (f.kind == check::Face_kind::interface ? interface : boundary) += 1;
+  for (const Tagged_face& f : tagged_faces(testing::sample_mesh())) (f.kind == Face_kind::interface ? interface : boundary) += 1;
   EXPECT_EQ(interface, 2u);
   const check::Theorem_4_report report = check::theorem_4_violations(testing::sample_mesh());
   EXPECT_EQ(boundary, report.boundary_faces);

@@ -1,4 +1,4 @@
-"""meshio, a real client, reads the sample mesh that metree wrote (tests/io/sample_mesh.hpp): the cell
+"""meshio, a real client, reads the sample mesh that metree wrote (testing/include/metree/testing/sample_mesh.hpp): the cell
 counts by type and the regions must be what metree wrote. Exit status 1 with a message otherwise."""
 import sys
 

@@ -8,7 +8,8 @@
 #include <tuple>
 
 #include "metree/io.hpp"
-#include "sample_mesh.hpp"
+#include "metree/testing/sample_mesh.hpp"
+
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "metree/kernel.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
 
 namespace metree {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "metree/kernel.hpp"
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
 
 namespace metree {
 namespace {

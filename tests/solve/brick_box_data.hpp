@@ -20,6 +20,7 @@
 
 namespace metree::testing {
 
+
 inline Box_data brick_box_data(const Mesh& mesh) {
   static constexpr std::array<std::array<int, 3>, 12> edges{{{0, 1, 0}, {3, 2, 0}, {4, 5, 0}, {7, 6, 0},
                                                              {0, 3, 1}, {1, 2, 1}, {4, 7, 1}, {5, 6, 1},

@@ -3,6 +3,8 @@
 
 #include "metree/geometry/device_reader.hpp"
 
+using namespace metree::geometry;
+
 namespace metree {
 namespace {
 

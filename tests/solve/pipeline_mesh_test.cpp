@@ -6,9 +6,11 @@
 
 #include <cmath>
 
-#include "../support/pipeline.hpp"
+#include "metree/testing/pipeline_cases.hpp"
 #include "metree/voronoi.hpp"
 #include "solve_support.hpp"
+
+using namespace metree::voronoi;
 
 namespace metree {
 namespace {
@@ -19,7 +21,7 @@ using namespace metree::testing;
 // smoothed, tessellated into mixed cells): every boundary point fixed at a random linear function, the
 // interior reproduces it to 1e-12; with the boundary fixed the reduced matrix is a nonsingular M-matrix.
 RC_GTEST_PROP(PipelineMesh, PatchTestAndMMatrixOnRealMeshes, ()) {
-  const Pipeline_result r = run_pipeline(*pipeline_case(4));
+  const Meshed_case r = mesh_case(*pipeline_case(4));
   if (r.limit_reached) {
     RC_TAG("Algorithm 3 reached its limit");
     return;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <ostream>
 
-#include "../check/check_generators.hpp"
+#include "metree/testing/check_generators.hpp"
 #include "brick_box_data.hpp"
 #include "metree/solve.hpp"
 

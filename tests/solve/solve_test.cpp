@@ -8,6 +8,7 @@
 #include "metree/kernel/errors.hpp"
 #include "solve_support.hpp"
 
+
 namespace metree {
 namespace {
 

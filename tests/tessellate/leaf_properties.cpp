@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "leaf_support.hpp"
+#include "metree/testing/leaf_generators.hpp"
+
+using namespace metree::element;
+using namespace metree::tessellate;
 
 namespace metree {
 namespace {

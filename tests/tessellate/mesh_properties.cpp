@@ -8,9 +8,13 @@
 #include <map>
 #include <set>
 
-#include "../support/generators.hpp"
-#include "../support/pipeline.hpp"
+#include "metree/testing/generators.hpp"
+#include "metree/testing/pipeline_cases.hpp"
 #include "metree/check.hpp"
+
+using namespace metree::element;
+using namespace metree::geometry;
+using namespace metree::forest;
 
 namespace metree {
 namespace {
@@ -21,7 +25,7 @@ using namespace metree::testing;
 /// TESS-4 keeps the generator's full depth, the others trade depth for time (docs/tessellate.md).
 constexpr int shallow_steps = 5;
 
-void check_report(const Pipeline_result& r) {
+void check_report(const Meshed_case& r) {
   if (r.limit_reached) {
     RC_TAG("Algorithm 3 reached its limit");
     return;
@@ -35,7 +39,7 @@ void check_report(const Pipeline_result& r) {
 
 void check_admissible(const Pipeline_case& c) {
   RC_TAG(c.shape.shape);
-  check_report(run_pipeline(c));
+  check_report(mesh_case(c));
 }
 
 // TESS-4 (Definitions 3, 4, Theorem 8): after Algorithm 3, on one brick, prism or pyramid (any
@@ -71,14 +75,14 @@ RC_GTEST_PROP(Tessellation, FittedSlantedDevicesMeshAdmissibly, ()) {
   apply_steps(forest, *random_steps(shallow_steps), 3);
   std::vector<std::string> names;
   for (const auto& region : device.regions) names.push_back(region.name);
-  check_report(tessellate(forest, grid->frame, roots, names));
+  check_report(mesh_forest_case(std::move(forest), grid->frame, names));
 }
 
 // TESS-5: every leaf is splittable after Algorithm 3 (assemble_mesh throws otherwise), and the counts
 // add up: the points added are the points of the mesh beyond those before smoothing.
 RC_GTEST_PROP(Tessellation, SmoothingCountsAddUp, ()) {
   const Pipeline_case c = *pipeline_case(shallow_steps);
-  const Pipeline_result r = run_pipeline(c);
+  const Meshed_case r = mesh_case(c);
   RC_PRE(!r.limit_reached);
   RC_ASSERT(r.smoothing.points_before + r.smoothing.points_added == r.mesh.points.size());
   RC_ASSERT(r.smoothing.points_inserted <= r.smoothing.points_added);
@@ -91,9 +95,9 @@ RC_GTEST_PROP(Tessellation, TranslationInvariantAndDeterministic, ()) {
   const Rational shift = make_rational(*rc::gen::inRange(-50, 50), *rc::gen::inRange(1, 9));
   // A case that reaches Algorithm 3's limits is the slowest kind (up to 20,000 points): discard it
   // before the second and third runs (one CI run spent 474 s here when all three came first).
-  const Pipeline_result a = run_pipeline(c);
+  const Meshed_case a = mesh_case(c);
   RC_PRE(!a.limit_reached);
-  const Pipeline_result b = run_pipeline(c, shift), again = run_pipeline(c);
+  const Meshed_case b = mesh_case(c, shift), again = mesh_case(c);
   RC_ASSERT(b.limit_reached == a.limit_reached);
   RC_ASSERT(a.mesh == again.mesh);
   RC_ASSERT(a.mesh.cells == b.mesh.cells);
@@ -105,12 +109,12 @@ RC_GTEST_PROP(Tessellation, TranslationInvariantAndDeterministic, ()) {
 // The mesh of `c` and the mesh of its image under the cube symmetry `s`: the roots, the refinements
 // and the grid spacings all mapped by s, with a map from the first mesh's points to the second's.
 struct Mirrored_meshes {
-  Pipeline_result original, image;
+  Meshed_case original, image;
   std::function<Rational_point(const Rational_point&)> map;
 };
 
 Mirrored_meshes mirrored_meshes(const Pipeline_case& c, Cube_symmetry s) {
-  const Lattice_frame frame = random_frame(c.spacing, 0);
+  const Lattice_frame frame = spacing_frame(c.spacing, 0);
   Forest forest(c.shape.roots);
   const std::vector<Applied_request> requests = apply_steps(forest, c.steps, 3);
 
@@ -151,7 +155,7 @@ Mirrored_meshes mirrored_meshes(const Pipeline_case& c, Cube_symmetry s) {
   }
   const Lattice_frame image_frame(lines, 20);
 
-  Mirrored_meshes m{tessellate(forest, frame, c.shape.roots), tessellate(image, image_frame, roots), {}};
+  Mirrored_meshes m{mesh_forest_case(std::move(forest), frame), mesh_forest_case(std::move(image), image_frame), {}};
   m.map = [s, length](const Rational_point& x) {
     Rational_point y;
     for (int i = 0; i < 3; ++i) {

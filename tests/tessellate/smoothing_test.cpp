@@ -5,6 +5,11 @@
 #include "metree/check.hpp"
 #include "metree/tessellate.hpp"
 
+using namespace metree::element;
+using namespace metree::forest;
+using namespace metree::balance;
+using namespace metree::tessellate;
+
 namespace metree {
 namespace {
 

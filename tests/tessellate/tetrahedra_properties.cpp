@@ -8,10 +8,13 @@
 #include <numeric>
 #include <set>
 
-#include "../io/sample_mesh.hpp"
-#include "../support/column_meshes.hpp"
+#include "metree/testing/sample_mesh.hpp"
+#include "metree/testing/column_meshes.hpp"
 #include "metree/check.hpp"
 #include "metree/tessellate.hpp"
+
+using namespace metree::element;
+using namespace metree::tessellate;
 
 namespace metree {
 namespace {
@@ -23,7 +26,7 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> edges_of(const Mesh& mesh) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c)
     for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
-      const auto v = check::face_vertices(mesh, {c, f});
+      const auto v = face_vertices(mesh, {c, f});
       for (std::size_t k = 0; k < v.size(); ++k) edges.insert(std::minmax(v[k], v[(k + 1) % v.size()]));
     }
   return edges;
@@ -55,7 +58,7 @@ void check_cut(const Mesh& mesh) {
   const auto edges = edges_of(cut);
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c)
     for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
-      const auto q = check::face_vertices(mesh, {c, f});
+      const auto q = face_vertices(mesh, {c, f});
       if (q.size() != 4) continue;
       const std::size_t m = static_cast<std::size_t>(std::min_element(q.begin(), q.end()) - q.begin());
       RC_ASSERT(edges.count(std::minmax(q[m], q[(m + 2) % 4])) == 1u);

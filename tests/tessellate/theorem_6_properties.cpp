@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <string>
 
-#include "leaf_support.hpp"
+#include "metree/testing/leaf_generators.hpp"
+
+using namespace metree::tessellate;
 
 namespace metree {
 namespace {

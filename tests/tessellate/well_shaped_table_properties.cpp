@@ -11,7 +11,10 @@
 #include <string>
 
 #include "../../proofs/well_shaped_table.hpp"
-#include "leaf_support.hpp"
+#include "metree/testing/leaf_generators.hpp"
+
+using namespace metree::element;
+using namespace metree::tessellate;
 
 namespace metree {
 namespace {

@@ -8,11 +8,14 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "../check/meshes.hpp"
-#include "../tessellate/leaf_support.hpp"
+#include "metree/testing/meshes.hpp"
+#include "metree/testing/leaf_generators.hpp"
 #include "metree/io.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/voronoi.hpp"
+
+using namespace metree::tessellate;
+using namespace metree::voronoi;
 
 namespace metree {
 namespace {

@@ -8,10 +8,13 @@
 #include <array>
 #include <set>
 
-#include "../io/sample_mesh.hpp"
-#include "../support/column_meshes.hpp"
+#include "metree/testing/sample_mesh.hpp"
+#include "metree/testing/column_meshes.hpp"
 #include "metree/tessellate.hpp"
 #include "metree/voronoi.hpp"
+
+using namespace metree::tessellate;
+using namespace metree::voronoi;
 
 namespace metree {
 namespace {

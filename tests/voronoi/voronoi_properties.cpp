@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "../support/pipeline.hpp"
-#include "../tessellate/leaf_support.hpp"
-#include "box_data_support.hpp"
-#include "global_voronoi.hpp"
+#include "metree/testing/pipeline_cases.hpp"
+#include "metree/testing/leaf_generators.hpp"
+#include "metree/testing/box_data_oracles.hpp"
+#include "metree/testing/global_voronoi.hpp"
 #include "metree/voronoi.hpp"
+
+using namespace metree::element;
+using namespace metree::tessellate;
+using namespace metree::voronoi;
 
 namespace metree {
 namespace {
@@ -20,10 +24,10 @@ using namespace metree::testing;
 constexpr int max_steps = 4;
 
 /// A meshed random device, or nothing when Algorithm 3 reached its limits.
-std::optional<Pipeline_result> random_mesh() {
+std::optional<Meshed_case> random_mesh() {
   const Pipeline_case c = *pipeline_case(max_steps);
   RC_TAG(c.shape.shape);
-  Pipeline_result r = run_pipeline(c);
+  Meshed_case r = mesh_case(c);
   if (r.limit_reached) return std::nullopt;
   RC_CLASSIFY(r.mesh.points.size() <= 27, "at most 27 points");
   RC_CLASSIFY(r.mesh.points.size() > 100, "more than 100 points");
@@ -78,7 +82,7 @@ Pipeline_case l_shaped_case() {
 // VOR-6 on a non-convex device (docs/voronoi.md, "Non-convex devices"): the L.
 RC_GTEST_PROP(Voronoi, NonConvexDeviceAgainstTheGlobalVoronoiDiagram, ()) {
   const Pipeline_case c = l_shaped_case();
-  const Pipeline_result r = run_pipeline(c);
+  const Meshed_case r = mesh_case(c);
   RC_PRE(!r.limit_reached);
   RC_CLASSIFY(r.mesh.points.size() > 16, "refined");  // the L alone has 16 points
   RC_CLASSIFY(r.mesh.points.size() > 100, "more than 100 points");

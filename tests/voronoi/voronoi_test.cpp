@@ -1,10 +1,12 @@
 // Box-method data of meshes small enough to compute by hand (docs/voronoi.md, "Worked examples").
 #include <gtest/gtest.h>
 
-#include "../check/meshes.hpp"
-#include "box_data_support.hpp"
+#include "metree/testing/meshes.hpp"
+#include "metree/testing/box_data_oracles.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/voronoi.hpp"
+
+using namespace metree::voronoi;
 
 namespace metree {
 namespace {

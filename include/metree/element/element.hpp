@@ -20,7 +20,7 @@
 #include "metree/kernel/lattice.hpp"
 #include "metree/kernel/polytope.hpp"
 
-namespace metree {
+namespace metree::element {
 
 enum class Element_type : std::uint8_t { brick = 0, prism = 1, pyramid = 2 };
 inline constexpr std::array<Element_type, 3> all_element_types{Element_type::brick, Element_type::prism,
@@ -92,4 +92,4 @@ Rational_point to_rational(const Lattice_point& p);
 /// The image of an element under a cube symmetry acting on the lattice (signed axis permutation).
 Element transformed(const Element& element, Cube_symmetry symmetry);
 
-}  // namespace metree
+}  // namespace metree::element

@@ -14,7 +14,7 @@
 
 #include "metree/element/element.hpp"
 
-namespace metree {
+namespace metree::element {
 
 inline constexpr int max_children = 8;
 using Children = boost::container::static_vector<Element, max_children>;
@@ -66,4 +66,4 @@ Children split(const Element& element, Axis_set axes);
 /// The split table as text: for every type and local axis set, closed or not and the children.
 std::string explain_refinement();
 
-}  // namespace metree
+}  // namespace metree::element

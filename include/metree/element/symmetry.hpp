@@ -11,7 +11,7 @@
 
 #include "metree/kernel/lattice.hpp"
 
-namespace metree {
+namespace metree::element {
 
 /// A set of coordinate axes, bit i for axis i (0 = x or u, 1 = y or v, 2 = z or w).
 class Axis_set {
@@ -123,4 +123,4 @@ class Cube_symmetry {
   std::uint8_t index_ = 0;
 };
 
-}  // namespace metree
+}  // namespace metree::element

@@ -16,7 +16,7 @@
 #include "metree/geometry/fit.hpp"
 #include "metree/geometry/refinement_input.hpp"
 
-namespace metree {
+namespace metree::forest {
 
 /// What an indicator sees of a leaf.
 struct Leaf_view {
@@ -27,12 +27,12 @@ struct Leaf_view {
 
 /// An a-posteriori indicator (the C++ hook of Section 4.3): the global axes across which the leaf should
 /// be split. It must depend only on the leaf, so that the result does not depend on the order of work.
-using Indicator = std::function<Axis_set(const Leaf_view&)>;
+using Indicator = std::function<element::Axis_set(const Leaf_view&)>;
 
 /// The axes each kind of criterion asked for, for statistics and tests.
 struct Axis_request {
-  Axis_set size, doping, interface, field, custom;
-  Axis_set all() const { return size | doping | interface | field | custom; }
+  element::Axis_set size, doping, interface, field, custom;
+  element::Axis_set all() const { return size | doping | interface | field | custom; }
 };
 
 /// Per-point values the doping and field criteria reuse between neighbouring leaves. Not shared between
@@ -48,20 +48,20 @@ struct Criteria_cache {
 /// An interface face of the macro-grid: a face shared by macro-elements of two regions.
 struct Interface_face {
   std::vector<Rational_point> vertices;  // physical, in order around the face
-  Axis_set normal_axes;                  // the axes in which its normal has a non-zero component
+  element::Axis_set normal_axes;                  // the axes in which its normal has a non-zero component
 };
 
 class Refinement_criteria {
  public:
   /// `fields` holds one Sample_field per input.fields entry, in order (read by the caller).
   /// \throws Input_error when a box or interface names an unknown region, or fields do not match.
-  Refinement_criteria(const Device& device, const Macro_grid& grid, Refinement_input input, Doping_field doping,
+  Refinement_criteria(const geometry::Device& device, const geometry::Macro_grid& grid, geometry::Refinement_input input, Doping_field doping,
                       std::vector<Sample_field> fields = {});
 
   /// Adds an a-posteriori indicator (asked after the built-in criteria).
   void add_indicator(Indicator indicator) { indicators_.push_back(std::move(indicator)); }
 
-  const Refinement_input& input() const { return input_; }
+  const geometry::Refinement_input& input() const { return input_; }
   const Doping_field& doping() const { return doping_; }
   const Lattice_frame& frame() const { return frame_; }
   const std::vector<std::vector<Interface_face>>& interface_faces() const { return interface_faces_; }
@@ -74,16 +74,16 @@ class Refinement_criteria {
   /// The limits that apply to a leaf: the global ones and those of every [[refinement.box]] it
   /// overlaps in a volume (and whose region it is in); per axis the smallest max_size and the
   /// smallest min_size given.
-  Size_limits limits(const Leaf_view& leaf) const;
+  geometry::Size_limits limits(const Leaf_view& leaf) const;
 
  private:
-  Axis_set size_request(const Leaf_view& leaf) const;
-  Axis_set doping_request(const Forest_node& node, Criteria_cache& cache) const;
-  Axis_set interface_request(const Leaf_view& leaf) const;
-  Axis_set field_request(const Forest_node& node, Criteria_cache& cache) const;
+  element::Axis_set size_request(const Leaf_view& leaf) const;
+  element::Axis_set doping_request(const Forest_node& node, Criteria_cache& cache) const;
+  element::Axis_set interface_request(const Leaf_view& leaf) const;
+  element::Axis_set field_request(const Forest_node& node, Criteria_cache& cache) const;
 
   Lattice_frame frame_;
-  Refinement_input input_;
+  geometry::Refinement_input input_;
   Doping_field doping_;
   std::vector<Sample_field> fields_;
   std::vector<std::optional<std::uint32_t>> box_regions_;  // per input_.boxes entry
@@ -91,4 +91,4 @@ class Refinement_criteria {
   std::vector<Indicator> indicators_;
 };
 
-}  // namespace metree
+}  // namespace metree::forest

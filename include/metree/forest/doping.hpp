@@ -17,7 +17,7 @@
 
 #include "metree/geometry/refinement_input.hpp"
 
-namespace metree {
+namespace metree::forest {
 
 /// An interval of doubles that certainly contains a real value.
 struct Enclosure {
@@ -29,10 +29,10 @@ class Doping_field {
   Doping_field() = default;
   /// `region_names` are the device's regions in order; a profile's `regions` name some of them.
   /// \throws Input_error for an invalid profile (what read_refinement_toml refuses) or region name.
-  Doping_field(std::vector<Doping_profile> profiles, Rational intrinsic_density, const std::vector<std::string>& region_names);
+  Doping_field(std::vector<geometry::Doping_profile> profiles, Rational intrinsic_density, const std::vector<std::string>& region_names);
 
   bool empty() const { return profiles_.empty(); }
-  const std::vector<Doping_profile>& profiles() const { return profiles_; }
+  const std::vector<geometry::Doping_profile>& profiles() const { return profiles_; }
   const Rational& intrinsic_density() const { return intrinsic_density_; }
 
   /// Regions in which the same profiles apply share a class: the doping at a point depends only on the
@@ -53,12 +53,12 @@ class Doping_field {
                                 Enclosure aq, const Rational& limit, std::size_t* ties = nullptr) const;
 
  private:
-  const std::vector<const Doping_profile*>& profiles_of(std::uint32_t region) const;
+  const std::vector<const geometry::Doping_profile*>& profiles_of(std::uint32_t region) const;
 
-  std::vector<Doping_profile> profiles_;
+  std::vector<geometry::Doping_profile> profiles_;
   Rational intrinsic_density_{1};
   std::vector<std::uint32_t> class_of_region_;
-  std::vector<std::vector<const Doping_profile*>> profiles_of_class_;  // class 0: none
+  std::vector<std::vector<const geometry::Doping_profile*>> profiles_of_class_;  // class 0: none
 };
 
-}  // namespace metree
+}  // namespace metree::forest

@@ -19,7 +19,7 @@
 #include "metree/element/symmetry.hpp"
 #include "metree/kernel/lattice.hpp"
 
-namespace metree {
+namespace metree::forest {
 
 using Node_index = std::uint32_t;
 using Point_number = std::uint32_t;
@@ -27,11 +27,11 @@ inline constexpr Node_index no_node = std::numeric_limits<Node_index>::max();
 
 /// One tree node (Fig. 9, without the flags and cut information of later stages).
 struct Forest_node {
-  Element element;
+  element::Element element;
   std::uint32_t region = 0;
   Node_index parent = no_node;       // no_node for a root
   Node_index first_child = no_node;  // no_node for a leaf; children are first_child .. first_child + child_count - 1
-  Axis_set split_axes;               // global axes; empty for a leaf
+  element::Axis_set split_axes;               // global axes; empty for a leaf
   std::uint8_t child_count = 0;
   /// How often the node's ancestors were split across each global axis (0 for a root).
   std::array<std::uint8_t, 3> level{};
@@ -50,7 +50,7 @@ std::optional<Lattice_point> lattice_midpoint(const Lattice_point& a, const Latt
 
 /// The global axes along which a and b differ: the axes "parallel" to the edge ab (two for a face
 /// diagonal, three for a space diagonal).
-Axis_set axes_of_edge(const Lattice_point& a, const Lattice_point& b);
+element::Axis_set axes_of_edge(const Lattice_point& a, const Lattice_point& b);
 
 /// Leaves by element type, points and memory, as the stage prints them.
 struct Forest_counts {
@@ -67,7 +67,7 @@ struct Forest_counts {
 class Forest {
  public:
   struct Root {
-    Element element;
+    element::Element element;
     std::uint32_t region = 0;
   };
 
@@ -92,7 +92,7 @@ class Forest {
   ///         the forest unchanged, when a split extent is odd (the lattice resolution is exhausted), a
   ///         level would pass 255 or the 32-bit node numbers would overflow; Limit_error after the
   ///         children were added but not all their corners entered when the 32-bit point numbers overflow.
-  Node_index refine(Node_index leaf, Axis_set requested);
+  Node_index refine(Node_index leaf, element::Axis_set requested);
 
   /// Enters a point that is not a corner of any node (Algorithm 3 inserts edge midpoints of leaves).
   /// Returns whether it was new. \throws Limit_error when the 32-bit point numbers overflow.
@@ -132,4 +132,4 @@ class Forest {
   void* observer_context_ = nullptr;
 };
 
-}  // namespace metree
+}  // namespace metree::forest

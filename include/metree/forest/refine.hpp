@@ -15,13 +15,17 @@
 
 #include "metree/forest/criteria.hpp"
 
-namespace metree {
+namespace metree::forest {
+
+/// The default of the most points of a forest ([refinement] max_points, --max-points), here and in
+/// Algorithm 3 (tessellate::Smoothing_options).
+inline constexpr std::uint64_t default_max_points = 50'000'000;
 
 struct Refine_options {
   bool isotropic = false;
   /// The most levels below a macro-element along any axis.
-  int max_depth = 20;
-  std::uint64_t max_points = 50'000'000;
+  int max_depth = default_max_depth;
+  std::uint64_t max_points = default_max_points;
   /// Called now and then with the statistics so far (progress on a terminal); may be empty.
   std::function<void(const struct Refine_statistics&)> progress;
 };
@@ -39,7 +43,7 @@ struct Refine_statistics {
 
 /// The axes a leaf is split across under these rules, or the empty set when it is not split.
 /// `blocked` is set when min_size prevented a requested split.
-Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, Axis_set requested, const Size_limits& limits,
+element::Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, element::Axis_set requested, const geometry::Size_limits& limits,
                         bool isotropic, bool& blocked);
 
 /// Refines the forest until no leaf asks for a split. Leaves are processed in generations, each in
@@ -47,4 +51,4 @@ Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, Axis_set
 /// \throws Limit_error as described above (the forest is then partly refined).
 Refine_statistics refine_forest(Forest& forest, const Refinement_criteria& criteria, const Refine_options& options = {});
 
-}  // namespace metree
+}  // namespace metree::forest

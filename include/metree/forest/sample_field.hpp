@@ -10,7 +10,7 @@
 
 #include "metree/kernel/polytope.hpp"
 
-namespace metree {
+namespace metree::forest {
 
 class Sample_field {
  public:
@@ -50,4 +50,4 @@ class Sample_field {
   std::size_t root_ = npos;
 };
 
-}  // namespace metree
+}  // namespace metree::forest

@@ -34,7 +34,7 @@
 #include "metree/element/element.hpp"
 #include "metree/kernel/polytope.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// A set of atoms of the unit cell: bit a for atom a (0 <= a < atom_count()).
 using Atom_mask = std::uint32_t;
@@ -78,11 +78,11 @@ int atom_of(const Rational_point& point);
 /// The atoms covered by the shape `type`, `orientation` in the unit cell: 24 for the brick, 12 for a
 /// prism, 8 for a pyramid.
 /// \throws Input_error for an orientation out of range.
-Atom_mask atom_mask(Element_type type, int orientation);
+Atom_mask atom_mask(element::Element_type type, int orientation);
 
 /// The pieces of a decomposition, each (type, orientation in the cell), sorted by type (bricks, prisms,
 /// pyramids) and then orientation.
-using Cut_decomposition = std::vector<std::pair<Element_type, int>>;
+using Cut_decomposition = std::vector<std::pair<element::Element_type, int>>;
 
 /// An exact cover of `region_part` by pairwise interior-disjoint shapes among the 37, or nothing when
 /// there is none (the fitter must refuse the cell). An empty atom set has the empty decomposition.
@@ -121,4 +121,4 @@ const std::vector<Cut_pattern>& coverable_patterns();
 /// the number of covers; first the atoms and the six planes.
 std::string explain_cut_patterns();
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -9,7 +9,7 @@
 #include "metree/kernel/errors.hpp"
 #include "metree/kernel/polytope.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// Where something was written: file, 1-based line and column (0 when unknown).
 struct Source_location {
@@ -92,4 +92,4 @@ struct Region_polyhedron {
 /// faces point outward; a polyhedron is returned as written (validation checks its orientation).
 Region_polyhedron boundary(const Region_shape& shape);
 
-}  // namespace metree
+}  // namespace metree::geometry

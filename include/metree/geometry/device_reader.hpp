@@ -7,8 +7,9 @@
 #include <string_view>
 
 #include "metree/geometry/device.hpp"
+#include "metree/geometry/poly_reader.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// The top-level keys reserved for later stages ([refinement], [[doping]], [[contact]]): accepted when
 /// they have the right TOML type (table, array of tables), their contents are not read here.
@@ -22,14 +23,22 @@ inline constexpr std::string_view reserved_device_keys[] = {"refinement", "dopin
 /// \throws Device_error with every diagnostic found (never stops at the first), sorted by line.
 Device read_device_toml(std::string_view text, const std::string& file_name);
 
-/// Reads a device file by its extension: `.toml` with read_device_toml, `.poly` (TetGen) with
-/// read_device_poly (poly_reader.hpp).
+/// \throws Device_error (code E0110) unless a reader takes files of this name: `.toml` and `.poly`.
+void require_device_file_name(const std::string& file_name);
+
+/// Reads a device from the text of a file by the file's extension: `.toml` with read_device_toml, `.poly`
+/// (TetGen) with read_device_poly (poly_reader.hpp) and `poly`.
+/// \throws Device_error (code E0110) for another extension, and everything read_device_toml or
+///         read_device_poly throws.
+Device read_device(std::string_view text, const std::string& file_name, const Poly_options& poly = {});
+
+/// read_device on the contents of a file.
 /// \throws Device_error (code E0110) when the file cannot be read or has another extension, and
-///         everything read_device_toml or read_device_poly throws.
-Device read_device_file(const std::string& path);
+///         everything read_device throws.
+Device read_device_file(const std::string& path, const Poly_options& poly = {});
 
 /// The contents of an input file (device, field). \throws Device_error (E0110) naming the file when it
 /// cannot be opened or read.
 std::string read_text_file(const std::string& path);
 
-}  // namespace metree
+}  // namespace metree::geometry

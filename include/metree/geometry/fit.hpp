@@ -15,7 +15,7 @@
 #include "metree/geometry/device.hpp"
 #include "metree/geometry/tensor_grid.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 struct Fit_options {
   Tensor_grid_options grid;
@@ -26,7 +26,7 @@ struct Fit_options {
 };
 
 struct Macro_element {
-  Element element;       // its box is one tensor cell
+  element::Element element;       // its box is one tensor cell
   std::uint32_t region;  // index into Device::regions
   friend bool operator==(const Macro_element&, const Macro_element&) = default;
 };
@@ -58,6 +58,6 @@ Rational volume(const Region_polyhedron& polyhedron);
 
 /// The exact physical volume of an element that lies in one cell of the frame's tensor grid.
 /// \throws Input_error when its box spans more than one tensor cell.
-Rational physical_volume(const Element& element, const Lattice_frame& frame);
+Rational physical_volume(const element::Element& element, const Lattice_frame& frame);
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -17,7 +17,7 @@
 #include "metree/geometry/device.hpp"
 #include "metree/geometry/tensor_grid.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// Size limits of a .poly file (diagnostic E0703 when one is exceeded, E0714 for the cells).
 inline constexpr std::size_t max_poly_nodes = 10'000;
@@ -43,4 +43,4 @@ struct Poly_options {
 ///         sorted by line; Limit_error when the tensor-grid closure reaches its line limit (Figure 12).
 Device read_device_poly(std::string_view text, const std::string& file_name, const Poly_options& options = {});
 
-}  // namespace metree
+}  // namespace metree::geometry

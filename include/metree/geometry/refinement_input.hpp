@@ -12,7 +12,7 @@
 #include "metree/geometry/device.hpp"
 #include "metree/kernel/number.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// Per-axis lengths in micrometres; an axis left out is unlimited.
 using Axis_lengths = std::array<std::optional<Rational>, 3>;
@@ -111,8 +111,11 @@ struct Refinement_and_doping {
 /// \throws Device_error with every diagnostic found (codes E08xx for refinement, E09xx for doping).
 Refinement_and_doping read_refinement_toml(std::string_view text, const std::string& file_name, const Device& device);
 
-/// The same for a device file: a `.toml` file as above; a TetGen `.poly` file has neither table (the
-/// result is empty). \throws Device_error (E0110) when the file cannot be read.
+/// The same for the text of any device file: a `.toml` file as above; a TetGen `.poly` file has neither
+/// table (the result is empty).
+Refinement_and_doping read_refinement(std::string_view text, const std::string& file_name, const Device& device);
+
+/// read_refinement on the contents of a file. \throws Device_error (E0110) when it cannot be read.
 Refinement_and_doping read_refinement_file(const std::string& path, const Device& device);
 
-}  // namespace metree
+}  // namespace metree::geometry

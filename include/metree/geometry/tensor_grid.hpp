@@ -18,7 +18,7 @@
 
 #include "metree/geometry/device.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// A boundary face to respect: a planar polygon with exact vertices, and who it belongs to (for
 /// messages).
@@ -52,4 +52,4 @@ Tensor_grid close_tensor_grid(const std::vector<Grid_face>& faces, const Tensor_
 /// vertex: the postcondition of close_tensor_grid, checked independently of how it was reached.
 bool is_closed(const Tensor_grid& grid, const std::vector<Grid_face>& faces);
 
-}  // namespace metree
+}  // namespace metree::geometry

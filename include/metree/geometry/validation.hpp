@@ -12,7 +12,7 @@
 
 #include "metree/geometry/device.hpp"
 
-namespace metree {
+namespace metree::geometry {
 
 /// Size limits that keep validation bounded (diagnostic E0111 when exceeded).
 inline constexpr std::size_t max_device_regions = 1000;
@@ -29,4 +29,4 @@ std::vector<Diagnostic> validate_device(const Device& device);
 /// Whether `name` matches [A-Za-z0-9_.-]+.
 bool is_valid_name(const std::string& name);
 
-}  // namespace metree
+}  // namespace metree::geometry

@@ -99,7 +99,7 @@ struct Local_face {
   std::array<std::uint8_t, 4> vertices;
 };
 
-namespace mesh_detail {
+namespace detail {
 inline constexpr std::array<Local_face, 4> tetrahedron_faces{{
     {3, {0, 2, 1, 0}}, {3, {0, 1, 3, 0}}, {3, {0, 3, 2, 0}}, {3, {1, 2, 3, 0}}}};
 inline constexpr std::array<Local_face, 5> pyramid_faces{{
@@ -108,18 +108,39 @@ inline constexpr std::array<Local_face, 5> prism_faces{{
     {3, {0, 2, 1, 0}}, {3, {3, 4, 5, 0}}, {4, {0, 1, 4, 3}}, {4, {1, 2, 5, 4}}, {4, {2, 0, 3, 5}}}};
 inline constexpr std::array<Local_face, 6> hexahedron_faces{{
     {4, {0, 3, 2, 1}}, {4, {4, 5, 6, 7}}, {4, {0, 1, 5, 4}}, {4, {1, 2, 6, 5}}, {4, {2, 3, 7, 6}}, {4, {3, 0, 4, 7}}}};
-}  // namespace mesh_detail
+}  // namespace detail
 
 /// The one table of faces per cell type (outward orientation, see above).
 constexpr std::span<const Local_face> cell_faces(Cell_type type) {
   switch (type) {
-    case Cell_type::tetrahedron: return mesh_detail::tetrahedron_faces;
-    case Cell_type::pyramid: return mesh_detail::pyramid_faces;
-    case Cell_type::prism: return mesh_detail::prism_faces;
-    case Cell_type::hexahedron: return mesh_detail::hexahedron_faces;
+    case Cell_type::tetrahedron: return detail::tetrahedron_faces;
+    case Cell_type::pyramid: return detail::pyramid_faces;
+    case Cell_type::prism: return detail::prism_faces;
+    case Cell_type::hexahedron: return detail::hexahedron_faces;
   }
   return {};
 }
+
+/// A face of a mesh: face `local_face` of cell_faces(cells[cell].type).
+struct Face_ref {
+  std::uint32_t cell = 0;
+  std::uint8_t local_face = 0;
+  friend bool operator==(const Face_ref&, const Face_ref&) = default;
+};
+
+/// A face of exactly one cell is on the boundary; one of two cells of different regions (or declared
+/// as an interface, Surface_face) is on an interface.
+enum class Face_kind { boundary, interface };
+
+/// The mesh vertex indices of a face, in the cell's outward order.
+/// \throws Input_error when the face does not exist.
+std::vector<std::uint32_t> face_vertices(const Mesh& mesh, Face_ref face);
+
+/// Throws Input_error naming the first cell that has a wrong vertex count for its type, a vertex index
+/// past the points, or a region past region_names (when the mesh names its regions), and the first
+/// declared face with a wrong vertex count or index; also when the mesh has more than 2^32 - 1 points or
+/// cells. Every stage that reads a Mesh it did not make calls it first.
+void validate_mesh(const Mesh& mesh);
 
 /// The name of a region: region_names[region], or "region <n>" when the mesh names none.
 inline std::string region_name(const Mesh& mesh, std::uint32_t region) {

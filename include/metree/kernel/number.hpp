@@ -14,6 +14,7 @@
 
 #include <gmpxx.h>
 
+#include <array>
 #include <string>
 #include <type_traits>
 
@@ -27,6 +28,11 @@ using Kernel = CGAL::Simple_cartesian<Rational>;
 using Point_3 = Kernel::Point_3;
 using Vector_3 = Kernel::Vector_3;
 using Plane_3 = Kernel::Plane_3;
+
+/// A point (or vector) of space with exact rational coordinates: plain data, ordered lexicographically.
+using Rational_point = std::array<Rational, 3>;
+/// A point (or vector) of the plane with exact rational coordinates.
+using Rational_point_2 = std::array<Rational, 2>;
 
 /// numerator / denominator in lowest terms (GMP requires canonical rationals for arithmetic).
 /// \pre denominator != 0

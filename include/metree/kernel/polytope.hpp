@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "metree/kernel/number.hpp"
+#include "metree/kernel/vector.hpp"
 
 namespace metree {
 
@@ -15,9 +16,6 @@ struct Half_space {
   std::array<Rational, 3> normal;
   Rational offset;
 };
-
-/// A point on which three coordinates are exact rationals (plain data, ordered lexicographically).
-using Rational_point = std::array<Rational, 3>;
 
 class Convex_polytope {
  public:
@@ -44,13 +42,6 @@ class Convex_polytope {
  private:
   std::vector<Half_space> half_spaces_;
 };
-
-/// Newell's normal of a polygon in space: for a planar polygon twice its vector area, pointing to the
-/// side from which the cycle runs counter-clockwise; zero for a degenerate one. Exact.
-std::array<Rational, 3> polygon_normal(const std::vector<Rational_point>& polygon);
-
-/// Twice the signed area of a polygon in the plane (shoelace formula): positive when counter-clockwise.
-Rational twice_signed_area(const std::vector<std::array<Rational, 2>>& polygon);
 
 /// The affine dimension of a point set: -1 for none, 0 to 3 otherwise.
 int affine_dimension(const std::vector<Rational_point>& points);

@@ -2,11 +2,14 @@
 // Random leaf keys and the leaf as a plain mesh, for the tessellate tests.
 #include <rapidcheck.h>
 
-#include "../support/generators.hpp"
+#include "metree/testing/generators.hpp"
 #include "metree/check.hpp"
 #include "metree/tessellate.hpp"
 
 namespace metree::testing {
+using namespace metree::element;
+using namespace metree::tessellate;
+
 
 /// The exact points of a key, in position order.
 inline std::vector<Rational_point> key_points(const Leaf_key& key) {
@@ -59,7 +62,7 @@ inline rc::Gen<Leaf_key> random_leaf_key() {
 
 }  // namespace metree::testing
 
-namespace metree {
+namespace metree::tessellate {
 /// Readable counterexamples: the half-extents and the points as offsets in {0, 1, 2}^3.
 inline void showValue(const Leaf_key& key, std::ostream& os) {
   os << "half-extents (" << key.half_extents[0] << ", " << key.half_extents[1] << ", " << key.half_extents[2] << "), points";
@@ -69,4 +72,4 @@ inline void showValue(const Leaf_key& key, std::ostream& os) {
       os << " " << o[0] << o[1] << o[2];
     }
 }
-}  // namespace metree
+}  // namespace metree::tessellate

@@ -1,12 +1,12 @@
 // SHA-256 through OpenSSL's EVP interface (libcrypto 3, Debian's libssl-dev): a maintained, audited
-// implementation rather than one of our own (docs/cli.md, "summary.json").
-#include "sha256.hpp"
+// implementation rather than one of our own (docs/formats.md, "summary.json").
+#include "metree/pipeline.hpp"
 
 #include <openssl/evp.h>
 
 #include "metree/kernel/errors.hpp"
 
-namespace metree::cli {
+namespace metree::pipeline {
 
 std::string sha256_hex(std::string_view bytes) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -19,4 +19,4 @@ std::string sha256_hex(std::string_view bytes) {
   return text;
 }
 
-}  // namespace metree::cli
+}  // namespace metree::pipeline

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <set>
 
-#include "../check/meshes.hpp"
+#include "metree/testing/meshes.hpp"
 
 namespace metree::testing {
 

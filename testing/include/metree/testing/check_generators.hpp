@@ -10,7 +10,7 @@
 #include <set>
 #include <vector>
 
-#include "meshes.hpp"
+#include "metree/testing/meshes.hpp"
 #include "metree/kernel/mesh.hpp"
 #include "metree/kernel/polytope.hpp"
 

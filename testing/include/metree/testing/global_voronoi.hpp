@@ -12,7 +12,7 @@
 #include <tuple>
 #include <vector>
 
-#include "box_data_support.hpp"
+#include "metree/testing/box_data_oracles.hpp"
 #include "metree/kernel/box_data.hpp"
 #include "metree/kernel/mesh.hpp"
 
@@ -148,7 +148,7 @@ inline Coupling_map global_couplings(const Mesh& mesh, std::vector<std::pair<std
         if (part.empty()) break;
       }
       if (part.size() < 3) continue;
-      Rational lambda = dot(doubled_vector_area(part), e) / (2 * e2);
+      Rational lambda = dot(polygon_normal(part), e) / (2 * e2);
       if (lambda < 0) lambda = -lambda;
       if (lambda == 0) continue;
       for (const Plane& plane : planes[k])

@@ -9,7 +9,7 @@
 //          | (si)  | apex (2,1,1)          | apart from the rest
 //        0 +-------+-------+ x             +-------+
 //          0       1       2               3       4        all cells span z in [0, 1]
-#include "../check/meshes.hpp"
+#include "metree/testing/meshes.hpp"
 
 namespace metree::testing {
 

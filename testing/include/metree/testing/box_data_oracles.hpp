@@ -16,13 +16,14 @@
 #include "metree/kernel/box_data.hpp"
 #include "metree/kernel/mesh.hpp"
 #include "metree/kernel/number.hpp"
+#include "metree/kernel/vector.hpp"
 #include "metree/voronoi.hpp"
 
 namespace metree::testing {
+using namespace metree::voronoi;
 
-inline std::array<Rational, 3> edge_vector(const Mesh& mesh, std::uint32_t i, std::uint32_t j) {
-  return {mesh.points[j][0] - mesh.points[i][0], mesh.points[j][1] - mesh.points[i][1], mesh.points[j][2] - mesh.points[i][2]};
-}
+
+inline Rational_point edge_vector(const Mesh& mesh, std::uint32_t i, std::uint32_t j) { return subtract(mesh.points[j], mesh.points[i]); }
 
 /// Box data keyed by positions instead of point numbers (regions ignored): equal for two meshes of the
 /// same point set whatever their numbering.
@@ -91,25 +92,9 @@ inline std::optional<std::string> region_volume_failure(const Mesh& mesh, const 
   return std::nullopt;
 }
 
-inline std::array<Rational, 3> cross(const std::array<Rational, 3>& a, const std::array<Rational, 3>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline Rational dot(const std::array<Rational, 3>& a, const std::array<Rational, 3>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 inline Rational_point midpoint(const Rational_point& a, const Rational_point& b) {
   return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
 }
-/// Twice the vector area of a closed polygon: sum of v_k x v_k+1.
-inline std::array<Rational, 3> doubled_vector_area(const std::vector<Rational_point>& polygon) {
-  std::array<Rational, 3> s{Rational(0), Rational(0), Rational(0)};
-  for (std::size_t k = 0; k < polygon.size(); ++k) {
-    const auto c = cross(polygon[k], polygon[(k + 1) % polygon.size()]);
-    for (std::size_t a = 0; a < 3; ++a) s[a] += c[a];
-  }
-  return s;
-}
-
 /// VOR-3, the volume identity: V_i^R (the stage's pyramids, sum_j lambda_ij |e|^2 / 6) equals the volume
 /// of the box computed cell by cell with the divergence theorem about the origin, V = (1/3) sum over the
 /// box's boundary polygons of x . n dA: the signed dual triangles (m, c_F, c_K) and, on each face F of
@@ -137,14 +122,14 @@ inline std::optional<std::string> volume_identity_failure(const Mesh& mesh, cons
         const Rational_point &p = at(s), &next = at(s + 1), &previous = at(s + f.size - 1);
         const Rational_point m_next = midpoint(p, next), m_previous = midpoint(p, previous);
         // The kite of i on F, oriented like F (outward).
-        const auto kite = doubled_vector_area({p, m_next, c_F, m_previous});
+        const auto kite = polygon_normal({p, m_next, c_F, m_previous});
         sixfold[{i, cell.region}] += dot(p, kite);
         // The dual triangle (m, c_F, c_K) of edge (i, next) on this side. With F outward-ordered, c_F - m
         // runs along n x e (n F's outward normal, e = next - i) when c_F lies on F's side of the edge,
         // and c_K - c_F along -n when c_K lies on K's side of F; (n x e) x (-n) = -e: the vertex order
         // faces from next to i. So it bounds i's box with the reversed order and next's box with it.
         const std::uint32_t j = cell.vertices[f.vertices[(s + 1) % f.size]];
-        const auto triangle = doubled_vector_area({m_next, c_F, c_K});
+        const auto triangle = polygon_normal({m_next, c_F, c_K});
         sixfold[{i, cell.region}] -= dot(m_next, triangle);
         sixfold[{j, cell.region}] += dot(m_next, triangle);
       }

@@ -25,17 +25,18 @@
 
 #include "metree/geometry/cut_patterns.hpp"
 #include "metree/geometry/fit.hpp"
+#include "metree/kernel/vector.hpp"
 
 namespace metree::testing {
+using namespace metree::element;
+using namespace metree::geometry;
+
 
 using Polygon_3 = std::vector<Rational_point>;
 
-inline std::string show(const Rational_point& p) {
-  return "(" + to_exact_string(p[0]) + ", " + to_exact_string(p[1]) + ", " + to_exact_string(p[2]) + ")";
-}
 inline std::string show(const Polygon_3& polygon) {
   std::string s = "[";
-  for (std::size_t i = 0; i < polygon.size(); ++i) s += (i ? " " : "") + show(polygon[i]);
+  for (std::size_t i = 0; i < polygon.size(); ++i) s += (i ? " " : "") + to_exact_string(polygon[i]);
   return s + "]";
 }
 
@@ -56,44 +57,20 @@ inline std::vector<Polygon_3> physical_faces(const Element& e, const Lattice_fra
 
 // ---- Planar polygon geometry, exact ---------------------------------------------------------------
 
-inline std::array<Rational, 3> difference(const Rational_point& a, const Rational_point& b) {
-  return {Rational(a[0] - b[0]), Rational(a[1] - b[1]), Rational(a[2] - b[2])};
-}
-inline Rational dot3(const std::array<Rational, 3>& a, const std::array<Rational, 3>& b) {
-  return Rational(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
-
-// The axis dropped when projecting polygons of a plane with this normal (its largest component).
-inline std::size_t dropped_axis(const std::array<Rational, 3>& n) {
-  std::size_t drop = 0;
-  for (std::size_t k = 1; k < 3; ++k)
-    if (abs(n[k]) > abs(n[drop])) drop = k;
-  return drop;
-}
-
 using Polygon_2 = std::vector<std::array<Rational, 2>>;
 
+// Orientation-preserving: the two other axes in cyclic order, so that a counter-clockwise polygon seen
+// along +axis stays counter-clockwise.
 inline Polygon_2 project(const Polygon_3& polygon, std::size_t drop) {
   Polygon_2 q;
   for (const auto& p : polygon) q.push_back({p[(drop + 1) % 3], p[(drop + 2) % 3]});
   return q;
 }
 
-// Twice the signed area, in the projection.
-inline Rational twice_area(const Polygon_2& p) {
-  Rational s = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto& a = p[i];
-    const auto& b = p[(i + 1) % p.size()];
-    s += a[0] * b[1] - a[1] * b[0];
-  }
-  return s;
-}
-
 // Sutherland-Hodgman: `subject` (any simple polygon) clipped by the convex polygon `clip`; the result
 // may contain zero-width bridges but its signed area is that of the intersection.
 inline Polygon_2 clip_by_convex(Polygon_2 subject, Polygon_2 clip) {
-  if (twice_area(clip) < 0) std::reverse(clip.begin(), clip.end());
+  if (twice_signed_area(clip) < 0) std::reverse(clip.begin(), clip.end());
   for (std::size_t i = 0; i < clip.size() && !subject.empty(); ++i) {
     const auto& a = clip[i];
     const auto& b = clip[(i + 1) % clip.size()];
@@ -117,8 +94,8 @@ inline Polygon_2 clip_by_convex(Polygon_2 subject, Polygon_2 clip) {
 // |area of (subject ∩ clip)| in the projection (twice, unsigned), clip convex.
 inline Rational overlap(const Polygon_2& subject, const Polygon_2& clip) {
   Polygon_2 s = subject;
-  if (twice_area(s) < 0) std::reverse(s.begin(), s.end());
-  return abs(twice_area(clip_by_convex(std::move(s), clip)));
+  if (twice_signed_area(s) < 0) std::reverse(s.begin(), s.end());
+  return abs(twice_signed_area(clip_by_convex(std::move(s), clip)));
 }
 
 // The plane of a polygon as (primitive direction up to a positive factor, offset): polygons of one plane
@@ -129,7 +106,7 @@ inline std::pair<std::array<Rational, 3>, Rational> oriented_plane(const Polygon
   for (const auto& c : n)
     if (c != 0) { scale = abs(c); break; }
   for (auto& c : n) c /= scale;
-  return {n, dot3(n, {polygon[0][0], polygon[0][1], polygon[0][2]})};
+  return {n, dot(n, {polygon[0][0], polygon[0][1], polygon[0][2]})};
 }
 
 // ---- The oracles ----------------------------------------------------------------------------------
@@ -157,10 +134,10 @@ inline std::optional<std::string> inside_violation(const Device& device, const M
         const int side = side_of(regions[r], x);
         if (r == m.region && side != -1)
           return "macro-element " + to_string(m.element) + " of region '" + device.regions[r].name + "' has atom " +
-                 std::to_string(a) + " outside its region (at " + show(x) + ")";
+                 std::to_string(a) + " outside its region (at " + to_exact_string(x) + ")";
         if (r != m.region && side != 1)
           return "macro-element " + to_string(m.element) + " of region '" + device.regions[m.region].name +
-                 "' has atom " + std::to_string(a) + " inside region '" + device.regions[r].name + "' (at " + show(x) + ")";
+                 "' has atom " + std::to_string(a) + " inside region '" + device.regions[r].name + "' (at " + to_exact_string(x) + ")";
       }
     }
   }
@@ -182,7 +159,7 @@ inline std::optional<std::string> boundary_faces_violation(const Device& device,
       Polygon_3 face;
       for (int i : p.faces[fi]) face.push_back(p.vertices[static_cast<std::size_t>(i)]);
       const auto plane = oriented_plane(face);
-      const std::size_t drop = dropped_axis(plane.first);
+      const std::size_t drop = dominant_axis(plane.first);
       const Polygon_2 F = project(face, drop);
       Rational covered = 0;
       const auto it = faces.find({r, plane});
@@ -190,14 +167,14 @@ inline std::optional<std::string> boundary_faces_violation(const Device& device,
         for (const auto& g : it->second) {
           const Polygon_2 G = project(g, drop);
           const Rational both = overlap(F, G);
-          if (both != 0 && both != abs(twice_area(G)))
+          if (both != 0 && both != abs(twice_signed_area(G)))
             return "region '" + device.regions[r].name + "' face " + std::to_string(fi) + " " + show(face) +
                    " meets the macro-element face " + show(g) + " only in part";
           covered += both;
         }
-      if (covered != abs(twice_area(F)))
+      if (covered != abs(twice_signed_area(F)))
         return "region '" + device.regions[r].name + "' face " + std::to_string(fi) + " " + show(face) +
-               " is not covered by macro-element faces: twice its area is " + to_exact_string(abs(twice_area(F))) +
+               " is not covered by macro-element faces: twice its area is " + to_exact_string(abs(twice_signed_area(F))) +
                ", theirs " + to_exact_string(covered);
     }
   }
@@ -222,7 +199,7 @@ inline std::optional<std::string> conformity_violation(const Macro_grid& grid, b
     for (auto& c : opposite_plane.first) c = -c;
     opposite_plane.second = -opposite_plane.second;
     const auto it = by_plane.find(opposite_plane);
-    const std::size_t drop = dropped_axis(plane.first);
+    const std::size_t drop = dominant_axis(plane.first);
     for (const auto& g : list) {
       const Polygon_2 G = project(g.polygon, drop);
       std::vector<const Face*> meeting;

@@ -11,6 +11,9 @@
 #include "metree/kernel.hpp"
 
 namespace metree::testing {
+using namespace metree::element;
+using namespace metree::geometry;
+
 
 /// A value in [lo, hi), uniform at every size, shrinking towards lo. For categorical choices (a shape,
 /// an orientation, a symmetry, an axis set): rc::gen::inRange scales its range with the size, so below
@@ -189,34 +192,36 @@ inline rc::Gen<Device> fittable_device() { return rc::gen::oneOf(box_device(), s
 
 namespace rc {
 template <>
-struct Arbitrary<metree::Element> {
-  static Gen<metree::Element> arbitrary() { return metree::testing::element(); }
+struct Arbitrary<metree::element::Element> {
+  static Gen<metree::element::Element> arbitrary() { return metree::testing::element(); }
 };
 }  // namespace rc
 
-// Readable counterexamples.
-namespace metree {
+// Readable counterexamples: RapidCheck finds showValue by argument-dependent lookup, so each lives in
+// its type's namespace.
+namespace metree::element {
 inline void showValue(const Element& e, std::ostream& os) { os << to_string(e); }
 inline void showValue(Axis_set a, std::ostream& os) { os << a.to_string(); }
 inline void showValue(Cube_symmetry s, std::ostream& os) { os << s.to_string(); }
-inline void showValue(const Lattice_box& b, std::ostream& os) { os << to_string(b.min) << " - " << to_string(b.max); }
+inline void showValue(const Lattice_box& b, std::ostream& os) { os << metree::to_string(b.min) << " - " << metree::to_string(b.max); }
+}  // namespace metree::element
+
+namespace metree::geometry {
 inline void showValue(const Device& d, std::ostream& os) {
   auto q = [](const Rational& r) { return to_exact_string(r); };
-  auto point = [&](const Rational_point& p) { return "(" + q(p[0]) + ", " + q(p[1]) + ", " + q(p[2]) + ")"; };
   os << "device '" << d.name << "':";
   for (const auto& r : d.regions) {
     os << "\n  " << r.name << ": ";
     if (const auto* b = std::get_if<Box_shape>(&r.shape)) {
-      os << "box " << point(b->min) << " - " << point(b->max);
+      os << "box " << to_exact_string(b->min) << " - " << to_exact_string(b->max);
     } else if (const auto* e = std::get_if<Extrusion_shape>(&r.shape)) {
       os << "extrude axis " << e->axis << " from " << q(e->from) << " to " << q(e->to) << " polygon";
-      for (const auto& p : e->polygon) os << " (" << q(p[0]) << ", " << q(p[1]) << ")";
+      for (const auto& p : e->polygon) os << " " << to_exact_string(p);
     } else {
       const auto& p = std::get<Polyhedron_shape>(r.shape);
       os << "polyhedron";
-      for (const auto& v : p.vertices) os << " " << point(v);
+      for (const auto& v : p.vertices) os << " " << to_exact_string(v);
     }
   }
 }
-}  // namespace metree
-
+}  // namespace metree::geometry

@@ -1,0 +1,82 @@
+// The command line's pipeline options as the library's typed values, and progress on the terminal.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "metree/kernel/decimal.hpp"
+#include "metree/kernel/errors.hpp"
+#include "usage_error.hpp"
+
+namespace metree::cli {
+namespace {
+
+Rational positive_rational(const std::string& text, const std::string& option) {
+  Rational value;
+  try {
+    value = parse_rational(text);
+  } catch (const Input_error& e) {
+    throw Usage_error(option + ": " + e.what());
+  }
+  if (sgn(value) <= 0) throw Usage_error(option + " must be positive, not '" + text + "'");
+  return value;
+}
+
+geometry::Axis_lengths parse_lengths(const std::string& text, const std::string& option) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
+  if (parts.size() != 1 && parts.size() != 3)
+    throw Usage_error(option + " takes one length or three (hx,hy,hz), not '" + text + "'");
+  geometry::Axis_lengths lengths;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string& part = parts[parts.size() == 1 ? 0 : k];
+    try {
+      lengths[k] = parse_rational(part);
+    } catch (const Input_error& e) {
+      throw Usage_error(option + ": " + e.what());
+    }
+    if (sgn(*lengths[k]) <= 0) throw Usage_error(option + " lengths must be positive, not '" + text + "'");
+  }
+  return lengths;
+}
+
+/// Progress on stderr: a line that the next one replaces while a stage runs, a line with the elapsed
+/// time when it ends. "\x1b[K" clears what a longer line before it left.
+pipeline::Progress terminal_progress() {
+  pipeline::Progress progress;
+  progress.update = [](const std::string& line) { std::cerr << "\r" << line << "\x1b[K" << std::flush; };
+  progress.done = [](pipeline::Stage, const std::string& line, double seconds) {
+    std::cerr << "\r" << line << elapsed(seconds) << "\x1b[K\n";
+  };
+  return progress;
+}
+
+}  // namespace
+
+std::string elapsed(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, " (%.2f s)", seconds);
+  return text;
+}
+
+pipeline::Pipeline_options to_pipeline_options(const Pipeline_command_options& o) {
+  pipeline::Pipeline_options options;
+  options.grid = o.device.grid;
+  if (o.max_size) options.refinement.max_size = parse_lengths(*o.max_size, "--max-size");
+  if (o.min_size) options.refinement.min_size = parse_lengths(*o.min_size, "--min-size");
+  options.refinement.max_depth = o.max_depth;
+  options.refinement.max_points = o.max_points;
+  if (o.max_asinh_difference) options.refinement.max_asinh_difference = positive_rational(*o.max_asinh_difference, "--max-asinh-difference");
+  options.isotropic = o.isotropic;
+  options.mesh.balance = o.balance;
+  options.mesh.max_smoothing_loops = o.max_smoothing_loops;
+  options.mesh.smoothing = !o.no_smoothing;
+  options.mesh.check = o.check ? pipeline::Check_policy::always : o.no_check ? pipeline::Check_policy::never : pipeline::Check_policy::automatic;
+  if (!o.quiet && isatty(STDERR_FILENO) == 1) options.progress = terminal_progress();
+  return options;
+}
+
+}  // namespace metree::cli

@@ -1,0 +1,1 @@
+// Compiled only to build the stage libraries' shared precompiled header (src/CMakeLists.txt).

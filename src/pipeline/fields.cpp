@@ -1,0 +1,55 @@
+// The per-point fields of the mesh files: each point's box volume and its net doping.
+#include <sys/resource.h>
+
+#include <algorithm>
+
+#include "detail.hpp"
+
+namespace metree::pipeline::detail {
+namespace {
+
+/// The net doping at each point: in the lowest-numbered region with a doping profile among the regions
+/// of the cells at the point (an interface point between silicon and oxide takes silicon's), 0 where
+/// no such region touches the point.
+std::vector<double> net_doping_at_points(const Mesh& mesh, const forest::Doping_field& doping) {
+  constexpr std::uint32_t none = ~std::uint32_t{0};
+  std::vector<std::uint32_t> region(mesh.points.size(), none);
+  for (const Cell& cell : mesh.cells)
+    if (doping.doping_class(cell.region) != 0)
+      for (const std::uint32_t v : cell.vertices) region[v] = std::min(region[v], cell.region);
+  std::vector<double> values(mesh.points.size(), 0.0);
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
+  return values;
+}
+
+/// Each point's whole Voronoi box: the sum over its regions, exactly, then the nearest double.
+std::vector<double> box_volume_at_points(const Mesh& mesh, const Box_data& data) {
+  std::vector<Rational> sums(mesh.points.size(), Rational(0));
+  for (const Box_volume& v : data.volumes) sums.at(v.point) += v.volume;
+  std::vector<double> values;
+  values.reserve(sums.size());
+  for (const Rational& v : sums) values.push_back(v.get_d());
+  return values;
+}
+
+}  // namespace
+
+std::vector<Point_field> point_fields(const Pipeline_result& result) {
+  const Mesh& mesh = *result.meshed.mesh;
+  std::vector<Point_field> fields{{"box_volume", box_volume_at_points(mesh, *result.meshed.box_data)}};
+  const auto& refinement = result.input.refinement;
+  if (!refinement.doping.empty()) {
+    const forest::Doping_field doping(refinement.doping, refinement.refinement.intrinsic_density, result.region_names);
+    fields.push_back({"net_doping", net_doping_at_points(mesh, doping)});
+  }
+  return fields;
+}
+
+std::uint64_t peak_memory_bytes() {
+  rusage usage{};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // Linux reports kibibytes
+}
+
+}  // namespace metree::pipeline::detail
