@@ -196,6 +196,7 @@ struct Smoothing_statistics {
   std::size_t refinements = 0;      // leaves refined (rules 2, 4 and 5 of smoothing.cpp)
   std::size_t settling_refinements = 0;  // of those, across one axis whose children are all splittable
   std::size_t deeper_refinements = 0;  // of those, refinements past the tree's depth before smoothing
+  std::size_t boundary_refinements = 0;  // of those, leaves whose sphere reached another leaf's point across the boundary
   std::size_t balance_splits = 0;      // splits made by the 1-irregular step inside the loop
   std::size_t leaf_decisions = 0;      // leaves whose key was looked up
   double added_percent() const {

@@ -46,6 +46,7 @@ Json mesh_json(const pipeline::Pipeline_result& p) {
          {"smoothing_refinements", smoothed.refinements},
          {"settling_refinements", smoothed.settling_refinements},
          {"deeper_refinements", smoothed.deeper_refinements},
+         {"boundary_refinements", smoothed.boundary_refinements},
          {"elements", p.meshed.mesh->cells.size()},
          {"tetrahedra", cells[0]},
          {"pyramid_elements", cells[1]},
@@ -92,7 +93,8 @@ void print_mesh_text(const pipeline::Pipeline_result& p) {
   std::cout << "smoothing (Algorithm 3): " << smoothed.loops << " loops, " << smoothed.points_added << " points added ("
             << smoothed.added_percent() << "% of " << smoothed.points_before << "): " << smoothed.points_inserted << " inserted, "
             << smoothed.refinements << " refinements (" << smoothed.settling_refinements << " across one axis that settles the leaf, "
-            << smoothed.deeper_refinements << " past the tree's depth)\n";
+            << smoothed.deeper_refinements << " past the tree's depth, " << smoothed.boundary_refinements
+            << " for a sphere across the boundary)\n";
   print_leaves_text(counts);
   std::cout << "The mesh has " << p.meshed.mesh->cells.size() << " elements: " << cells[0] << " tetrahedra, " << cells[1]
             << " pyramids, " << cells[2] << " prisms, " << cells[3] << " hexahedra (" << p.meshed.templates.misses()

@@ -1,16 +1,18 @@
 // The final mesh: every leaf's template, placed on the leaf's points.
 #include <string>
 
+#include "encroachment.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/tessellate.hpp"
 
 namespace metree::tessellate {
 using forest::Forest;
 using forest::Forest_node;
+using forest::Node_index;
 
-
-Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
-                   std::vector<std::string> region_names, Tessellation_counts* counts) {
+Mesh detail::assemble_leaves(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+                             std::vector<std::string> region_names, Tessellation_counts* counts,
+                             std::vector<Node_index>* cell_leaf) {
   Mesh mesh;
   mesh.region_names = std::move(region_names);
   mesh.points.reserve(forest.point_count());
@@ -43,6 +45,7 @@ Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellatio
       Cell c{cell.type, {}, node.region};
       for (const auto p : cell.vertices) c.vertices.push_back(number[p]);
       mesh.cells.push_back(std::move(c));
+      if (cell_leaf != nullptr) cell_leaf->push_back(leaf);
       ++local.cells_by_type[static_cast<std::size_t>(cell.type)];
     }
   }
@@ -52,6 +55,11 @@ Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellatio
                            " of the table is in no leaf's point set (the forest is not 1-irregular)");
   if (counts != nullptr) *counts = local;
   return mesh;
+}
+
+Mesh assemble_mesh(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+                   std::vector<std::string> region_names, Tessellation_counts* counts) {
+  return detail::assemble_leaves(forest, frame, cache, std::move(region_names), counts, nullptr);
 }
 
 }  // namespace metree::tessellate

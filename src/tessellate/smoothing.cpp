@@ -15,11 +15,15 @@
 //   4. else refine it across its longest axes (all of equal longest physical extent) whose closed split
 //      does not deepen its tree beyond the depth the tree had before smoothing;
 //   5. else across its longest axes within max_depth; else a Limit_error.
+// When no leaf asks for anything, the leaves on the boundary of the domain are looked at against the
+// whole mesh (encroachment.hpp): one whose sphere reaches across the outside onto a point of another
+// leaf is refined as in rules 4 and 5, and the passes go on.
 #include <algorithm>
 #include <optional>
 #include <set>
 #include <string>
 
+#include "encroachment.hpp"
 #include "metree/balance.hpp"
 #include "metree/element/split.hpp"
 #include "metree/kernel/errors.hpp"
@@ -132,6 +136,19 @@ Axis_set axes_to_refine(const Forest_node& node, const Leaf_key& key, int tree_d
     }
   }
   return {};
+}
+
+// Rules 4 and 5 as a decision: the axes, counted as deeper when past the tree's depth, or a Limit_error
+// saying why the leaf needed refining.
+Axis_set longest_axes(const Forest_node& node, const Leaf_key& key, int tree_depth, int max_depth,
+                      Smoothing_statistics& stats, const std::string& why) {
+  bool deeper = false;
+  const Axis_set axes = axes_to_refine(node, key, tree_depth, max_depth, deeper);
+  if (axes.is_empty())
+    throw Limit_error("tessellate: the leaf " + to_string(node.element) + why + "; refining it would pass max_depth = " +
+                      std::to_string(max_depth) + " (raise it with --max-depth)");
+  stats.deeper_refinements += deeper;
+  return axes;
 }
 
 // The number of children, if refining the leaf across these closed axes gives children that are all
@@ -248,16 +265,20 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
         for (const auto p : points) insertions.insert(*position_point(node.element.box, p));
         if (!points.empty()) continue;
       }
-      bool deeper = false;
-      const Axis_set axes = axes_to_refine(node, key, tree_depth[root[leaf]], options.max_depth, deeper);
-      if (axes.is_empty())
-        throw Limit_error("tessellate: the leaf " + to_string(node.element) +
-                          " is not splittable and no edge midpoint helps; refining it would pass max_depth = " +
-                          std::to_string(options.max_depth) + " (raise it with --max-depth)");
-      refinements.emplace_back(leaf, axes);
-      stats.deeper_refinements += deeper;
+      refinements.emplace_back(leaf, longest_axes(node, key, tree_depth[root[leaf]], options.max_depth, stats,
+                                                  " is not splittable and no edge midpoint helps"));
     }
-    if (insertions.empty() && refinements.empty()) break;
+    if (insertions.empty() && refinements.empty()) {
+      std::vector<Node_index> cell_leaf;
+      const Mesh mesh = detail::assemble_leaves(forest, frame, cache, {}, nullptr, &cell_leaf);
+      for (const auto leaf : detail::leaves_encroached_across_the_boundary(mesh, cell_leaf)) {
+        refinements.emplace_back(leaf, longest_axes(forest.node(leaf), leaf_key(forest, frame, leaf), tree_depth[root[leaf]],
+                                                    options.max_depth, stats,
+                                                    " has a sphere that holds another leaf's point across the boundary"));
+        ++stats.boundary_refinements;
+      }
+      if (refinements.empty()) break;
+    }
 
     const auto before = forest.point_count();
     for (const auto& p : insertions) stats.points_inserted += forest.add_point(p);

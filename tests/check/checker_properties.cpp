@@ -42,15 +42,34 @@ RC_GTEST_PROP(CheckerProperties, ExactDelaunayTriangulationIsDelaunayAndConformi
 }
 
 RC_GTEST_PROP(CheckerProperties, Theorem4OnTheHullAgreesWithTheMeshAndItsVoronoiVertices, ()) {
-  const std::vector<Rational_point> points =
-      *rc::gen::weightedOneOf<std::vector<Rational_point>>({{1, point_sets()}, {2, testing::brick_leaf_point_set()}});
+  // In 3-D only one direction of Theorem 4 holds (ERRATUM-THM4-3D in docs/theorems.md): a failing hull
+  // facet puts a Voronoi vertex outside, but a vertex can also escape through a facet of another cell
+  // while every facet passes. On element point sets both directions held at every sample
+  // (THM4-3D-ELEMENTS), so there the property asks for equality.
+  const bool element = *rc::gen::weightedElement<bool>({{1, false}, {2, true}});
+  const std::vector<Rational_point> points = element ? *testing::brick_leaf_point_set() : *point_sets();
   const Mesh mesh = testing::delaunay_mesh(points);
   const bool hull_fails = violates_theorem_4(points);
   const bool faces_fail = !theorem_4_violations(mesh).ok();
   const bool vertex_outside = !voronoi_vertices_outside(mesh).ok();
-  RC_TAG(hull_fails ? "a Voronoi vertex outside" : "all Voronoi vertices inside");
+  RC_TAG(hull_fails ? "a facet fails" : vertex_outside ? "every facet passes, a Voronoi vertex outside" : "all inside");
   RC_ASSERT(hull_fails == faces_fail);
-  RC_ASSERT(hull_fails == vertex_outside);
+  if (hull_fails) RC_ASSERT(vertex_outside);
+  if (element) RC_ASSERT(hull_fails == vertex_outside);
+}
+
+TEST(CheckerProperties, Theorem4FacetTestMissesAVoronoiVertexThatLeavesThroughAnotherCell) {
+  // A bipyramid over the triangle (1, 2, 3) with apexes 0 and 4 in Delaunay order: the circumcentre
+  // (1, 0, 0) of cell (1, 2, 3, 4) lies beyond hull facet (0, 1, 3) of the other cell, yet the diametral
+  // sphere of every hull facet is point-free. Found by the property above on a CI run.
+  const std::vector<Rational_point> points{{2, 2, -3}, {-1, 2, -1}, {0, 2, 2}, {2, -2, 2}, {-1, 1, 2}};
+  const Mesh mesh = testing::delaunay_mesh(points);
+  ASSERT_EQ(mesh.cells.size(), 2u);
+  EXPECT_FALSE(violates_theorem_4(points));
+  EXPECT_TRUE(theorem_4_violations(mesh).ok());
+  const Voronoi_report outside = voronoi_vertices_outside(mesh);
+  ASSERT_EQ(outside.violations.size(), 1u);
+  EXPECT_EQ(outside.violations[0].vertex, (Rational_point{1, 0, 0}));
 }
 
 /// The two cells of a 2-3 flip: two tetrahedra sharing a triangle that the segment between their apexes

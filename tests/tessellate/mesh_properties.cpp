@@ -78,6 +78,31 @@ RC_GTEST_PROP(Tessellation, FittedSlantedDevicesMeshAdmissibly, ()) {
   check_report(mesh_forest_case(std::move(forest), grid->frame, names));
 }
 
+// TESS-9 found it: the oxide prism under the slant from (3, 1) to (4, 1/2) (in y, z) has a slanted
+// boundary face whose diametral sphere, and a circumsphere, bulge through the empty half of the prism's
+// cell onto the point (1, 4, 3/4) of the end box's face x = 1 - no neighbour of the prism. Algorithm 3
+// refines such a leaf once every leaf is settled on its own points (src/tessellate/encroachment.hpp).
+TEST(Tessellation, ALeafWhoseSphereReachesAcrossTheOutsideIsRefined) {
+  Device device;
+  device.name = "extrusion";
+  device.regions.push_back(Region{"oxide", "Oxide", Extrusion_shape{0, 0, 1, {{0, 0}, {5, 0}, {3, 1}, {1, 1}}}, {}});
+  device.regions.push_back(Region{"substrate", "Silicon", Box_shape{{0, 0, -2}, {1, 5, 0}}, {}});
+  device.regions.push_back(Region{"end", "Oxide", Box_shape{{1, 4, 0}, {2, 5, 1}}, {}});
+  Fit_options options;
+  options.grid.max_lines_per_axis = 16;
+  options.max_macro_elements = 40;
+  const Macro_grid grid = fit_device(device, options);
+  std::vector<Forest::Root> roots;
+  for (const auto& m : grid.elements) roots.push_back({m.element, m.region});
+  Forest forest(roots);
+  apply_steps(forest, {{0, 3}, {37, 4}}, 3);
+  const Meshed_case r = mesh_forest_case(std::move(forest), grid.frame, {"oxide", "substrate", "end"});
+  ASSERT_FALSE(r.limit_reached);
+  EXPECT_GT(r.smoothing.boundary_refinements, 0u);
+  const check::Check_report report = check::check_mesh(r.mesh, r.volumes);
+  EXPECT_TRUE(report.delaunay.ok() && report.theorem_4.ok() && report.voronoi.ok() && report.conformity.ok());
+}
+
 // TESS-5: every leaf is splittable after Algorithm 3 (assemble_mesh throws otherwise), and the counts
 // add up: the points added are the points of the mesh beyond those before smoothing.
 RC_GTEST_PROP(Tessellation, SmoothingCountsAddUp, ()) {

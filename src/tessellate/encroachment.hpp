@@ -1,0 +1,31 @@
+#pragma once
+// Private to the tessellate stage: the spheres of a leaf that reach across the outside of the domain.
+//
+// Algorithm 3 decides every leaf on its own points (Definition 6), and Theorem 8 joins well-shaped leaves
+// that meet face to face into a Delaunay mesh. Where the domain is not convex, a sphere of a leaf on the
+// boundary can bulge through the outside of the domain onto another leaf that is no neighbour of it: a
+// slanted oxide face whose diametral sphere holds a point on the face of a box across the empty half of
+// the oxide's cell. No leaf sees that point, so the rule that settles it is global: such a leaf is
+// refined until its spheres have shrunk past the point (the point lies at a positive distance from the
+// leaf, so this ends).
+#include <string>
+#include <vector>
+
+#include "metree/tessellate.hpp"
+
+namespace metree::tessellate::detail {
+
+/// The leaves (sorted, once each) that own a boundary face (a face of exactly one cell) whose diametral
+/// sphere holds a mesh point strictly inside, or a cell whose circumsphere does - looked at on the cells
+/// of leaves with a boundary face, where Theorem 8's argument does not reach. cell_leaf[c] is the leaf
+/// of mesh.cells[c]. Exact: a double bounding box only preselects the points, with a margin far above
+/// the doubles' rounding; the decision is a rational comparison.
+std::vector<forest::Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh,
+                                                                      const std::vector<forest::Node_index>& cell_leaf);
+
+/// assemble_mesh, also giving the leaf of every cell.
+Mesh assemble_leaves(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
+                     std::vector<std::string> region_names, Tessellation_counts* counts,
+                     std::vector<forest::Node_index>* cell_leaf);
+
+}  // namespace metree::tessellate::detail
