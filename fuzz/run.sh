@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer harness for a bounded time on a temporary copy of its seed corpus.
 #
-#   fuzz/run.sh BUILD_DIR [SECONDS]       (SECONDS per harness, default 30)
+#   fuzz/run.sh BUILD_DIR [SECONDS]       (SECONDS per harness, default 30; METREE_FUZZ_JOBS at a time, default 2)
 #
 # BUILD_DIR is a tree configured with -DMETREE_BUILD_FUZZERS=ON (clang), e.g. build/fuzz-clang. The
 # committed corpus fuzz/corpus/<stage>/ is copied, so it never grows; new inputs and crash artifacts
@@ -29,30 +29,31 @@ declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [forest]=128 [ba
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_stacktrace=1}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:quarantine_size_mb=32:malloc_context_size=2}
 
-found=0
-for stage in element kernel geometry forest balance tessellate voronoi check io solve; do
-  binary=$build_dir/fuzz/${stage}_fuzzer
-  if [ ! -x "$binary" ]; then
-    echo "error: $binary not found: configure $build_dir with -DMETREE_BUILD_FUZZERS=ON and build it" >&2
-    found=1
-    continue
-  fi
-  corpus=$work/$stage/corpus
-  artifacts=$work/$stage/artifacts
+# One harness: its report goes to $work/<stage>/report, "finding" to $work/<stage>/found.
+run_one() {
+  local stage=$1 binary=$build_dir/fuzz/${1}_fuzzer
+  local corpus=$work/$stage/corpus artifacts=$work/$stage/artifacts
   mkdir -p "$corpus" "$artifacts"
-  if ! cp "$source_dir/corpus/$stage/"* "$corpus/" 2>/dev/null || [ -z "$(ls -A "$corpus")" ]; then
-    echo "error: seed corpus $source_dir/corpus/$stage is empty or missing" >&2
-    found=1
-    continue
+  exec >"$work/$stage/report" 2>&1
+  if [ ! -x "$binary" ]; then
+    echo "error: $binary not found: configure $build_dir with -DMETREE_BUILD_FUZZERS=ON and build it"
+    touch "$work/$stage/found"
+    return
   fi
-  log=$work/$stage/fuzz.log
+  if ! cp "$source_dir/corpus/$stage/"* "$corpus/" 2>/dev/null || [ -z "$(ls -A "$corpus")" ]; then
+    echo "error: seed corpus $source_dir/corpus/$stage is empty or missing"
+    touch "$work/$stage/found"
+    return
+  fi
+  local log=$work/$stage/fuzz.log
   echo "== $stage: ${seconds}s, seeds $(ls "$corpus" | wc -l), log $log"
   # libFuzzer stops itself after -max_total_time; the outer timeout is the backstop (a hang in a
   # single input is caught by -timeout before that).
   timeout --kill-after=10 $((seconds + 60)) "$binary" \
     -max_total_time="$seconds" -max_len="${max_len[$stage]}" -timeout=20 -rss_limit_mb=4096 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1
-  status=$?
+  local status=$?
+  local runs speed coverage slow
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   speed=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   coverage=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9]+[a-zA-Z]*')
@@ -62,7 +63,7 @@ for stage in element kernel geometry forest balance tessellate voronoi check io 
   slow=$(ls "$artifacts" | grep -c '^slow-unit-')
   [ "$slow" -gt 0 ] && echo "   note: $slow slow unit(s) kept in $artifacts (not a finding)"
   if [ "$status" -ne 0 ] || [ -n "$(ls -A "$artifacts" | grep -v '^slow-unit-')" ]; then
-    found=1
+    touch "$work/$stage/found"
     [ "$status" -ge 124 ] && [ "$status" -le 137 ] && echo "   the fuzzer did not stop in time (timeout status $status)"
     echo "   FINDING: artifacts in $artifacts:"
     ls -l "$artifacts" | sed 's/^/     /'
@@ -72,6 +73,22 @@ for stage in element kernel geometry forest balance tessellate voronoi check io 
       grep -v '^ *#[0-9]\+ 0x' | head -45 | sed 's/^/   | /'
     echo "   replay: $build_dir/fuzz/${stage}_fuzzer_replay $artifacts/<file>"
   fi
+}
+
+# Two harnesses at a time (METREE_FUZZ_JOBS), one per core; the reports are printed in stage order.
+jobs=${METREE_FUZZ_JOBS:-2}
+case $jobs in '' | *[!0-9]* | 0) usage ;; esac
+stages=(element kernel geometry forest balance tessellate voronoi check io solve)
+for stage in "${stages[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
+  mkdir -p "$work/$stage"
+  run_one "$stage" &
+done
+wait
+found=0
+for stage in "${stages[@]}"; do
+  cat "$work/$stage/report"
+  [ -e "$work/$stage/found" ] && found=1
 done
 
 if [ "$found" -ne 0 ]; then

@@ -138,7 +138,7 @@ struct Mirrored_meshes {
   std::function<Rational_point(const Rational_point&)> map;
 };
 
-Mirrored_meshes mirrored_meshes(const Pipeline_case& c, Cube_symmetry s) {
+Mirrored_meshes mirrored_meshes(const Pipeline_case& c, Cube_symmetry s, const Case_limits& limits = {}) {
   const Lattice_frame frame = spacing_frame(c.spacing, 0);
   Forest forest(c.shape.roots);
   const std::vector<Applied_request> requests = apply_steps(forest, c.steps, 3);
@@ -180,7 +180,8 @@ Mirrored_meshes mirrored_meshes(const Pipeline_case& c, Cube_symmetry s) {
   }
   const Lattice_frame image_frame(lines, 20);
 
-  Mirrored_meshes m{mesh_forest_case(std::move(forest), frame), mesh_forest_case(std::move(image), image_frame), {}};
+  Mirrored_meshes m{mesh_forest_case(std::move(forest), frame, {"r0", "r1"}, limits),
+                    mesh_forest_case(std::move(image), image_frame, {"r0", "r1"}, limits), {}};
   m.map = [s, length](const Rational_point& x) {
     Rational_point y;
     for (int i = 0; i < 3; ++i) {
@@ -224,12 +225,15 @@ std::set<std::pair<std::pair<Rational_point, std::uint32_t>, std::set<Rational_p
 // Invariance under the 48 cube symmetries: the image of a configuration (roots, refinements and grid
 // spacings mapped by the symmetry) gets the image mesh - the same points (Algorithm 3 names only
 // symmetric sets of points, docs/tessellate.md) and the same Delaunay cells. Only the cuts of
-// cospherical cells may differ: they follow the point numbering.
+// cospherical cells may differ: they follow the point numbering. Algorithm 3 runs twice per case, so
+// the cases stop at 5,000 points: one CI run spent 284 s here with the limit at 20,000, on the few cases
+// that reach it; in 300 cases of one seed the same cases settled under either limit (docs/tessellate.md).
 RC_GTEST_PROP(Tessellation, InvariantUnderTheCubeSymmetries, ()) {
   const Pipeline_case c = *pipeline_case(shallow_steps);
   const Cube_symmetry s = *cube_symmetry();
   RC_TAG(c.shape.shape);
-  const Mirrored_meshes m = mirrored_meshes(c, s);
+  const Mirrored_meshes m = mirrored_meshes(c, s, Case_limits{40, 5'000});
+  RC_TAG(m.original.limit_reached ? "limit reached" : m.original.mesh.points.size() < 1'000 ? "under 1,000 points" : "1,000 points or more");
   RC_ASSERT(m.original.limit_reached == m.image.limit_reached);
   RC_PRE(!m.original.limit_reached);
   std::set<Rational_point> mapped, image;
