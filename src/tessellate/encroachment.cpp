@@ -18,42 +18,21 @@ struct Ball {
   Rational squared_radius;
 };
 
-// The centre of the circle through three points that are not collinear, in their plane.
-Rational_point circumcentre(const Rational_point& a, const Rational_point& b, const Rational_point& c) {
-  const Rational_point ab = subtract(b, a), ac = subtract(c, a), n = cross(ab, ac);
-  const Rational_point p = cross(n, ab), q = cross(ac, n);
-  const Rational scale = 2 * dot(n, n);
-  Rational_point centre;
-  for (std::size_t i = 0; i < 3; ++i) centre[i] = a[i] + (dot(ac, ac) * p[i] + dot(ab, ab) * q[i]) / scale;
-  return centre;
-}
-
-// The centre of the sphere through four points that are not coplanar.
-Rational_point circumcentre(const Rational_point& a, const Rational_point& b, const Rational_point& c,
-                            const Rational_point& d) {
-  const Rational_point u = subtract(b, a), v = subtract(c, a), w = subtract(d, a);
-  const Rational_point vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
-  const Rational scale = 2 * dot(u, vw);
-  Rational_point centre;
-  for (std::size_t i = 0; i < 3; ++i) centre[i] = a[i] + (dot(u, u) * vw[i] + dot(v, v) * wu[i] + dot(w, w) * uv[i]) / scale;
-  return centre;
-}
-
 Ball face_ball(const Mesh& mesh, const std::vector<std::uint32_t>& face) {
-  const Rational_point centre = circumcentre(mesh.points[face[0]], mesh.points[face[1]], mesh.points[face[2]]);
-  return {centre, squared_distance(centre, mesh.points[face[0]])};
+  const Point_3 centre = CGAL::circumcenter(to_point_3(mesh.points[face[0]]), to_point_3(mesh.points[face[1]]),
+                                            to_point_3(mesh.points[face[2]]));
+  return {to_rational_point(centre), squared_distance(to_rational_point(centre), mesh.points[face[0]])};
 }
 
 // Every cell metree makes is cospherical: its sphere is the one through its first three vertices and
 // the first vertex off their plane.
 std::optional<Ball> cell_ball(const Mesh& mesh, const Cell& cell) {
-  const auto& p = mesh.points;
-  const auto& v = cell.vertices;
-  const Rational_point n = cross(subtract(p[v[1]], p[v[0]]), subtract(p[v[2]], p[v[0]]));
-  for (std::size_t k = 3; k < v.size(); ++k)
-    if (dot(n, subtract(p[v[k]], p[v[0]])) != 0) {
-      const Rational_point centre = circumcentre(p[v[0]], p[v[1]], p[v[2]], p[v[k]]);
-      return Ball{centre, squared_distance(centre, p[v[0]])};
+  std::vector<Point_3> p;
+  for (const std::uint32_t v : cell.vertices) p.push_back(to_point_3(mesh.points[v]));
+  for (std::size_t k = 3; k < p.size(); ++k)
+    if (!CGAL::coplanar(p[0], p[1], p[2], p[k])) {
+      const Rational_point centre = to_rational_point(CGAL::circumcenter(p[0], p[1], p[2], p[k]));
+      return Ball{centre, squared_distance(centre, mesh.points[cell.vertices[0]])};
     }
   return std::nullopt;
 }
