@@ -208,7 +208,8 @@ struct Smoothing_statistics {
 /// splittable, insert an edge midpoint that makes it so, else refine it across one axis if that makes
 /// all its children splittable, else insert all its edge midpoints if that makes it so, else refine it
 /// across its longest edge that does not deepen its tree, else across its longest edge } until a pass
-/// changes nothing (docs/tessellate.md). Each pass decides
+/// changes nothing and no boundary leaf's sphere holds another leaf's point across the outside of the
+/// domain (such a leaf is refined across its longest edge; docs/tessellate.md). Each pass decides
 /// for every leaf on the forest as it was at the start of the pass, so the result does not depend on
 /// the order of the leaves. \throws Limit_error naming max_loops, max_depth or max_points.
 Smoothing_statistics make_leaves_splittable(forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
