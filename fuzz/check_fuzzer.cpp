@@ -15,6 +15,10 @@
 //     in the same direction, hanging points (a point in a closed positive cell, not its vertex), the
 //     total volume;
 //   - Voronoi: the positive cells whose circumcentre is in no closed positive cell of their region.
+// Last, a decoded similarity moves the mutated mesh to another representation of its coordinates (the
+// predicates' 256-bit and 512-bit lattices, or rationals beyond any lattice), and the fast checkers'
+// report must equal the all-rational reference's (metree/check/reference.hpp) field for field, with one
+// thread and with two.
 //
 // Input layout (fuzz/README.md):
 //   byte 0   point count, 5..16
@@ -23,6 +27,8 @@
 //   byte     region count, 1..3; then one byte per Delaunay cell (in CGAL's order): its region
 //   then up to 4 mutations, each a selector byte (0 stop, 1 move a point, 2 swap two vertices of a cell,
 //   3 remove a cell, 4 duplicate a cell, 5 add a point, 6 set a cell's region) and its operand bytes.
+//   The last byte of the input (whatever else read it) also chooses the similarity, modulo 5: 0 none,
+//   1 decimals, 2 and 3 near the 256-bit and 512-bit bounds, 4 beyond any lattice.
 #include <CGAL/Delaunay_triangulation_3.h>
 
 #include <algorithm>
@@ -36,6 +42,7 @@
 
 #include "decode.h"
 #include "metree/check.hpp"
+#include "metree/check/reference.hpp"
 #include "metree/kernel/mesh.hpp"
 #include "metree/kernel/number.hpp"
 #include "metree/kernel/vector.hpp"
@@ -308,6 +315,34 @@ void check_voronoi(const Mesh& mesh) {
                     mesh_text(mesh) + "\noracle " + std::to_string(expected.size()) + ", checker " + std::to_string(actual.size()));
 }
 
+/// x -> s x + t keeps every sphere, plane and orientation while changing how the coordinates are stored.
+void move_to_representation(std::uint8_t choice, Mesh& mesh) {
+  const auto power = [](int e) {
+    Rational r = 1;
+    if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(e));
+    else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-e));
+    return r;
+  };
+  Rational scale = 1, shift = 0;
+  switch (choice % 5) {
+    case 1: scale = metree::make_rational(1, 1000), shift = metree::make_rational(12345, 100); break;
+    case 2: scale = power(33) + 7, shift = power(38) + 11; break;
+    case 3: scale = power(74) + Rational(mpz_class("6764664837495617895")), shift = power(80); break;
+    case 4: scale = power(-170) * 3, shift = 1; break;
+    default: return;
+  }
+  for (Rational_point& p : mesh.points)
+    for (Rational& x : p) x = x * scale + shift;
+}
+
+void check_fast_equals_reference(const Mesh& mesh) {
+  const check::Check_report reference = check::reference::check_mesh(mesh);
+  METREE_FUZZ_CHECK(check::check_mesh(mesh, {}, 1) == reference, "the fast checkers' report equals the reference's (one thread)",
+                    mesh_text(mesh));
+  METREE_FUZZ_CHECK(check::check_mesh(mesh, {}, 2) == reference, "the fast checkers' report equals the reference's (two threads)",
+                    mesh_text(mesh));
+}
+
 int run(const std::uint8_t* data, std::size_t size) {
   if (size > max_input_size) return -1;
   metree::fuzz::Byte_decoder in(data, size);
@@ -321,7 +356,8 @@ int run(const std::uint8_t* data, std::size_t size) {
     const bool hull = check::violates_theorem_4(mesh.points);
     METREE_FUZZ_CHECK(hull == !check::theorem_4_violations(mesh).ok(), "Theorem 4 on the hull equals Theorem 4 on the boundary faces",
                       mesh_text(mesh));
-    METREE_FUZZ_CHECK(hull == !check::voronoi_vertices_outside(mesh).ok(), "Theorem 4: a bad hull face iff a Voronoi vertex outside",
+    // Only this direction holds in 3-D (ERRATUM-THM4-3D in docs/theorems.md).
+    METREE_FUZZ_CHECK(!hull || !check::voronoi_vertices_outside(mesh).ok(), "Theorem 4: a bad hull face puts a Voronoi vertex outside",
                       mesh_text(mesh));
   }
   check_theorem_4(mesh);
@@ -333,6 +369,8 @@ int run(const std::uint8_t* data, std::size_t size) {
   check_theorem_4(mesh);
   check_conformity(mesh);
   check_voronoi(mesh);
+  move_to_representation(data[size - 1], mesh);
+  check_fast_equals_reference(mesh);
   return 0;
 }
 

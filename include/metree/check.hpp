@@ -4,8 +4,9 @@
 // (metree/kernel/mesh.hpp), never on the algorithms that make meshes, so that a bug in the mesher cannot
 // hide itself by being shared with its judge.
 //
-// Every decision is an exact predicate on rationals (CGAL's Simple_cartesian<mpq_class>): orientation,
-// coplanarity, side of a sphere. A report lists each violation with the cells, faces and points involved;
+// Every decision is an exact predicate: orientation, coplanarity, side of a sphere, filtered on doubles
+// and exact on the points' own lattice or rationals (metree/kernel/predicates.hpp). The simple all-rational
+// checkers stay beside them as the reference they are tested against (metree/check/reference.hpp). A report lists each violation with the cells, faces and points involved;
 // `describe` turns one into a sentence for `metree check`. Points on a sphere never count as inside:
 // cospherical vertex sets (bricks, prisms) are the normal case, not a degeneracy.
 //
@@ -28,6 +29,7 @@ namespace metree::check {
 struct Sphere {
   Rational_point centre;
   Rational squared_radius;
+  friend bool operator==(const Sphere&, const Sphere&) = default;
 };
 
 // --- Delaunay (Definition 3, Definition 4 (i)) -------------------------------------------------------
@@ -45,18 +47,20 @@ struct Delaunay_violation {
   /// |d^2 - r^2| / r^2 for the point's squared distance d^2 to the centre (0 for flat_cell): exact, so that
   /// `metree check --tolerance` can tell decimal round-off from real violations.
   Rational relative_size;
+  friend bool operator==(const Delaunay_violation&, const Delaunay_violation&) = default;
 };
 
 struct Delaunay_report {
   std::vector<Delaunay_violation> violations;
   bool ok() const { return violations.empty(); }
+  friend bool operator==(const Delaunay_report&, const Delaunay_report&) = default;
 };
 
 /// The sphere through the cell's vertices, or nothing when they are flat or not cospherical.
 std::optional<Sphere> circumsphere(const Mesh& mesh, std::uint32_t cell);
 
 /// Every cell's vertices on one sphere, and no point of the mesh (all of Mesh::points) strictly inside it.
-Delaunay_report delaunay_violations(const Mesh& mesh);
+Delaunay_report delaunay_violations(const Mesh& mesh, unsigned threads = 1);
 bool is_delaunay(const Mesh& mesh);
 
 // --- Theorem 4 on the boundary and interface faces (Definition 4 (ii), Theorem 8) ---------------------
@@ -74,6 +78,7 @@ struct Theorem_4_violation {
   std::optional<Face_ref> other_side;  ///< the neighbour across an interface face
   std::optional<std::uint32_t> point;
   Rational relative_size;  ///< as in Delaunay_violation
+  friend bool operator==(const Theorem_4_violation&, const Theorem_4_violation&) = default;
 };
 
 struct Theorem_4_report {
@@ -81,6 +86,7 @@ struct Theorem_4_report {
   std::size_t boundary_faces = 0;
   std::size_t interface_faces = 0;
   bool ok() const { return violations.empty(); }
+  friend bool operator==(const Theorem_4_report&, const Theorem_4_report&) = default;
 };
 
 /// The diametral sphere of a face: centred at the circumcentre of its vertices in their plane, through
@@ -90,7 +96,7 @@ std::optional<Sphere> diametral_sphere(const Mesh& mesh, Face_ref face);
 /// The faces of exactly one cell (boundary) and those shared by two cells of different regions, or
 /// declared with a non-zero marker in Mesh::surfaces (interface), whose diametral sphere holds a mesh
 /// point strictly inside.
-Theorem_4_report theorem_4_violations(const Mesh& mesh);
+Theorem_4_report theorem_4_violations(const Mesh& mesh, unsigned threads = 1);
 
 /// Theorem 4 for one point set S spanning 3-D space: the Delaunay polygons of S on each facet of its
 /// convex hull (for every facet, the maximal cocircular groups of S's points on it whose circle holds no
@@ -132,6 +138,7 @@ struct Conformity_violation {
   std::optional<std::uint32_t> declared_face;  ///< an index into Mesh::surfaces
   Rational expected;  ///< volume mismatches only
   Rational actual;
+  friend bool operator==(const Conformity_violation&, const Conformity_violation&) = default;
 };
 
 struct Conformity_options {
@@ -144,13 +151,14 @@ struct Conformity_report {
   std::map<std::uint32_t, Rational> region_volumes;  ///< exact sums of the signed cell volumes per region
   Rational total_volume;
   bool ok() const { return violations.empty(); }
+  friend bool operator==(const Conformity_report&, const Conformity_report&) = default;
 };
 
 /// The exact signed volume of a cell with planar faces (the divergence theorem over its outward faces);
 /// positive for a positively oriented cell.
 Rational signed_volume(const Mesh& mesh, std::uint32_t cell);
 
-Conformity_report conformity_violations(const Mesh& mesh, const Conformity_options& options = {});
+Conformity_report conformity_violations(const Mesh& mesh, const Conformity_options& options = {}, unsigned threads = 1);
 bool is_conforming(const Mesh& mesh, const Conformity_options& options = {});
 
 // --- Voronoi vertices outside their region (Definition 4 (ii)) ----------------------------------------
@@ -161,15 +169,17 @@ struct Voronoi_violation {
   std::uint32_t cell;
   Rational_point vertex;
   std::optional<std::uint32_t> found_in_cell;  ///< a cell of another region holding the vertex; none: outside the mesh
+  friend bool operator==(const Voronoi_violation&, const Voronoi_violation&) = default;
 };
 
 struct Voronoi_report {
   std::vector<Voronoi_violation> violations;
   std::size_t cells_without_circumsphere = 0;  ///< not judged here (delaunay_violations reports them)
   bool ok() const { return violations.empty(); }
+  friend bool operator==(const Voronoi_report&, const Voronoi_report&) = default;
 };
 
-Voronoi_report voronoi_vertices_outside(const Mesh& mesh);
+Voronoi_report voronoi_vertices_outside(const Mesh& mesh, unsigned threads = 1);
 
 // --- Box-method data (Section 4.5), to judge supplied edges.csv / volumes.csv -----------------------
 
@@ -208,9 +218,11 @@ struct Check_report {
   Voronoi_report voronoi;
   /// Admissible for the box method: conforming, Delaunay, Theorem 4 on every boundary and interface face.
   bool admissible() const { return conformity.ok() && delaunay.ok() && theorem_4.ok() && voronoi.ok(); }
+  friend bool operator==(const Check_report&, const Check_report&) = default;
 };
 
-Check_report check_mesh(const Mesh& mesh, const Conformity_options& options = {});
+/// `threads`: how many threads the checkers use (0: one per core); the report does not depend on it.
+Check_report check_mesh(const Mesh& mesh, const Conformity_options& options = {}, unsigned threads = 1);
 
 // --- Sentences for reports ----------------------------------------------------------------------------
 

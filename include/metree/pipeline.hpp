@@ -74,7 +74,8 @@ enum class Check_policy {
   always,
   never,
 };
-inline constexpr std::size_t automatic_check_max_points = 100'000;
+/// Far above what the mesher makes in an hour: the check is then a small share of a run (docs/performance.md).
+inline constexpr std::size_t automatic_check_max_points = 10'000'000;
 
 /// The file's [refinement] values that the command line may override (each absent: the file's).
 struct Refinement_overrides {
@@ -99,6 +100,8 @@ struct Mesh_options {
   /// Cut every pyramid, prism and hexahedron into tetrahedra (tessellate::cut_into_tetrahedra).
   bool tets_only = false;
   Check_policy check = Check_policy::automatic;
+  /// Threads of the checkers (0: one per core); the report does not depend on it.
+  unsigned check_threads = 0;
   /// A checked mesh that is not admissible is metree's own bug: Internal_error (require_admissible).
   /// false: the report is returned as it is, for a caller that prints it first.
   bool require_admissible = true;
@@ -216,6 +219,10 @@ struct Check_file_options {
   /// Sphere violations of relative size at most this are decimal round-off, not violations.
   std::optional<Rational> tolerance;
   std::optional<std::string> edges, volumes;  ///< edges.csv and volumes.csv to judge with the mesh
+  unsigned threads = 0;  ///< of the checkers (0: one per core); the report does not depend on it
+  /// The all-rational reference checkers (check/reference.hpp) instead of the fast ones: the same report,
+  /// slowly, for a second opinion.
+  bool reference = false;
 };
 
 struct Check_file_result {

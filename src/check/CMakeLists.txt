@@ -1,5 +1,11 @@
 # The checkers (docs/check.md): exact verdicts on plain mesh data, independent of the mesher: they use
-# only the kernel.
+# only the kernel. The fast checkers and, in reference/, the simple all-rational ones they are tested
+# against.
 metree_stage_library(check
-  SOURCES box_data.cpp box_tree.cpp conformity.cpp delaunay.cpp exact.cpp findings.cpp report.cpp theorem_4.cpp voronoi.cpp
+  SOURCES box_data.cpp conformity.cpp covered_faces.cpp delaunay.cpp enclosure_tree.cpp exact.cpp faces.cpp findings.cpp hull_theorem_4.cpp
+          mesh_geometry.cpp report.cpp theorem_4.cpp voronoi.cpp
+          reference/box_tree.cpp reference/check_mesh.cpp reference/conformity.cpp reference/delaunay.cpp
+          reference/theorem_4.cpp reference/voronoi.cpp
   USES kernel)
+find_package(Threads REQUIRED)
+target_link_libraries(metree_check PUBLIC Threads::Threads)

@@ -1,87 +1,32 @@
-// Conformity: the cells form one conforming, positively oriented complex. Local exact tests, each a
-// clear reason when it fails (docs/check.md):
-//  - every cell a strictly convex, positively oriented polyhedron with planar faces (Gmsh order);
-//  - no two points at the same place;
-//  - a vertex set that is a face of two cells is run through in opposite directions, and of no more;
-//  - no mesh point in a closed cell unless it is one of the cell's vertices (hanging nodes, T-junctions);
-//  - no two unmatched faces overlapping in one plane (a quadrilateral against two triangles);
-//  - the exact volumes sum to the expected domain and region volumes, when given.
+// Conformity, fast (docs/check.md): the per-cell tests (convex and positive, exact volumes) and the
+// hanging points run in parallel on the filtered predicates; the exact volume sums are integers on the
+// points' lattice. The face tests are shared with the reference (faces.cpp).
 #include <algorithm>
+#include <map>
 #include <numeric>
-#include <set>
 
-#include "box_tree.hpp"
-#include "exact.hpp"
+#include "mesh_geometry.hpp"
 #include "metree/kernel/errors.hpp"
+#include "parallel.hpp"
 
 namespace metree::check {
 
-Rational detail::signed_volume_of_valid(const Mesh& mesh, std::uint32_t cell) {
-  const Rational_point& o = detail::vertex(mesh, cell, 0);
-  Rational six_volume = 0;
-  for (const Local_face& face : cell_faces(mesh.cells[cell].type)) {
-    const Rational_point& a = detail::vertex(mesh, cell, face.vertices[0]);
-    for (std::size_t k = 1; k + 1 < face.size; ++k) {
-      const Rational_point& b = detail::vertex(mesh, cell, face.vertices[k]);
-      const Rational_point& c = detail::vertex(mesh, cell, face.vertices[k + 1]);
-      const Rational ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
-      const Rational bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
-      const Rational cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
-      six_volume += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
-    }
-  }
-  return six_volume / 6;
-}
-
-Rational signed_volume(const Mesh& mesh, std::uint32_t cell) {
-  validate_mesh(mesh);
-  if (cell >= mesh.cells.size()) throw Input_error("cell " + std::to_string(cell) + " out of range");
-  return detail::signed_volume_of_valid(mesh, cell);
-}
+namespace detail {
 
 namespace {
 
-using Point_2d = std::array<Rational, 2>;
-
-Conformity_violation violation(Conformity_problem problem) {
-  Conformity_violation v;
-  v.problem = problem;
-  return v;
-}
-
-bool has_repeated_vertex(const Cell& cell) {
-  std::vector<std::uint32_t> sorted = cell.vertices;
-  std::sort(sorted.begin(), sorted.end());
-  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-}
-
-bool has_non_planar_face(const Mesh& mesh, std::uint32_t cell) {
-  for (const Local_face& face : cell_faces(mesh.cells[cell].type))
-    if (face.size == 4 &&
-        !CGAL::coplanar(to_point_3(detail::vertex(mesh, cell, face.vertices[0])), to_point_3(detail::vertex(mesh, cell, face.vertices[1])),
-                        to_point_3(detail::vertex(mesh, cell, face.vertices[2])), to_point_3(detail::vertex(mesh, cell, face.vertices[3]))))
-      return true;
-  return false;
-}
-
-/// The cyclic vertex sequence rotated to start at its smallest vertex.
-std::vector<std::uint32_t> canonical_cycle(std::vector<std::uint32_t> cycle) {
-  std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
-  return cycle;
-}
-
-/// Two faces with one vertex set must run through it in opposite directions: B is A reversed.
-bool opposite_cycles(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
-  std::vector<std::uint32_t> reversed(b.rbegin(), b.rend());
-  return canonical_cycle(a) == canonical_cycle(reversed);
-}
-
-void check_duplicate_points(const Mesh& mesh, Conformity_report& report) {
-  std::vector<std::uint32_t> order(mesh.points.size());
+/// Lexicographic order of exact coordinates, ties by index: the order of the reference's stable sort.
+void check_duplicate_points(const Mesh_geometry& geometry, Conformity_report& report) {
+  std::vector<std::uint32_t> order(geometry.mesh.points.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return mesh.points[a] < mesh.points[b]; });
+  const auto compare = [&](std::uint32_t a, std::uint32_t b) {
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      if (const CGAL::Comparison_result c = geometry.points.compare(a, b, axis); c != CGAL::EQUAL) return c;
+    return CGAL::EQUAL;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return compare(a, b) == CGAL::SMALLER; });
   for (std::size_t i = 1; i < order.size(); ++i)
-    if (mesh.points[order[i]] == mesh.points[order[i - 1]]) {
+    if (compare(order[i], order[i - 1]) == CGAL::EQUAL) {
       Conformity_violation v = violation(Conformity_problem::duplicate_point);
       v.point = std::max(order[i], order[i - 1]);
       v.other_point = std::min(order[i], order[i - 1]);
@@ -89,202 +34,108 @@ void check_duplicate_points(const Mesh& mesh, Conformity_report& report) {
     }
 }
 
-/// Per cell: convex and positive, or the reason why not. Returns which cells are valid.
-std::vector<bool> check_cells(const Mesh& mesh, Conformity_report& report) {
-  std::vector<bool> valid(mesh.cells.size(), false);
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const Rational volume = detail::signed_volume_of_valid(mesh, c);
-    report.region_volumes[mesh.cells[c].region] += volume;
-    report.total_volume += volume;
-    if (!has_repeated_vertex(mesh.cells[c]) && detail::is_convex_positive(mesh, c)) {
-      valid[c] = true;
-      continue;
-    }
-    Conformity_problem problem = Conformity_problem::non_convex_cell;
-    if (has_repeated_vertex(mesh.cells[c]) || volume == 0) problem = Conformity_problem::flat_cell;
-    else if (volume < 0) problem = Conformity_problem::inverted_cell;
-    else if (has_non_planar_face(mesh, c)) problem = Conformity_problem::non_planar_face;
-    Conformity_violation v = violation(problem);
-    v.cells = {c};
-    v.actual = volume;
-    report.violations.push_back(v);
-  }
-  return valid;
-}
-
-void check_shared_faces(const Mesh& mesh, const std::vector<detail::Face_group>& groups, Conformity_report& report) {
-  for (const detail::Face_group& group : groups) {
-    if (group.faces.size() >= 3) {
-      Conformity_violation v = violation(Conformity_problem::face_shared_by_many);
-      for (const Face_ref& f : group.faces) v.cells.push_back(f.cell);
-      v.faces = group.faces;
-      report.violations.push_back(v);
-    } else if (group.faces.size() == 2 &&
-               !opposite_cycles(face_vertices(mesh, group.faces[0]), face_vertices(mesh, group.faces[1]))) {
-      Conformity_violation v = violation(Conformity_problem::face_orientation_mismatch);
-      v.cells = {group.faces[0].cell, group.faces[1].cell};
-      v.faces = group.faces;
-      report.violations.push_back(v);
-    }
-  }
-}
-
-void check_hanging_points(const Mesh& mesh, const std::vector<bool>& valid, Conformity_report& report) {
-  std::vector<detail::Box> boxes;
-  for (const Rational_point& p : mesh.points) boxes.push_back(detail::Box{p, p});
-  const detail::Box_tree points(std::move(boxes));
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    if (!valid[c]) continue;
-    const Cell& cell = mesh.cells[c];
-    std::vector<Rational_point> corners;
-    for (std::uint32_t v : cell.vertices) corners.push_back(mesh.points[v]);
-    const std::vector<Plane_3> planes = detail::outward_planes(mesh, c);
-    std::vector<std::uint32_t> found;
-    points.visit_box(detail::bounding_box(corners), [&](std::uint32_t p) {
-      if (std::find(cell.vertices.begin(), cell.vertices.end(), p) != cell.vertices.end()) return;
-      if (detail::side_of_convex(planes, to_point_3(mesh.points[p])) <= 0) found.push_back(p);
-    });
-    std::sort(found.begin(), found.end());
-    for (std::uint32_t p : found) {
-      Conformity_violation v = violation(Conformity_problem::hanging_point);
-      v.cells = {c};
-      v.point = p;
-      report.violations.push_back(v);
-    }
-  }
-}
-
-// --- partly covered faces: unmatched faces overlapping in one plane -----------------------------------
-
-struct Planar_face {
-  std::array<Rational, 4> plane;  // n . x = d, scaled so that the first non-zero component of n is 1
-  std::size_t dropped_axis;       // the projection to 2-D drops this axis (n's first non-zero component)
-  std::vector<Point_2d> polygon;  // counter-clockwise in the projection
-  Face_ref face;
-  Rational min_u, max_u, min_v, max_v;
+struct Cells_part {
+  std::vector<Conformity_violation> violations;
+  std::map<std::uint32_t, predicates::Point_set::Volume_sum> six_volumes;  // per region
 };
 
-Planar_face planar_face(const Mesh& mesh, Face_ref face) {
-  const std::vector<std::uint32_t> vertices = face_vertices(mesh, face);
-  const Vector_3 normal = CGAL::cross_product(to_point_3(mesh.points[vertices[1]]) - to_point_3(mesh.points[vertices[0]]),
-                                              to_point_3(mesh.points[vertices[2]]) - to_point_3(mesh.points[vertices[0]]));
-  Planar_face result;
-  result.face = face;
-  const std::array<Rational, 3> n{normal.x(), normal.y(), normal.z()};
-  result.dropped_axis = n[0] != 0 ? 0 : (n[1] != 0 ? 1 : 2);
-  const Rational scale = n[result.dropped_axis];
-  const Rational_point& a = mesh.points[vertices[0]];
-  result.plane = {n[0] / scale, n[1] / scale, n[2] / scale, (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / scale};
-  const std::size_t u = (result.dropped_axis + 1) % 3, v = (result.dropped_axis + 2) % 3;
-  for (std::uint32_t vertex : vertices) result.polygon.push_back({mesh.points[vertex][u], mesh.points[vertex][v]});
-  Rational twice_area = 0;
-  for (std::size_t i = 0; i < result.polygon.size(); ++i) {
-    const Point_2d& p = result.polygon[i];
-    const Point_2d& q = result.polygon[(i + 1) % result.polygon.size()];
-    twice_area += p[0] * q[1] - q[0] * p[1];
-  }
-  if (twice_area < 0) std::reverse(result.polygon.begin(), result.polygon.end());
-  result.min_u = result.max_u = result.polygon[0][0];
-  result.min_v = result.max_v = result.polygon[0][1];
-  for (const Point_2d& p : result.polygon) {
-    result.min_u = std::min(result.min_u, p[0]), result.max_u = std::max(result.max_u, p[0]);
-    result.min_v = std::min(result.min_v, p[1]), result.max_v = std::max(result.max_v, p[1]);
-  }
-  return result;
+/// The reference's classification of a cell that is not convex and positive (rare: rationals).
+Conformity_violation invalid_cell(const Mesh& mesh, std::uint32_t c) {
+  const Rational volume = signed_volume_of_valid(mesh, c);
+  Conformity_problem problem = Conformity_problem::non_convex_cell;
+  if (has_repeated_vertex(mesh.cells[c]) || volume == 0) problem = Conformity_problem::flat_cell;
+  else if (volume < 0) problem = Conformity_problem::inverted_cell;
+  else if (has_non_planar_face(mesh, c)) problem = Conformity_problem::non_planar_face;
+  Conformity_violation v = violation(problem);
+  v.cells = {c};
+  v.actual = volume;
+  return v;
 }
 
-/// Whether an edge of `a` separates `b`: all of b on the closed outer side of one of a's edges.
-bool separated_by_edge_of(const std::vector<Point_2d>& a, const std::vector<Point_2d>& b) {
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Point_2d& p = a[i];
-    const Point_2d& q = a[(i + 1) % a.size()];
-    const bool all_outside = std::all_of(b.begin(), b.end(), [&](const Point_2d& r) {
-      return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) <= 0;
-    });
-    if (all_outside) return true;
-  }
-  return false;
+/// Six times the signed volume of cell c by the divergence theorem over its faces, as
+/// signed_volume_of_valid computes it.
+void add_six_volume(const Mesh& mesh, std::uint32_t c, predicates::Point_set::Volume_sum& sum) {
+  const std::vector<std::uint32_t>& v = mesh.cells[c].vertices;
+  for (const Local_face& face : cell_faces(mesh.cells[c].type))
+    for (std::size_t k = 1; k + 1 < face.size; ++k) sum.add(v[0], v[face.vertices[0]], v[face.vertices[k]], v[face.vertices[k + 1]]);
 }
 
-/// Convex polygons' interiors meet iff no edge of either separates them (separating axis theorem).
-bool interiors_overlap(const Planar_face& a, const Planar_face& b) {
-  return !separated_by_edge_of(a.polygon, b.polygon) && !separated_by_edge_of(b.polygon, a.polygon);
-}
-
-void check_partly_covered_faces(const Mesh& mesh, const std::vector<detail::Face_group>& groups, const std::vector<bool>& valid,
-                                Conformity_report& report) {
-  std::vector<Planar_face> faces;
-  for (const detail::Face_group& group : groups)
-    if (group.faces.size() == 1 && valid[group.faces[0].cell]) faces.push_back(planar_face(mesh, group.faces[0]));
-  std::sort(faces.begin(), faces.end(), [](const Planar_face& a, const Planar_face& b) {
-    return a.plane != b.plane ? a.plane < b.plane : a.min_u < b.min_u;
-  });
-  for (std::size_t begin = 0; begin < faces.size();) {
-    std::size_t end = begin;
-    while (end < faces.size() && faces[end].plane == faces[begin].plane) ++end;
-    // Sweep along u within one plane: only faces whose u-intervals overlap (strictly) are compared.
-    for (std::size_t i = begin; i < end; ++i)
-      for (std::size_t j = i + 1; j < end && faces[j].min_u < faces[i].max_u; ++j) {
-        if (!(faces[j].min_v < faces[i].max_v && faces[i].min_v < faces[j].max_v)) continue;
-        if (!interiors_overlap(faces[i], faces[j])) continue;
-        Conformity_violation v = violation(Conformity_problem::partly_covered_face);
-        v.cells = {faces[i].face.cell, faces[j].face.cell};
-        v.faces = {faces[i].face, faces[j].face};
-        report.violations.push_back(v);
-      }
-    begin = end;
-  }
-}
-
-/// Every face the file declares (Mesh::surfaces) must be a face of a cell: otherwise the mesh does not
-/// keep a facet its own file says it keeps.
-void check_declared_faces(const Mesh& mesh, const std::vector<detail::Face_group>& groups, Conformity_report& report) {
-  std::set<std::vector<std::uint32_t>> faces;
-  for (const detail::Face_group& group : groups) faces.insert(group.sorted_vertices);
-  for (std::uint32_t f = 0; f < mesh.surfaces.size(); ++f) {
-    std::vector<std::uint32_t> sorted = mesh.surfaces[f].vertices;
-    std::sort(sorted.begin(), sorted.end());
-    if (faces.count(sorted)) continue;
-    Conformity_violation v = violation(Conformity_problem::missing_declared_face);
-    v.declared_face = f;
-    report.violations.push_back(v);
-  }
-}
-
-void check_volumes(const Conformity_options& options, Conformity_report& report) {
-  for (const auto& [region, expected] : options.region_volumes) {
-    const auto found = report.region_volumes.find(region);
-    const Rational actual = found == report.region_volumes.end() ? Rational(0) : found->second;
-    if (actual != expected) {
-      Conformity_violation v = violation(Conformity_problem::region_volume_mismatch);
-      v.region = region;
-      v.expected = expected;
-      v.actual = actual;
-      report.violations.push_back(v);
+/// Per cell: convex and positive, or the reason why not; the exact volume sums. Returns the valid cells.
+std::vector<bool> check_cells(const Mesh_geometry& geometry, Conformity_report& report) {
+  const Mesh& mesh = geometry.mesh;
+  std::vector<char> valid(mesh.cells.size(), 0);  // not vector<bool>: threads write neighbouring entries
+  std::vector<Cells_part> parts =
+      parallel_chunks<Cells_part>(mesh.cells.size(), geometry.threads, [&](std::size_t begin, std::size_t end) {
+        Cells_part part;
+        for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
+          auto found = part.six_volumes.find(mesh.cells[c].region);
+          if (found == part.six_volumes.end()) found = part.six_volumes.emplace(mesh.cells[c].region, geometry.points).first;
+          add_six_volume(mesh, c, found->second);
+          valid[c] = !has_repeated_vertex(mesh.cells[c]) && geometry.cells[c].convex;
+          if (!valid[c]) part.violations.push_back(invalid_cell(mesh, c));
+        }
+        return part;
+      });
+  std::map<std::uint32_t, predicates::Point_set::Volume_sum> six_volumes;
+  for (Cells_part& part : parts) {
+    report.violations.insert(report.violations.end(), part.violations.begin(), part.violations.end());
+    for (auto& [region, sum] : part.six_volumes) {
+      auto found = six_volumes.find(region);
+      if (found == six_volumes.end()) six_volumes.emplace(region, std::move(sum));
+      else found->second.add(sum);
     }
   }
-  if (options.domain_volume && report.total_volume != *options.domain_volume) {
-    Conformity_violation v = violation(Conformity_problem::domain_volume_mismatch);
-    v.expected = *options.domain_volume;
-    v.actual = report.total_volume;
-    report.violations.push_back(v);
+  for (const auto& [region, sum] : six_volumes) {
+    report.region_volumes[region] = sum.value() / 6;
+    report.total_volume += report.region_volumes[region];
   }
+  return std::vector<bool>(valid.begin(), valid.end());
+}
+
+std::vector<Conformity_violation> hanging_points_of(const Mesh_geometry& geometry, std::uint32_t c) {
+  const std::vector<std::uint32_t>& vertices = geometry.mesh.cells[c].vertices;
+  std::vector<std::uint32_t> hanging;
+  geometry.point_tree.visit_box(geometry.cell_box(c), [&](std::uint32_t p) {
+    if (std::find(vertices.begin(), vertices.end(), p) == vertices.end() && geometry.holds_point(c, p)) hanging.push_back(p);
+  });
+  std::sort(hanging.begin(), hanging.end());
+  std::vector<Conformity_violation> found;
+  for (std::uint32_t p : hanging) {
+    Conformity_violation v = violation(Conformity_problem::hanging_point);
+    v.cells = {c};
+    v.point = p;
+    found.push_back(v);
+  }
+  return found;
+}
+
+void check_hanging_points(const Mesh_geometry& geometry, const std::vector<bool>& valid, Conformity_report& report) {
+  const std::vector<Conformity_violation> found = parallel_concatenation<Conformity_violation>(
+      geometry.mesh.cells.size(), geometry.threads, [&](std::size_t c) {
+        return valid[c] ? hanging_points_of(geometry, static_cast<std::uint32_t>(c)) : std::vector<Conformity_violation>{};
+      });
+  report.violations.insert(report.violations.end(), found.begin(), found.end());
 }
 
 }  // namespace
 
-Conformity_report conformity_violations(const Mesh& mesh, const Conformity_options& options) {
-  validate_mesh(mesh);
+Conformity_report conformity_violations(const Mesh_geometry& geometry, const Conformity_options& options) {
   Conformity_report report;
-  check_duplicate_points(mesh, report);
-  const std::vector<bool> valid = check_cells(mesh, report);
-  const std::vector<detail::Face_group> groups = detail::group_faces(mesh);
-  check_shared_faces(mesh, groups, report);
-  check_hanging_points(mesh, valid, report);
-  check_partly_covered_faces(mesh, groups, valid, report);
-  check_declared_faces(mesh, groups, report);
+  check_duplicate_points(geometry, report);
+  const std::vector<bool> valid = check_cells(geometry, report);
+  check_shared_faces(geometry.mesh, geometry.faces, report);
+  check_hanging_points(geometry, valid, report);
+  check_partly_covered_faces(geometry, valid, report);
+  check_declared_faces(geometry.mesh, geometry.faces, report);
   check_volumes(options, report);
   return report;
+}
+
+}  // namespace detail
+
+Conformity_report conformity_violations(const Mesh& mesh, const Conformity_options& options, unsigned threads) {
+  validate_mesh(mesh);
+  return detail::conformity_violations(detail::Mesh_geometry(mesh, threads), options);
 }
 
 bool is_conforming(const Mesh& mesh, const Conformity_options& options) { return conformity_violations(mesh, options).ok(); }

@@ -1,77 +1,53 @@
-// Delaunay check (Definition 3, Definition 4 (i)): every cell's vertices on one sphere, and that sphere
-// empty - no mesh point strictly inside. The sphere is CGAL's exact Sphere_3 through the first four
-// vertices that span a tetrahedron; the other vertices must be on it (bounded_side == ON_BOUNDARY).
-// The global emptiness test asks an exact box hierarchy over the points for candidates in the ball.
-#include <CGAL/Sphere_3.h>
-
+// Delaunay check (Definition 3, Definition 4 (i)), fast: every cell's vertices on the sphere through its
+// first spanning tetrahedron, and no mesh point strictly inside it. Candidates come from the index of
+// doubles with a box that encloses the sphere; each is decided by the filtered in-sphere predicate. The
+// exact rational sphere is built only for a cell with a violation, for its relative sizes.
 #include <algorithm>
 
-#include "box_tree.hpp"
-#include "exact.hpp"
-#include "metree/kernel/errors.hpp"
+#include "mesh_geometry.hpp"
+#include "parallel.hpp"
 
 namespace metree::check {
 
 namespace detail {
 
-Cell_sphere cell_sphere(const Mesh& mesh, std::uint32_t cell) {
-  const auto span = detail::spanning_vertices(mesh, cell);
-  if (!span) return {std::nullopt, Delaunay_violation{Delaunay_problem::flat_cell, cell, std::nullopt, Rational(0)}};
-  const Kernel::Sphere_3 sphere(to_point_3(detail::vertex(mesh, cell, (*span)[0])), to_point_3(detail::vertex(mesh, cell, (*span)[1])),
-                                to_point_3(detail::vertex(mesh, cell, (*span)[2])), to_point_3(detail::vertex(mesh, cell, (*span)[3])));
-  const Rational_point centre = to_rational_point(sphere.center());
-  for (std::size_t v = 0; v < mesh.cells[cell].vertices.size(); ++v) {
-    const Point_3 p = to_point_3(detail::vertex(mesh, cell, v));
-    if (sphere.bounded_side(p) != CGAL::ON_BOUNDARY)
-      return {std::nullopt, Delaunay_violation{Delaunay_problem::not_cospherical, cell, mesh.cells[cell].vertices[v],
-                                               detail::relative_size(squared_distance(centre, detail::vertex(mesh, cell, v)),
-                                                                     sphere.squared_radius())}};
-  }
-  return {Sphere{centre, sphere.squared_radius()}, std::nullopt};
-}
-
-}  // namespace detail
-
 namespace {
 
-detail::Box_tree point_tree(const Mesh& mesh) {
-  std::vector<detail::Box> boxes;
-  boxes.reserve(mesh.points.size());
-  for (const Rational_point& p : mesh.points) boxes.push_back(detail::Box{p, p});
-  return detail::Box_tree(std::move(boxes));
+std::vector<Delaunay_violation> cell_violations(const Mesh_geometry& geometry, std::uint32_t c) {
+  const Cell_shape& shape = geometry.cells[c];
+  if (!shape.spans || !shape.cospherical) return {*cell_sphere(geometry.mesh, c).problem};
+  const std::vector<std::uint32_t>& vertices = geometry.mesh.cells[c].vertices;
+  std::vector<std::uint32_t> inside;
+  geometry.point_tree.visit_box(geometry.circumsphere_box(c), [&](std::uint32_t p) {
+    // The cell's vertices are on the sphere: the strict test never counts them.
+    if (std::find(vertices.begin(), vertices.end(), p) != vertices.end()) return;
+    const auto [a, b, d, e] = shape.span;
+    if (static_cast<int>(geometry.points.side_of_oriented_sphere(a, b, d, e, p)) == shape.orientation) inside.push_back(p);
+  });
+  if (inside.empty()) return {};
+  std::sort(inside.begin(), inside.end());
+  const Sphere sphere = geometry.exact_circumsphere(c);
+  std::vector<Delaunay_violation> violations;
+  for (std::uint32_t p : inside)
+    violations.push_back(Delaunay_violation{Delaunay_problem::point_inside, c, p,
+                                            relative_size(squared_distance(sphere.centre, geometry.mesh.points[p]), sphere.squared_radius)});
+  return violations;
 }
 
 }  // namespace
 
-std::optional<Sphere> circumsphere(const Mesh& mesh, std::uint32_t cell) {
-  validate_mesh(mesh);
-  if (cell >= mesh.cells.size()) throw Input_error("cell " + std::to_string(cell) + " out of range");
-  return detail::cell_sphere(mesh, cell).sphere;
+Delaunay_report delaunay_violations(const Mesh_geometry& geometry) {
+  Delaunay_report report;
+  report.violations = parallel_concatenation<Delaunay_violation>(
+      geometry.mesh.cells.size(), geometry.threads, [&](std::size_t c) { return cell_violations(geometry, static_cast<std::uint32_t>(c)); });
+  return report;
 }
 
-Delaunay_report delaunay_violations(const Mesh& mesh) {
+}  // namespace detail
+
+Delaunay_report delaunay_violations(const Mesh& mesh, unsigned threads) {
   validate_mesh(mesh);
-  Delaunay_report report;
-  const detail::Box_tree points = point_tree(mesh);
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const detail::Cell_sphere found = detail::cell_sphere(mesh, c);
-    if (found.problem) {
-      report.violations.push_back(*found.problem);
-      continue;
-    }
-    const Sphere& sphere = *found.sphere;
-    std::vector<std::uint32_t> inside;
-    points.visit_ball(sphere.centre, sphere.squared_radius, [&](std::uint32_t p) {
-      // The vertices are on the sphere, so the strict test never counts them.
-      if (squared_distance(sphere.centre, mesh.points[p]) < sphere.squared_radius) inside.push_back(p);
-    });
-    std::sort(inside.begin(), inside.end());  // reports do not depend on the tree's visiting order
-    for (std::uint32_t p : inside)
-      report.violations.push_back(Delaunay_violation{
-          Delaunay_problem::point_inside, c, p,
-          detail::relative_size(squared_distance(sphere.centre, mesh.points[p]), sphere.squared_radius)});
-  }
-  return report;
+  return detail::delaunay_violations(detail::Mesh_geometry(mesh, threads));
 }
 
 bool is_delaunay(const Mesh& mesh) { return delaunay_violations(mesh).ok(); }

@@ -2,6 +2,8 @@
 // grouping of faces by vertex set.
 #include "exact.hpp"
 
+#include <CGAL/Sphere_3.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -70,31 +72,49 @@ int side_of_convex(const std::vector<Plane_3>& planes, const Point_3& p) {
   return side;
 }
 
+std::array<std::uint32_t, 4> face_key(std::span<const std::uint32_t> vertices) {
+  std::array<std::uint32_t, 4> key;
+  key.fill(std::numeric_limits<std::uint32_t>::max());
+  std::copy(vertices.begin(), vertices.end(), key.begin());
+  // Insertion sort of three or four vertices (std::sort here trips gcc's -Warray-bounds).
+  for (std::size_t i = 1; i < vertices.size(); ++i)
+    for (std::size_t j = i; j > 0 && key[j - 1] > key[j]; --j) std::swap(key[j - 1], key[j]);
+  return key;
+}
+
+Face_cycle face_cycle(const Mesh& mesh, Face_ref face) {
+  const Cell& cell = mesh.cells[face.cell];
+  const Local_face& local = cell_faces(cell.type)[face.local_face];
+  Face_cycle cycle;
+  for (std::size_t i = 0; i < local.size; ++i) cycle.push_back(cell.vertices[local.vertices[i]]);
+  return cycle;
+}
+
 std::vector<Face_group> group_faces(const Mesh& mesh) {
   struct Entry {
     std::array<std::uint32_t, 4> key;  // sorted vertices, padded with the largest index
     Face_ref face;
   };
   std::vector<Entry> entries;
+  entries.reserve(mesh.cells.size() * 4);
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
     const auto faces = cell_faces(mesh.cells[c].type);
     for (std::size_t f = 0; f < faces.size(); ++f) {
-      Entry entry{{std::numeric_limits<std::uint32_t>::max(), std::numeric_limits<std::uint32_t>::max(),
-                   std::numeric_limits<std::uint32_t>::max(), std::numeric_limits<std::uint32_t>::max()},
-                  Face_ref{c, static_cast<std::uint8_t>(f)}};
-      std::vector<std::uint32_t> sorted;
-      for (std::size_t i = 0; i < faces[f].size; ++i) sorted.push_back(mesh.cells[c].vertices[faces[f].vertices[i]]);
-      std::sort(sorted.begin(), sorted.end());
-      std::copy(sorted.begin(), sorted.end(), entry.key.begin());
-      entries.push_back(entry);
+      std::array<std::uint32_t, 4> vertices{};
+      for (std::size_t i = 0; i < faces[f].size; ++i) vertices[i] = mesh.cells[c].vertices[faces[f].vertices[i]];
+      entries.push_back(Entry{face_key(std::span(vertices.data(), faces[f].size)), Face_ref{c, static_cast<std::uint8_t>(f)}});
     }
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return a.key != b.key ? a.key < b.key : (a.face.cell != b.face.cell ? a.face.cell < b.face.cell : a.face.local_face < b.face.local_face);
   });
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i) distinct += i == 0 || entries[i].key != entries[i - 1].key;
   std::vector<Face_group> groups;
+  groups.reserve(distinct);  // Face_group copies when it moves: no reallocation
   for (std::size_t i = 0; i < entries.size();) {
     Face_group group;
+    group.key = entries[i].key;
     for (std::uint32_t v : entries[i].key)
       if (v != std::numeric_limits<std::uint32_t>::max()) group.sorted_vertices.push_back(v);
     std::size_t j = i;
@@ -105,8 +125,108 @@ std::vector<Face_group> group_faces(const Mesh& mesh) {
   return groups;
 }
 
+Cell_sphere cell_sphere(const Mesh& mesh, std::uint32_t cell) {
+  const auto span = spanning_vertices(mesh, cell);
+  if (!span) return {std::nullopt, Delaunay_violation{Delaunay_problem::flat_cell, cell, std::nullopt, Rational(0)}};
+  const Kernel::Sphere_3 sphere(to_point_3(vertex(mesh, cell, (*span)[0])), to_point_3(vertex(mesh, cell, (*span)[1])),
+                                to_point_3(vertex(mesh, cell, (*span)[2])), to_point_3(vertex(mesh, cell, (*span)[3])));
+  const Rational_point centre = to_rational_point(sphere.center());
+  for (std::size_t v = 0; v < mesh.cells[cell].vertices.size(); ++v) {
+    const Point_3 p = to_point_3(vertex(mesh, cell, v));
+    if (sphere.bounded_side(p) != CGAL::ON_BOUNDARY)
+      return {std::nullopt, Delaunay_violation{Delaunay_problem::not_cospherical, cell, mesh.cells[cell].vertices[v],
+                                               relative_size(squared_distance(centre, vertex(mesh, cell, v)),
+                                                                     sphere.squared_radius())}};
+  }
+  return {Sphere{centre, sphere.squared_radius()}, std::nullopt};
+}
+
+
+Face_sphere face_sphere(const Mesh& mesh, Face_ref face) {
+  const std::vector<std::uint32_t> vertices = face_vertices(mesh, face);
+  const Point_3 a = to_point_3(mesh.points[vertices[0]]);
+  const Point_3 b = to_point_3(mesh.points[vertices[1]]);
+  const Point_3 c = to_point_3(mesh.points[vertices[2]]);
+  if (CGAL::collinear(a, b, c)) {
+    Face_sphere result;
+    result.problem = vertices.size() == 3 ? Theorem_4_problem::flat_face : Theorem_4_problem::not_concyclic;
+    return result;
+  }
+  const Rational_point centre = to_rational_point(CGAL::circumcenter(a, b, c));
+  const Rational squared_radius = squared_distance(centre, mesh.points[vertices[0]]);
+  if (vertices.size() == 4) {
+    const Point_3 d = to_point_3(mesh.points[vertices[3]]);
+    const Rational d2 = squared_distance(centre, mesh.points[vertices[3]]);
+    if (!CGAL::coplanar(a, b, c, d) || d2 != squared_radius) {
+      Face_sphere result;
+      result.problem = Theorem_4_problem::not_concyclic;
+      result.point = vertices[3];
+      result.relative_size = detail::relative_size(d2, squared_radius);
+      return result;
+    }
+  }
+  Face_sphere result;
+  result.sphere = Sphere{centre, squared_radius};
+  return result;
+}
+
+bool has_repeated_vertex(const Cell& cell) {
+  std::vector<std::uint32_t> sorted = cell.vertices;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+bool has_non_planar_face(const Mesh& mesh, std::uint32_t cell) {
+  for (const Local_face& face : cell_faces(mesh.cells[cell].type))
+    if (face.size == 4 &&
+        !CGAL::coplanar(to_point_3(detail::vertex(mesh, cell, face.vertices[0])), to_point_3(detail::vertex(mesh, cell, face.vertices[1])),
+                        to_point_3(detail::vertex(mesh, cell, face.vertices[2])), to_point_3(detail::vertex(mesh, cell, face.vertices[3]))))
+      return true;
+  return false;
+}
+
 std::string point_text(const Mesh& mesh, std::uint32_t point) {
   return "point " + std::to_string(point) + " " + to_exact_string(mesh.points[point]);
 }
 
 }  // namespace metree::check::detail
+
+namespace metree::check {
+
+Rational detail::signed_volume_of_valid(const Mesh& mesh, std::uint32_t cell) {
+  const Rational_point& o = detail::vertex(mesh, cell, 0);
+  Rational six_volume = 0;
+  for (const Local_face& face : cell_faces(mesh.cells[cell].type)) {
+    const Rational_point& a = detail::vertex(mesh, cell, face.vertices[0]);
+    for (std::size_t k = 1; k + 1 < face.size; ++k) {
+      const Rational_point& b = detail::vertex(mesh, cell, face.vertices[k]);
+      const Rational_point& c = detail::vertex(mesh, cell, face.vertices[k + 1]);
+      const Rational ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
+      const Rational bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
+      const Rational cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
+      six_volume += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+    }
+  }
+  return six_volume / 6;
+}
+
+Rational signed_volume(const Mesh& mesh, std::uint32_t cell) {
+  validate_mesh(mesh);
+  if (cell >= mesh.cells.size()) throw Input_error("cell " + std::to_string(cell) + " out of range");
+  return detail::signed_volume_of_valid(mesh, cell);
+}
+
+std::optional<Sphere> circumsphere(const Mesh& mesh, std::uint32_t cell) {
+  validate_mesh(mesh);
+  if (cell >= mesh.cells.size()) throw Input_error("cell " + std::to_string(cell) + " out of range");
+  return detail::cell_sphere(mesh, cell).sphere;
+}
+
+std::optional<Sphere> diametral_sphere(const Mesh& mesh, Face_ref face) {
+  validate_mesh(mesh);
+  if (face.cell >= mesh.cells.size() || face.local_face >= cell_faces(mesh.cells[face.cell].type).size())
+    throw Input_error("face " + std::to_string(face.local_face) + " of cell " + std::to_string(face.cell) + " does not exist");
+  return detail::face_sphere(mesh, face).sphere;
+}
+
+}  // namespace metree::check

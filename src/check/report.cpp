@@ -1,16 +1,18 @@
 // check_mesh, which runs every checker, and the sentences `metree check` prints for each violation.
 #include <sstream>
 
-#include "exact.hpp"
+#include "mesh_geometry.hpp"
 
 namespace metree::check {
 
-Check_report check_mesh(const Mesh& mesh, const Conformity_options& options) {
+Check_report check_mesh(const Mesh& mesh, const Conformity_options& options, unsigned threads) {
+  validate_mesh(mesh);
+  const detail::Mesh_geometry geometry(mesh, threads);
   Check_report report;
-  report.conformity = conformity_violations(mesh, options);
-  report.delaunay = delaunay_violations(mesh);
-  report.theorem_4 = theorem_4_violations(mesh);
-  report.voronoi = voronoi_vertices_outside(mesh);
+  report.conformity = detail::conformity_violations(geometry, options);
+  report.delaunay = detail::delaunay_violations(geometry);
+  report.theorem_4 = detail::theorem_4_violations(geometry);
+  report.voronoi = detail::voronoi_vertices_outside(geometry);
   return report;
 }
 

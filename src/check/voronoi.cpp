@@ -1,50 +1,78 @@
-// Voronoi vertices outside their region. For a Delaunay mesh the Voronoi vertices are the cells'
-// circumcentres; the box method integrates each region's control volumes over that region's cells, so a
-// cell's circumcentre must lie in the closed union of the cells of its own region (Definition 4 (ii) per
-// region polyhedron). Located exactly: the cell itself first (the common case), then every valid convex
-// cell whose bounding box holds the centre, found through the exact box hierarchy.
+// Voronoi vertices outside their region, fast: a cell's circumcentre is located first in the cell itself,
+// then in the convex cells whose enclosures meet a box holding the centre, each decided by the filtered
+// orientation of the circumcentre against the cell's face planes. The exact centre is built only for a
+// violation, to report it.
 #include <algorithm>
 
-#include "box_tree.hpp"
-#include "exact.hpp"
+#include "mesh_geometry.hpp"
+#include "parallel.hpp"
 
 namespace metree::check {
 
-Voronoi_report voronoi_vertices_outside(const Mesh& mesh) {
-  validate_mesh(mesh);
-  Voronoi_report report;
-  std::vector<bool> convex(mesh.cells.size());
-  std::vector<detail::Box> boxes;
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    convex[c] = detail::is_convex_positive(mesh, c);
-    std::vector<Rational_point> corners;
-    for (std::uint32_t v : mesh.cells[c].vertices) corners.push_back(mesh.points[v]);
-    boxes.push_back(detail::bounding_box(corners));
-  }
-  const detail::Box_tree cells(std::move(boxes));
+namespace detail {
 
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const detail::Cell_sphere sphere = detail::cell_sphere(mesh, c);
-    if (!sphere.sphere) {
-      ++report.cells_without_circumsphere;
-      continue;
-    }
-    const Rational_point& centre = sphere.sphere->centre;
-    const Point_3 point = to_point_3(centre);
-    if (convex[c] && detail::side_of_convex(detail::outward_planes(mesh, c), point) <= 0) continue;
-    std::vector<std::uint32_t> holders;  // convex cells holding the centre
-    cells.visit_point(centre, [&](std::uint32_t d) {
-      if (convex[d] && detail::side_of_convex(detail::outward_planes(mesh, d), point) <= 0) holders.push_back(d);
-    });
-    std::sort(holders.begin(), holders.end());
-    const bool in_region = std::any_of(holders.begin(), holders.end(),
-                                       [&](std::uint32_t d) { return mesh.cells[d].region == mesh.cells[c].region; });
-    if (in_region) continue;
-    Voronoi_violation v{c, centre, std::nullopt};
-    if (!holders.empty()) v.found_in_cell = holders.front();
-    report.violations.push_back(v);
+namespace {
+
+struct Voronoi_part {
+  std::vector<Voronoi_violation> violations;
+  std::size_t cells_without_circumsphere = 0;
+};
+
+std::vector<predicates::Box> cell_boxes(const Mesh_geometry& geometry) {
+  std::vector<predicates::Box> boxes;
+  boxes.reserve(geometry.mesh.cells.size());
+  for (std::uint32_t c = 0; c < geometry.mesh.cells.size(); ++c) boxes.push_back(geometry.cell_box(c));
+  return boxes;
+}
+
+/// Nothing when the circumcentre of c lies in a closed cell of its region; otherwise the violation.
+std::optional<Voronoi_violation> outside(const Mesh_geometry& geometry, const Enclosure_tree& cells, std::uint32_t c) {
+  const Cell_shape& shape = geometry.cells[c];
+  const predicates::Circumcentre centre(geometry.points, shape.span);
+  if (shape.convex && geometry.holds_circumcentre(c, centre)) return std::nullopt;
+  std::vector<std::uint32_t> holders;
+  cells.visit_box(geometry.circumcentre_box(c, centre), [&](std::uint32_t d) {
+    if (geometry.cells[d].convex && geometry.holds_circumcentre(d, centre)) holders.push_back(d);
+  });
+  std::sort(holders.begin(), holders.end());
+  const Mesh& mesh = geometry.mesh;
+  if (std::any_of(holders.begin(), holders.end(), [&](std::uint32_t d) { return mesh.cells[d].region == mesh.cells[c].region; }))
+    return std::nullopt;
+  Voronoi_violation v{c, geometry.points.circumcentre(shape.span), std::nullopt};
+  if (!holders.empty()) v.found_in_cell = holders.front();
+  return v;
+}
+
+}  // namespace
+
+Voronoi_report voronoi_vertices_outside(const Mesh_geometry& geometry) {
+  const Enclosure_tree cells(cell_boxes(geometry));
+  const std::vector<Voronoi_part> parts = parallel_chunks<Voronoi_part>(
+      geometry.mesh.cells.size(), geometry.threads, [&](std::size_t begin, std::size_t end) {
+        Voronoi_part part;
+        for (std::size_t c = begin; c < end; ++c) {
+          const Cell_shape& shape = geometry.cells[c];
+          if (!shape.spans || !shape.cospherical) {
+            ++part.cells_without_circumsphere;
+            continue;
+          }
+          if (auto v = outside(geometry, cells, static_cast<std::uint32_t>(c))) part.violations.push_back(std::move(*v));
+        }
+        return part;
+      });
+  Voronoi_report report;
+  for (const Voronoi_part& part : parts) {
+    report.violations.insert(report.violations.end(), part.violations.begin(), part.violations.end());
+    report.cells_without_circumsphere += part.cells_without_circumsphere;
   }
   return report;
+}
+
+}  // namespace detail
+
+Voronoi_report voronoi_vertices_outside(const Mesh& mesh, unsigned threads) {
+  validate_mesh(mesh);
+  return detail::voronoi_vertices_outside(detail::Mesh_geometry(mesh, threads));
 }
 
 }  // namespace metree::check

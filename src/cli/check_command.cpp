@@ -152,6 +152,8 @@ int run_check(const Check_options& options) {
   check_options.tolerance = parse_tolerance(options.tolerance);
   check_options.edges = options.edges;
   check_options.volumes = options.volumes;
+  check_options.threads = options.threads;
+  check_options.reference = options.reference;
   const pipeline::Check_file_result result = pipeline::check_mesh_file(check_options);
   if (options.json) print_json(options.mesh, result);
   else print_text(options.mesh, result, options.quiet);

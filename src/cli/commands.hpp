@@ -30,6 +30,7 @@ struct Pipeline_command_options {
   std::size_t max_smoothing_loops = tessellate::default_max_smoothing_loops;
   bool check = false, no_check = false;  // --check, --no-check; neither: pipeline::Check_policy::automatic
   bool no_smoothing = false;             // refine --no-smoothing
+  unsigned threads = 0;                  // of the checkers; 0: one per core
   bool quiet = false;
   bool json = false;
 };
@@ -43,6 +44,8 @@ struct Check_options {
   std::string mesh;
   std::optional<std::string> tolerance;       // exact decimal or p/q
   std::optional<std::string> edges, volumes;  // the box-method CSVs
+  unsigned threads = 0;                       // 0: one per core
+  bool reference = false;                     // the all-rational reference checkers
   bool json = false;
   bool quiet = false;
 };

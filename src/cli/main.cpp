@@ -75,6 +75,9 @@ void add_pipeline_options(CLI::App& command, metree::cli::Pipeline_command_optio
                    "run the exact global checkers on the mesh (the default when it has fewer than " +
                        std::to_string(metree::pipeline::automatic_check_max_points) + " points)");
   command.add_flag("--no-check", options.no_check, "do not run the global checkers")->excludes("--check");
+  command.add_option("--threads", options.threads, "threads of the checkers (0: one per core); the results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 1024u));
   command.add_flag("--quiet,-q", options.quiet, "no progress on the terminal");
   command.add_flag("--json", options.json, "print the summary as JSON");
 }
@@ -136,6 +139,11 @@ void add_check_and_solve(CLI::App& app, Command_line& c) {
                       "sphere violations of relative size at most this (exact decimal or p/q) are round-off, not violations");
   c.check->add_option("--edges", check.edges, "edges.csv (i,j,region,coupling,coupling_exact): report negative couplings");
   c.check->add_option("--volumes", check.volumes, "volumes.csv (i,region,volume,volume_exact): box volumes per region against the cells'");
+  c.check->add_option("--threads", check.threads, "threads of the checkers (0: one per core); the report does not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 1024u));
+  c.check->add_flag("--reference", check.reference,
+                    "use the slow all-rational reference checkers instead of the fast ones: the same report, a second opinion");
   c.check->add_flag("--json", check.json, "print the report as JSON");
   c.check->add_flag("--quiet,-q", check.quiet, "print only the verdict");
 

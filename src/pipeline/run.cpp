@@ -126,7 +126,7 @@ void check(Mesh_result& r, const Lattice_frame& frame, const Mesh_options& optio
   if (progress.update)
     progress.update("check: " + count(r.mesh->points.size(), "points") + ", " + count(r.mesh->cells.size(), "cells"));
   detail::Stopwatch clock;
-  r.report = check::check_mesh(*r.mesh, expected_volumes(r.forest, frame));
+  r.report = check::check_mesh(*r.mesh, expected_volumes(r.forest, frame), options.check_threads);
   r.seconds.check = clock.lap();
   if (options.require_admissible) require_admissible(*r.mesh, *r.report);
   report_done(progress, Stage::check, "check: " + verdict_text(*r.report), r.seconds.check);

@@ -80,3 +80,11 @@ foreach(case IN ITEMS "regions|-pq1.2AaY|keep|theorem 4 (interface): point insid
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tetgen_verdict.cmake)
   set_tests_properties(io.clients.tetgen.${name} PROPERTIES LABELS io)
 endforeach()
+
+# The fast checkers against the reference on a real client's mesh: TetGen -pqAa of the pyramid device
+# (about 5,000 tetrahedra, decimals of 16 digits: the 512-bit lattice path, with interface violations),
+# judged with 1 and 2 threads and with --reference; the three JSON reports must be byte for byte equal.
+add_test(NAME io.clients.tetgen.fast_equals_reference
+         COMMAND ${CMAKE_COMMAND} -DTETGEN=${METREE_TETGEN} -DMETREE=$<TARGET_FILE:metree_cli> -DPOLY=${PROJECT_SOURCE_DIR}/examples/pyramid.poly
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/tetgen-fast-reference -P ${CMAKE_CURRENT_SOURCE_DIR}/tetgen_fast_reference.cmake)
+set_tests_properties(io.clients.tetgen.fast_equals_reference PROPERTIES LABELS "io;check")
