@@ -110,15 +110,24 @@ Box box_of_sphere(const Sphere& sphere, bool centre_only) {
   return box;
 }
 
+/// The face groups need only the cells' vertex lists: with more than one thread they are sorted while
+/// the cell shapes and the index are computed.
+std::future<std::vector<Face_group>> start_grouping(const Mesh& mesh, unsigned threads) {
+  const auto policy = thread_count(threads) > 1 ? std::launch::async : std::launch::deferred;
+  return std::async(policy, [&mesh] { return group_faces(mesh); });
+}
+
 }  // namespace
 
-Mesh_geometry::Mesh_geometry(const Mesh& mesh_, unsigned threads_)
+Mesh_geometry::Mesh_geometry(const Mesh& mesh_, unsigned threads_) : Mesh_geometry(mesh_, threads_, start_grouping(mesh_, threads_)) {}
+
+Mesh_geometry::Mesh_geometry(const Mesh& mesh_, unsigned threads_, std::future<std::vector<Face_group>> grouping)
     : mesh(mesh_),
       threads(threads_),
       points(mesh_.points),
       cells(cell_shapes(mesh_, points, threads_)),
       point_tree(point_boxes(points)),
-      faces(group_faces(mesh_)) {}
+      faces(grouping.get()) {}
 
 Sphere Mesh_geometry::exact_circumsphere(std::uint32_t c) const {
   Sphere sphere{points.circumcentre(cells[c].span), 0};

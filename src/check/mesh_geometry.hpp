@@ -3,6 +3,7 @@
 // exact predicates, an index over them, the faces grouped by vertex set, and per cell its spanning
 // tetrahedron, whether its vertices are cospherical and whether it is convex and positive.
 #include <cstdint>
+#include <future>
 #include <optional>
 #include <vector>
 
@@ -46,6 +47,9 @@ class Mesh_geometry {
   bool holds_point(std::uint32_t c, std::uint32_t p) const;
   /// Whether the circumcentre lies in the closed convex cell c (\pre cells[c].convex).
   bool holds_circumcentre(std::uint32_t c, const predicates::Circumcentre& centre) const;
+
+ private:
+  Mesh_geometry(const Mesh& mesh, unsigned threads, std::future<std::vector<Face_group>> grouping);
 };
 
 /// The reference's check_partly_covered_faces on the filtered predicates (covered_faces.cpp).

@@ -433,6 +433,7 @@ Point_set::Volume_sum::Volume_sum(Volume_sum&&) noexcept = default;
 Point_set::Volume_sum& Point_set::Volume_sum::operator=(Volume_sum&&) noexcept = default;
 
 void Point_set::Volume_sum::add(std::uint32_t o, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  if (o == a || o == b || o == c || a == b || a == c || b == c) return;  // a repeated point: exactly zero
   const std::array<std::uint32_t, 4> t{o, a, b, c};
   if (set_->path_ == Exact_path::rational) {
     std::array<Vec<Rational>, 4> x;
