@@ -26,13 +26,15 @@ inline rc::Gen<std::vector<Rational_point>> spanning_point_set(int min_count, in
     // Coordinates at full size: inRange shrinks towards its lower bound with the size, and at size 0
     // there would be only one point to choose.
     const auto coordinate = rc::gen::resize(100, rc::gen::inRange(-bound, bound + 1));
+    // A bounded number of draws: while RapidCheck shrinks a failing case, the draws can repeat one point
+    // for ever, and an unbounded loop would hang the test instead of reporting it.
     std::set<Rational_point> points;
-    while (points.size() < count) {
+    for (std::size_t draw = 0; draw < 20 * count && points.size() < count; ++draw) {
       const long x = *coordinate, y = *coordinate, z = *coordinate;
       points.insert({make_rational(x, denominator), make_rational(y, denominator), make_rational(z, denominator)});
     }
     std::vector<Rational_point> result(points.begin(), points.end());
-    RC_PRE(affine_dimension(result) == 3);
+    RC_PRE(result.size() == count && affine_dimension(result) == 3);
     // Shuffled, so that the triangulation's insertion order (and its choice among degenerate
     // triangulations) varies too.
     auto state = static_cast<std::uint32_t>(*rc::gen::arbitrary<int>());
