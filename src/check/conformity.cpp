@@ -1,6 +1,7 @@
 // Conformity, fast (docs/check.md): the per-cell tests (convex and positive, exact volumes) and the
 // hanging points run in parallel on the filtered predicates; the exact volume sums are integers on the
-// points' lattice. The face tests are shared with the reference (faces.cpp).
+// points' lattice; the partly covered faces in covered_faces.cpp. The tests on vertex sets are shared
+// with the reference (faces.cpp).
 #include <algorithm>
 #include <map>
 #include <numeric>

@@ -1,5 +1,5 @@
-// Partly covered faces, fast: the reference's sweep (faces.cpp) with every comparison and every 2-D
-// orientation taken by the filtered predicates on the faces' own vertices. Only the plane of each face,
+// Partly covered faces, fast: the reference's sweep (reference/conformity.cpp) with every comparison
+// and every 2-D orientation taken by the filtered predicates on the faces' own vertices. Only the plane of each face,
 // which groups them, is computed in rationals, so the faces are grouped and ordered exactly as the
 // reference orders them and the violations come out in the same order.
 #include <algorithm>

@@ -91,11 +91,8 @@ bool has_repeated_vertex(const Cell& cell);
 /// A quadrilateral face whose vertices are not coplanar.
 bool has_non_planar_face(const Mesh& mesh, std::uint32_t cell);
 
-// The conformity tests on faces and volumes, shared by the fast checker and the reference (faces.cpp).
+// The conformity tests on vertex sets and volumes, shared by the fast checker and the reference (faces.cpp).
 void check_shared_faces(const Mesh& mesh, const std::vector<Face_group>& groups, Conformity_report& report);
-/// `valid`: the cells that passed the convexity test; only their unmatched faces are compared.
-void check_partly_covered_faces(const Mesh& mesh, const std::vector<Face_group>& groups, const std::vector<bool>& valid,
-                                Conformity_report& report);
 void check_declared_faces(const Mesh& mesh, const std::vector<Face_group>& groups, Conformity_report& report);
 void check_volumes(const Conformity_options& options, Conformity_report& report);
 

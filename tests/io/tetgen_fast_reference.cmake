@@ -1,16 +1,7 @@
 # Runs TETGEN -pqAa0.001 on POLY in DIR, then METREE check --json on its mesh three ways: --threads 1,
 # --threads 2 and --reference. The reports must be identical (the mesh is not admissible: status 1 each).
-if(NOT TETGEN)
-  message(FATAL_ERROR "tetgen not found (scripts/setup.sh installs it)")
-endif()
-file(REMOVE_RECURSE ${DIR})
-file(MAKE_DIRECTORY ${DIR})
-file(COPY ${POLY} DESTINATION ${DIR})
-get_filename_component(stem ${POLY} NAME_WE)
-execute_process(COMMAND ${TETGEN} -pqAa0.001 -Q ${stem}.poly WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status OUTPUT_QUIET ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "tetgen failed (${status}): ${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/tetgen_run.cmake)
+metree_run_tetgen(-pqAa0.001 -Q)
 # Each report in a variable of its own: a JSON text may hold semicolons, which a CMake list would split.
 foreach(run IN ITEMS "one_thread|--threads|1" "two_threads|--threads|2" "reference|--reference")
   string(REPLACE "|" ";" fields "${run}")

@@ -1,0 +1,16 @@
+# Included by the TetGen client scripts: runs TETGEN with the given switches on a fresh copy of POLY in
+# DIR and sets `stem` (the .poly's name without extension; TetGen writes stem.1.node, stem.1.ele, ...).
+function(metree_run_tetgen)
+  if(NOT TETGEN)
+    message(FATAL_ERROR "tetgen not found (scripts/setup.sh installs it)")
+  endif()
+  file(REMOVE_RECURSE ${DIR})
+  file(MAKE_DIRECTORY ${DIR})
+  file(COPY ${POLY} DESTINATION ${DIR})
+  get_filename_component(name ${POLY} NAME_WE)
+  execute_process(COMMAND ${TETGEN} ${ARGN} ${name}.poly WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "tetgen failed (${status}):\n${out}\n${err}")
+  endif()
+  set(stem ${name} PARENT_SCOPE)
+endfunction()
