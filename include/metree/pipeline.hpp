@@ -100,8 +100,9 @@ struct Mesh_options {
   /// Cut every pyramid, prism and hexahedron into tetrahedra (tessellate::cut_into_tetrahedra).
   bool tets_only = false;
   Check_policy check = Check_policy::automatic;
-  /// Threads of the checkers (0: one per core); the report does not depend on it.
-  unsigned check_threads = 0;
+  /// Threads of the stages that work in parallel (Algorithm 3's per-leaf work, the checkers); 0: one
+  /// per core. Nothing the pipeline returns or writes depends on it.
+  unsigned threads = 0;
   /// A checked mesh that is not admissible is metree's own bug: Internal_error (require_admissible).
   /// false: the report is returned as it is, for a caller that prints it first.
   bool require_admissible = true;

@@ -20,7 +20,6 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "metree/forest/forest.hpp"
@@ -146,6 +145,17 @@ Leaf_key leaf_key(const forest::Forest& forest, const Lattice_frame& frame, fore
 /// point table; Algorithm 3 asks it of the children a refinement would make).
 Leaf_key element_key(const element::Element& element, const Lattice_frame& frame,
                      const std::function<bool(const Lattice_point&)>& is_point);
+/// leaf_key of every one of `leaves`, in their order, on `threads` threads (0: one per core).
+std::vector<Leaf_key> leaf_keys(const forest::Forest& forest, const Lattice_frame& frame,
+                                const std::vector<forest::Node_index>& leaves, unsigned threads = 1);
+/// Leaf_key::half_extents of an element: its physical half-extents scaled to coprime positive integers.
+/// \throws Limit_error when they need more than 50 bits.
+std::array<std::int64_t, 3> extent_ratios(const element::Element& element, const Lattice_frame& frame);
+namespace reference {
+/// extent_ratios in rational arithmetic throughout, for any span (extent_ratios takes 128-bit integers
+/// when the element lies in one grid interval per axis).
+std::array<std::int64_t, 3> extent_ratios(const element::Element& element, const Lattice_frame& frame);
+}  // namespace reference
 
 /// Every edge of every leaf's hull polygons (Leaf_tessellation::hull_edges, in lattice points), for
 /// the face-to-face test: a segment across a leaf's face - between two of its points on one face, not
@@ -156,6 +166,10 @@ Leaf_key element_key(const element::Element& element, const Lattice_frame& frame
 class Leaf_edge_table {
  public:
   Leaf_edge_table(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache);
+  /// The same, given leaf_keys(forest, frame, leaves) for leaves = forest.leaves(), built on `threads`
+  /// threads (0: one per core); the table does not depend on their number.
+  Leaf_edge_table(const forest::Forest& forest, const std::vector<forest::Node_index>& leaves,
+                  const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads = 1);
   bool contains(const Lattice_point& a, const Lattice_point& b) const;
   /// Where two leaf edges cross: the common midpoint, not a point of the table, of two non-parallel
   /// leaf edges (two neighbours split a common face region across different axes, a "+" of edges with
@@ -167,10 +181,8 @@ class Leaf_edge_table {
                                                           const Leaf_tessellation& t) const;
 
  private:
-  struct Hash {
-    std::size_t operator()(const std::pair<Lattice_point, Lattice_point>& e) const noexcept;
-  };
-  std::unordered_set<std::pair<Lattice_point, Lattice_point>, Hash> edges_;
+  const forest::Forest* forest_;
+  std::vector<std::uint64_t> edges_;  // point numbers, (smaller << 32) | larger; sorted, unique
   std::vector<Lattice_point> crossings_;
 };
 
@@ -185,6 +197,13 @@ struct Smoothing_options {
   /// no point insertion and no refinement within that depth helps, and never beyond this.
   int max_depth = default_max_depth;
   std::uint64_t max_points = forest::default_max_points;
+  /// After the first pass, decide only the leaves whose key changed or that share a point with a leaf
+  /// that is new or whose key changed (smoothing.cpp argues that the others would ask for nothing), and
+  /// those that asked for something. false: every leaf in every pass, the reference; the forest is the same.
+  bool incremental = true;
+  /// Threads for the per-leaf work of each pass (keys, the edge table); 0: one per core. The forest does
+  /// not depend on it.
+  unsigned threads = 0;
   std::function<void(const struct Smoothing_statistics&)> progress;
 };
 
@@ -198,7 +217,7 @@ struct Smoothing_statistics {
   std::size_t deeper_refinements = 0;  // of those, refinements past the tree's depth before smoothing
   std::size_t boundary_refinements = 0;  // of those, leaves whose sphere reached another leaf's point across the boundary
   std::size_t balance_splits = 0;      // splits made by the 1-irregular step inside the loop
-  std::size_t leaf_decisions = 0;      // leaves whose key was looked up
+  std::size_t leaf_decisions = 0;      // leaves decided (rules 1 to 5), over all passes
   double added_percent() const {
     return points_before == 0 ? 0.0 : 100.0 * static_cast<double>(points_added) / static_cast<double>(points_before);
   }

@@ -7,5 +7,3 @@ metree_stage_library(check
           reference/box_tree.cpp reference/check_mesh.cpp reference/conformity.cpp reference/delaunay.cpp
           reference/theorem_4.cpp reference/voronoi.cpp
   USES kernel)
-find_package(Threads REQUIRED)
-target_link_libraries(metree_check PUBLIC Threads::Threads)

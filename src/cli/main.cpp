@@ -75,7 +75,7 @@ void add_pipeline_options(CLI::App& command, metree::cli::Pipeline_command_optio
                    "run the exact global checkers on the mesh (the default when it has fewer than " +
                        std::to_string(metree::pipeline::automatic_check_max_points) + " points)");
   command.add_flag("--no-check", options.no_check, "do not run the global checkers")->excludes("--check");
-  command.add_option("--threads", options.threads, "threads of the checkers (0: one per core); the results do not depend on it")
+  command.add_option("--threads", options.threads, "threads of Algorithm 3's per-leaf work and of the checkers (0: one per core); the output does not depend on it")
       ->capture_default_str()
       ->check(CLI::Range(0u, 1024u));
   command.add_flag("--quiet,-q", options.quiet, "no progress on the terminal");

@@ -74,7 +74,7 @@ pipeline::Pipeline_options to_pipeline_options(const Pipeline_command_options& o
   options.mesh.balance = o.balance;
   options.mesh.max_smoothing_loops = o.max_smoothing_loops;
   options.mesh.smoothing = !o.no_smoothing;
-  options.mesh.check_threads = o.threads;
+  options.mesh.threads = o.threads;
   options.mesh.check = o.check ? pipeline::Check_policy::always : o.no_check ? pipeline::Check_policy::never : pipeline::Check_policy::automatic;
   if (!o.quiet && isatty(STDERR_FILENO) == 1) options.progress = terminal_progress();
   return options;

@@ -62,7 +62,25 @@ Lattice_frame::Lattice_frame(std::array<std::vector<Rational>, 3> lines, int max
                           std::to_string(i) + ": " + to_exact_string(l[i - 1]) + " then " + to_exact_string(l[i]));
     // Every lattice coordinate of the grid, the last line included, must fit 64 bits.
     checked_mul(static_cast<Lattice_coordinate>(l.size() - 1), Lattice_coordinate{1} << max_depth, "tensor grid");
+    auto& widths = widths_[static_cast<std::size_t>(axis)];
+    for (std::size_t i = 1; i < l.size(); ++i) {
+      const Rational w = l[i] - l[i - 1];  // canonical: reduced, positive denominator
+      if (w.get_num().fits_slong_p() && w.get_den().fits_slong_p())
+        widths.push_back(Width{w.get_num().get_si(), w.get_den().get_si()});
+      else
+        widths.emplace_back();
+    }
   }
+}
+
+std::optional<Lattice_frame::Width> Lattice_frame::interval_width(int axis, Lattice_coordinate lo, Lattice_coordinate hi) const {
+  const auto& widths = widths_[static_cast<std::size_t>(axis)];
+  const Lattice_coordinate unit = Lattice_coordinate{1} << max_depth_;
+  if (lo < 0 || hi <= lo) return std::nullopt;
+  const Lattice_coordinate interval = lo / unit;
+  // hi may be the interval's upper line, which belongs to the next interval's index.
+  if ((hi - 1) / unit != interval || static_cast<std::size_t>(interval) >= widths.size()) return std::nullopt;
+  return widths[static_cast<std::size_t>(interval)];
 }
 
 Lattice_coordinate Lattice_frame::coordinate(int axis, std::int64_t index, std::int64_t offset) const {

@@ -83,6 +83,7 @@ void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& lim
   smoothing.max_loops = options.max_smoothing_loops;
   smoothing.max_depth = limits.max_depth;
   smoothing.max_points = limits.max_points;
+  smoothing.threads = options.threads;
   const auto line = [&r](const tessellate::Smoothing_statistics& s, const std::string& loops) {
     return "smoothing: " + loops + ", " + count(s.points_inserted, "points inserted") + ", " + count(s.refinements, "refinements") +
            ", " + count(r.forest.point_count(), "points");
@@ -126,7 +127,7 @@ void check(Mesh_result& r, const Lattice_frame& frame, const Mesh_options& optio
   if (progress.update)
     progress.update("check: " + count(r.mesh->points.size(), "points") + ", " + count(r.mesh->cells.size(), "cells"));
   detail::Stopwatch clock;
-  r.report = check::check_mesh(*r.mesh, expected_volumes(r.forest, frame), options.check_threads);
+  r.report = check::check_mesh(*r.mesh, expected_volumes(r.forest, frame), options.threads);
   r.seconds.check = clock.lap();
   if (options.require_admissible) require_admissible(*r.mesh, *r.report);
   report_done(progress, Stage::check, "check: " + verdict_text(*r.report), r.seconds.check);

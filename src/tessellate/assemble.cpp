@@ -22,13 +22,16 @@ Mesh detail::assemble_leaves(const Forest& forest, const Lattice_frame& frame, T
   }
   Tessellation_counts local;
   std::vector<bool> used(forest.point_count(), false);
-  const Leaf_edge_table edges(forest, frame, cache);
+  const auto leaves = forest.leaves();
+  const auto keys = leaf_keys(forest, frame, leaves);
+  const Leaf_edge_table edges(forest, leaves, keys, cache);
   if (!edges.crossings().empty())
     throw Internal_error("tessellate: the leaf edges cross at " + to_string(edges.crossings().front()) +
                          ", which is no point (Algorithm 3 did not run?)");
-  for (const auto leaf : forest.leaves()) {
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const Node_index leaf = leaves[i];
     const Forest_node& node = forest.node(leaf);
-    const Leaf_key key = leaf_key(forest, frame, leaf);
+    const Leaf_key& key = keys[i];
     const Leaf_tessellation& t = cache.get(key);
     ++local.leaves;
     local.leaves_not_well_shaped += !t.well_shaped();

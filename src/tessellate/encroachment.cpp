@@ -3,76 +3,69 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstdint>
 #include <optional>
 
-#include "metree/kernel/vector.hpp"
+#include "metree/kernel/predicates.hpp"
 
 namespace metree::tessellate::detail {
 using forest::Node_index;
 
 namespace {
 
-struct Ball {
-  Rational_point centre;
-  Rational squared_radius;
-};
+using predicates::Box;
+using predicates::Point_set;
 
-Ball face_ball(const Mesh& mesh, const std::vector<std::uint32_t>& face) {
-  const Point_3 centre = CGAL::circumcenter(to_point_3(mesh.points[face[0]]), to_point_3(mesh.points[face[1]]),
-                                            to_point_3(mesh.points[face[2]]));
-  return {to_rational_point(centre), squared_distance(to_rational_point(centre), mesh.points[face[0]])};
-}
-
-// Every cell metree makes is cospherical: its sphere is the one through its first three vertices and
-// the first vertex off their plane.
-std::optional<Ball> cell_ball(const Mesh& mesh, const Cell& cell) {
-  std::vector<Point_3> p;
-  for (const std::uint32_t v : cell.vertices) p.push_back(to_point_3(mesh.points[v]));
-  for (std::size_t k = 3; k < p.size(); ++k)
-    if (!CGAL::coplanar(p[0], p[1], p[2], p[k])) {
-      const Rational_point centre = to_rational_point(CGAL::circumcenter(p[0], p[1], p[2], p[k]));
-      return Ball{centre, squared_distance(centre, mesh.points[cell.vertices[0]])};
-    }
-  return std::nullopt;
-}
-
-// The mesh points in a uniform grid of buckets (about one point per bucket), by their doubles, to
-// preselect the points near a ball; the decision is exact.
+// The mesh points in a uniform grid of buckets (about one point per bucket) by the low corners of their
+// exact enclosures, to preselect the points that may lie in a box; the decisions are exact predicates.
+// A point exactly inside a box Q has its low corner in [Q.lo - w, Q.hi], w the widest enclosure, and the
+// bucket of a double is monotone in it, so no point of Q is ever missed.
 class Point_index {
  public:
-  explicit Point_index(const Mesh& mesh) : mesh_(mesh) {
-    std::vector<std::array<double, 3>> at;
-    for (const Rational_point& p : mesh.points) at.push_back({p[0].get_d(), p[1].get_d(), p[2].get_d()});
-    lo_ = hi_ = at.empty() ? std::array<double, 3>{} : at.front();
-    for (const auto& q : at)
-      for (std::size_t k = 0; k < 3; ++k) lo_[k] = std::min(lo_[k], q[k]), hi_[k] = std::max(hi_[k], q[k]);
-    const double cells_per_axis = std::max(1.0, std::ceil(std::cbrt(static_cast<double>(at.size()))));
+  explicit Point_index(const Point_set& set) {
+    for (std::uint32_t i = 0; i < set.size(); ++i) {
+      const Box& e = set.enclosure(i);
+      for (std::size_t k = 0; k < 3; ++k) {
+        lo_[k] = i == 0 ? e.lo[k] : std::min(lo_[k], e.lo[k]);
+        hi_[k] = i == 0 ? e.lo[k] : std::max(hi_[k], e.lo[k]);
+        widest_[k] = std::max(widest_[k], e.hi[k] - e.lo[k]);
+      }
+    }
+    const double cells_per_axis = std::max(1.0, std::ceil(std::cbrt(static_cast<double>(set.size()))));
     for (std::size_t k = 0; k < 3; ++k) {
       size_[k] = std::max((hi_[k] - lo_[k]) / cells_per_axis, 1e-300);
       count_[k] = static_cast<std::int64_t>(cells_per_axis);
     }
-    buckets_.resize(static_cast<std::size_t>(count_[0] * count_[1] * count_[2]));
-    for (std::uint32_t i = 0; i < at.size(); ++i) {
+    // Counting sort into one flat array: bucket b holds points_[start_[b] .. start_[b + 1]).
+    std::vector<std::size_t> of(set.size());
+    start_.assign(static_cast<std::size_t>(count_[0] * count_[1] * count_[2]) + 1, 0);
+    for (std::uint32_t i = 0; i < set.size(); ++i) {
       std::array<std::int64_t, 3> b{};
-      for (std::size_t k = 0; k < 3; ++k) b[k] = bucket(k, at[i][k]);
-      buckets_[flat(b)].push_back(i);
+      for (std::size_t k = 0; k < 3; ++k) b[k] = bucket(k, set.enclosure(i).lo[k]);
+      of[i] = flat(b);
+      ++start_[of[i] + 1];
     }
+    for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+    points_.resize(set.size());
+    std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
+    for (std::uint32_t i = 0; i < set.size(); ++i) points_[next[of[i]]++] = i;
   }
 
-  bool holds_a_point_strictly_inside(const Ball& ball) const {
-    std::array<double, 3> c{};
-    for (std::size_t k = 0; k < 3; ++k) c[k] = ball.centre[k].get_d();
-    const double r = std::sqrt(ball.squared_radius.get_d());
-    // The doubles are off by a relative 1e-15 at most; the margin only widens the preselection.
-    const double reach = r + 1e-9 * (1.0 + std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + r);
+  /// Whether `inside` holds for a point that may lie in the box q (every point when there is no box).
+  template <class Inside>
+  bool any_in(const std::optional<Box>& q, const Inside& inside) const {
     std::array<std::int64_t, 3> first{}, last{};
-    for (std::size_t k = 0; k < 3; ++k) first[k] = bucket(k, c[k] - reach), last[k] = bucket(k, c[k] + reach);
+    for (std::size_t k = 0; k < 3; ++k) {
+      first[k] = q ? bucket(k, std::nextafter(q->lo[k] - widest_[k], -HUGE_VAL)) : 0;
+      last[k] = q ? bucket(k, q->hi[k]) : count_[k] - 1;
+    }
     for (std::int64_t i = first[0]; i <= last[0]; ++i)
       for (std::int64_t j = first[1]; j <= last[1]; ++j)
-        for (std::int64_t k = first[2]; k <= last[2]; ++k)
-          for (const std::uint32_t p : buckets_[flat({i, j, k})])
-            if (squared_distance(ball.centre, mesh_.points[p]) < ball.squared_radius) return true;
+        for (std::int64_t k = first[2]; k <= last[2]; ++k) {
+          const std::size_t b = flat({i, j, k});
+          for (std::size_t n = start_[b]; n < start_[b + 1]; ++n)
+            if (inside(points_[n])) return true;
+        }
     return false;
   }
 
@@ -85,43 +78,82 @@ class Point_index {
     return static_cast<std::size_t>((b[2] * count_[1] + b[1]) * count_[0] + b[0]);
   }
 
-  const Mesh& mesh_;
-  std::array<double, 3> lo_{}, hi_{}, size_{};
+  std::array<double, 3> lo_{}, hi_{}, size_{}, widest_{};
   std::array<std::int64_t, 3> count_{};
-  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::vector<std::size_t> start_;
+  std::vector<std::uint32_t> points_;
 };
 
-// The faces of exactly one cell.
+// Whether a mesh point lies strictly inside the diametral sphere of the face's first three vertices.
+bool face_sphere_encroached(const Point_set& set, const Point_index& index, const std::vector<std::uint32_t>& face) {
+  const std::uint32_t a = face[0], b = face[1], c = face[2];
+  return index.any_in(set.diametral_sphere_box(a, b, c), [&](std::uint32_t e) {
+    // a, b, c lie on the sphere; skipping them saves the exact path that a zero takes.
+    return e != a && e != b && e != c &&
+           set.side_of_diametral_sphere(a, b, c, e) == CGAL::ON_BOUNDED_SIDE;
+  });
+}
+
+// Whether a mesh point lies strictly inside the cell's sphere. Every cell metree makes is cospherical:
+// its sphere is the one through its first three vertices and the first vertex off their plane.
+bool cell_sphere_encroached(const Point_set& set, const Point_index& index, const Cell& cell) {
+  const auto& v = cell.vertices;
+  for (std::size_t k = 3; k < v.size(); ++k) {
+    const CGAL::Orientation o = set.orientation(v[0], v[1], v[2], v[k]);
+    if (o == CGAL::COPLANAR) continue;
+    const std::array<std::uint32_t, 4> t{v[0], v[1], v[2], v[k]};
+    return index.any_in(set.circumsphere_box(t), [&](std::uint32_t e) {
+      return std::find(t.begin(), t.end(), e) == t.end() &&
+             set.side_of_oriented_sphere(t[0], t[1], t[2], t[3], e) * o == CGAL::ON_POSITIVE_SIDE;
+    });
+  }
+  return false;
+}
+
+// The faces of exactly one cell, in the order of their sorted vertex sets.
 std::vector<Face_ref> boundary_faces(const Mesh& mesh) {
-  std::map<std::vector<std::uint32_t>, std::pair<Face_ref, int>> seen;
+  struct Entry {
+    std::array<std::uint32_t, 4> key;  // sorted vertices, a triangle's padded with the largest value
+    Face_ref face;
+  };
+  std::vector<Entry> entries;
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c)
     for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
-      std::vector<std::uint32_t> key = face_vertices(mesh, Face_ref{c, f});
-      std::sort(key.begin(), key.end());
-      auto [it, inserted] = seen.try_emplace(std::move(key), Face_ref{c, f}, 0);
-      ++it->second.second;
+      const std::vector<std::uint32_t> v = face_vertices(mesh, Face_ref{c, f});
+      Entry e{{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX}, Face_ref{c, f}};
+      for (std::size_t i = 0; i < v.size(); ++i) {  // insertion sort (gcc 12 warns falsely on std::sort here)
+        std::size_t j = i;
+        for (; j > 0 && e.key[j - 1] > v[i]; --j) e.key[j] = e.key[j - 1];
+        e.key[j] = v[i];
+      }
+      entries.push_back(e);
     }
+  // Stable: of a face met twice, neither copy is kept; of one met once, the one there is.
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
   std::vector<Face_ref> faces;
-  for (const auto& [key, entry] : seen)
-    if (entry.second == 1) faces.push_back(entry.first);
+  for (std::size_t i = 0; i < entries.size();) {
+    std::size_t j = i;
+    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
+    if (j - i == 1) faces.push_back(entries[i].face);
+    i = j;
+  }
   return faces;
 }
 
 }  // namespace
 
 std::vector<Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh, const std::vector<Node_index>& cell_leaf) {
-  const Point_index points(mesh);
+  const Point_set set(mesh.points);
+  const Point_index index(set);
   std::vector<Node_index> encroached, boundary_leaves;
   for (const Face_ref& face : boundary_faces(mesh)) {
     boundary_leaves.push_back(cell_leaf[face.cell]);
-    if (points.holds_a_point_strictly_inside(face_ball(mesh, face_vertices(mesh, face))))
-      encroached.push_back(cell_leaf[face.cell]);
+    if (face_sphere_encroached(set, index, face_vertices(mesh, face))) encroached.push_back(cell_leaf[face.cell]);
   }
   std::sort(boundary_leaves.begin(), boundary_leaves.end());
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
     if (!std::binary_search(boundary_leaves.begin(), boundary_leaves.end(), cell_leaf[c])) continue;
-    const std::optional<Ball> ball = cell_ball(mesh, mesh.cells[c]);
-    if (ball && points.holds_a_point_strictly_inside(*ball)) encroached.push_back(cell_leaf[c]);
+    if (cell_sphere_encroached(set, index, mesh.cells[c])) encroached.push_back(cell_leaf[c]);
   }
   std::sort(encroached.begin(), encroached.end());
   encroached.erase(std::unique(encroached.begin(), encroached.end()), encroached.end());

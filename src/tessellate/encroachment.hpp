@@ -18,8 +18,8 @@ namespace metree::tessellate::detail {
 /// The leaves (sorted, once each) that own a boundary face (a face of exactly one cell) whose diametral
 /// sphere holds a mesh point strictly inside, or a cell whose circumsphere does - looked at on the cells
 /// of leaves with a boundary face, where Theorem 8's argument does not reach. cell_leaf[c] is the leaf
-/// of mesh.cells[c]. Exact: a double bounding box only preselects the points, with a margin far above
-/// the doubles' rounding; the decision is a rational comparison.
+/// of mesh.cells[c]. Exact: boxes of doubles that enclose the spheres only preselect the points; each
+/// decision is one of the kernel's exact predicates (include/metree/kernel/predicates.hpp).
 std::vector<forest::Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh,
                                                                       const std::vector<forest::Node_index>& cell_leaf);
 

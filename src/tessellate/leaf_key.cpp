@@ -4,10 +4,13 @@
 #include <numeric>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "metree/element/element.hpp"
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/parallel.hpp"
 #include "metree/tessellate.hpp"
+#include "leaf_positions.hpp"
 
 namespace metree::tessellate {
 using element::all_element_types;
@@ -167,62 +170,12 @@ std::uint32_t edge_midpoint_positions(Element_type type, int orientation) {
   return tables().edge_midpoints[static_cast<std::size_t>(type)][static_cast<std::size_t>(orientation)];
 }
 
+const std::vector<std::array<Leaf_position, 2>>& detail::across_face_pairs(Element_type type, int orientation) {
+  return tables().across[static_cast<std::size_t>(type)][static_cast<std::size_t>(orientation)];
+}
+
 std::uint32_t face_centre_positions(Element_type type, int orientation) {
   return tables().face_centres[static_cast<std::size_t>(type)][static_cast<std::size_t>(orientation)];
-}
-
-std::size_t Leaf_edge_table::Hash::operator()(const std::pair<Lattice_point, Lattice_point>& e) const noexcept {
-  const Lattice_point_hash h;
-  return h(e.first) * 31 + h(e.second);
-}
-
-Leaf_edge_table::Leaf_edge_table(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache) {
-  // Midpoints of leaf edges that are no points, with the edges' primitive directions: where two
-  // non-parallel leaf edges have the same one, they cross there.
-  std::map<Lattice_point, std::set<std::array<Lattice_coordinate, 3>>> open_midpoints;
-  for (const auto leaf : forest.leaves()) {
-    const Element& e = forest.node(leaf).element;
-    for (const auto& [a, b] : cache.get(leaf_key(forest, frame, leaf)).hull_edges)
-      edges_.insert(std::minmax(*position_point(e.box, a), *position_point(e.box, b)));
-    const auto v = vertices(e);
-    const Element_topology& top = topology(e.type);
-    for (int k = 0; k < top.edge_count; ++k) {
-      const Lattice_point& p = v[top.edges[static_cast<std::size_t>(k)][0]];
-      const Lattice_point& q = v[top.edges[static_cast<std::size_t>(k)][1]];
-      std::array<Lattice_coordinate, 3> d{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
-      if ((d[0] | d[1] | d[2]) & 1) continue;  // no lattice midpoint: at the lattice's resolution
-      const Lattice_point m{{p[0] + d[0] / 2, p[1] + d[1] / 2, p[2] + d[2] / 2}};
-      if (forest.contains_point(m)) continue;
-      const Lattice_coordinate g = std::gcd(std::gcd(d[0], d[1]), d[2]);
-      for (auto& x : d) x /= g;
-      if (std::make_tuple(d[0], d[1], d[2]) < std::make_tuple(Lattice_coordinate{0}, Lattice_coordinate{0}, Lattice_coordinate{0}))
-        for (auto& x : d) x = -x;
-      open_midpoints[m].insert(d);
-    }
-  }
-  for (const auto& [m, directions] : open_midpoints)
-    if (directions.size() > 1) crossings_.push_back(m);
-}
-
-bool Leaf_edge_table::contains(const Lattice_point& a, const Lattice_point& b) const {
-  return edges_.count(std::minmax(a, b)) != 0;
-}
-
-std::vector<std::array<Leaf_position, 2>> Leaf_edge_table::missing_edges(const Forest_node& leaf, const Leaf_key& key,
-                                                                         const Leaf_tessellation& t) const {
-  const auto is_edge = [&](Leaf_position a, Leaf_position b) {
-    return std::binary_search(t.hull_edges.begin(), t.hull_edges.end(), std::array{std::min(a, b), std::max(a, b)});
-  };
-  std::vector<std::array<Leaf_position, 2>> missing;
-  const auto& across = tables().across[static_cast<std::size_t>(leaf.element.type)][static_cast<std::size_t>(leaf.element.orientation)];
-  for (const auto& [a, b] : across) {
-    if ((key.points >> a & 1u) == 0 || (key.points >> b & 1u) == 0 || is_edge(a, b)) continue;
-    // Or split at its midpoint into two edges (the neighbour's segment passes through a point of ours).
-    const auto m = midpoint_position(a, b);
-    if (m && (key.points >> *m & 1u) != 0 && is_edge(a, *m) && is_edge(*m, b)) continue;
-    if (contains(*position_point(leaf.element.box, a), *position_point(leaf.element.box, b))) missing.push_back({a, b});
-  }
-  return missing;
 }
 
 std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_position p) {
@@ -240,7 +193,10 @@ std::optional<Lattice_point> position_point(const Lattice_box& box, Leaf_positio
   return q;
 }
 
-Leaf_key element_key(const Element& e, const Lattice_frame& frame, const std::function<bool(const Lattice_point&)>& is_point) {
+namespace {
+
+template <class Is_point>
+Leaf_key key_of(const Element& e, const Lattice_frame& frame, const Is_point& is_point) {
   Leaf_key key;
   const auto ti = static_cast<std::size_t>(e.type);
   const auto oi = static_cast<std::size_t>(e.orientation);
@@ -254,31 +210,25 @@ Leaf_key element_key(const Element& e, const Lattice_frame& frame, const std::fu
       throw Internal_error("tessellate: the point " + to_string(*q) + " lies inside the leaf " + to_string(e));
     key.points |= 1u << p;
   }
-  // Physical half-extents, scaled to coprime integers: one common factor, so that the ratios stay exact.
-  std::array<Rational, 3> half;
-  for (int axis = 0; axis < 3; ++axis)
-    half[static_cast<std::size_t>(axis)] =
-        (frame.physical(axis, e.box.max[axis]) - frame.physical(axis, e.box.min[axis])) / 2;
-  mpz_class common_denominator = 1;
-  for (const auto& h : half) common_denominator = lcm(common_denominator, mpz_class(h.get_den()));
-  std::array<mpz_class, 3> n;
-  mpz_class g = 0;
-  for (std::size_t a = 0; a < 3; ++a) {
-    n[a] = half[a].get_num() * (common_denominator / half[a].get_den());
-    g = gcd(g, n[a]);
-  }
-  for (std::size_t a = 0; a < 3; ++a) {
-    n[a] /= g;
-    if (sgn(n[a]) <= 0 || mpz_sizeinbase(n[a].get_mpz_t(), 2) > 50)
-      throw Limit_error("tessellate: the edge-length ratios of leaf " + to_string(e) +
-                        " need integers of more than 50 bits (the exact tessellation templates use doubles)");
-    key.half_extents[a] = n[a].get_si();
-  }
+  key.half_extents = extent_ratios(e, frame);
   return key;
 }
 
+}  // namespace
+
+Leaf_key element_key(const Element& e, const Lattice_frame& frame, const std::function<bool(const Lattice_point&)>& is_point) {
+  return key_of(e, frame, is_point);
+}
+
 Leaf_key leaf_key(const Forest& forest, const Lattice_frame& frame, Node_index leaf) {
-  return element_key(forest.node(leaf).element, frame, [&](const Lattice_point& q) { return forest.contains_point(q); });
+  return key_of(forest.node(leaf).element, frame, [&](const Lattice_point& q) { return forest.contains_point(q); });
+}
+
+std::vector<Leaf_key> leaf_keys(const Forest& forest, const Lattice_frame& frame, const std::vector<Node_index>& leaves,
+                                unsigned threads) {
+  return parallel::parallel_concatenation<Leaf_key>(leaves.size(), threads, [&](std::size_t i) {
+    return std::vector<Leaf_key>{leaf_key(forest, frame, leaves[i])};
+  });
 }
 
 }  // namespace metree::tessellate

@@ -215,6 +215,85 @@ std::vector<Node_index> roots_of_nodes(const Forest& forest) {
   return root;
 }
 
+// What one pass decided.
+struct Pass_decisions {
+  std::set<Lattice_point> insertions;
+  std::vector<std::pair<Node_index, Axis_set>> refinements;
+};
+
+// Rules 1 to 5 for one leaf; true when the leaf asked for anything.
+bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_edge_table& edges, Node_index leaf,
+                 const Leaf_key& key, int tree_depth, const Smoothing_options& options, Tessellation_cache& cache,
+                 Smoothing_statistics& stats, Pass_decisions& out) {
+  const Forest_node& node = forest.node(leaf);
+  ++stats.leaf_decisions;
+  const Leaf_tessellation& t = cache.get(key);
+  if (t.splittable()) {  // well-shaped; does every face match its neighbours'?
+    const auto missing = edges.missing_edges(node, key, t);
+    if (missing.empty()) return false;
+    const auto centres = face_centres_for(missing);
+    for (const auto p : centres) out.insertions.insert(*position_point(node.element.box, p));
+    if (!centres.empty()) return true;
+  } else {
+    const auto candidates = insertion_candidates(node.element, key);
+    auto points = single_insertions(candidates, key, cache);
+    if (points.empty()) {
+      const Axis_set axes = settling_refinement(forest, frame, node, key, tree_depth, cache);
+      if (!axes.is_empty()) {
+        out.refinements.emplace_back(leaf, axes);
+        ++stats.settling_refinements;
+        return true;
+      }
+      points = full_insertions(candidates, key, cache);
+    }
+    for (const auto p : points) out.insertions.insert(*position_point(node.element.box, p));
+    if (!points.empty()) return true;
+  }
+  out.refinements.emplace_back(leaf, longest_axes(node, key, tree_depth, options.max_depth, stats,
+                                                  " is not splittable and no edge midpoint helps"));
+  return true;
+}
+
+// Which leaves a pass must decide again. A leaf's decision is a function of its element, the points at
+// its 27 positions (its key, and the corners of the children rule 2 tries) and the hull edges of the
+// leaves that share two of those points with it (the face-to-face test); the crossings are found anew
+// each pass. So a leaf that asked for nothing last time asks for nothing again unless its key changed
+// or it shares a point with a leaf that is new or whose key changed: only those are decided again.
+// A leaf that asked for something is decided again too (its request may have changed nothing).
+class Changed_leaves {
+ public:
+  /// The leaves to decide in this pass (an entry per leaf of `leaves`).
+  std::vector<char> to_decide(const Forest& forest, const std::vector<Node_index>& leaves, const std::vector<Leaf_key>& keys) {
+    last_points_.resize(forest.node_count(), never_decided);
+    asked_.resize(forest.node_count(), 0);
+    std::vector<char> changed(leaves.size()), touched(forest.point_count()), decide(leaves.size());
+    for (std::size_t i = 0; i < leaves.size(); ++i) {
+      changed[i] = last_points_[leaves[i]] != keys[i].points;
+      if (changed[i]) for_each_point(forest, leaves[i], keys[i], [&](forest::Point_number n) { touched[n] = 1; });
+    }
+    for (std::size_t i = 0; i < leaves.size(); ++i) {
+      decide[i] = changed[i] || asked_[leaves[i]];
+      if (!decide[i]) for_each_point(forest, leaves[i], keys[i], [&](forest::Point_number n) { decide[i] |= touched[n]; });
+    }
+    return decide;
+  }
+  void decided(Node_index leaf, const Leaf_key& key, bool asked) {
+    last_points_[leaf] = key.points;
+    asked_[leaf] = asked;
+  }
+
+ private:
+  static constexpr std::uint32_t never_decided = ~std::uint32_t{0};  // no key has all 32 bits
+  template <class F>
+  static void for_each_point(const Forest& forest, Node_index leaf, const Leaf_key& key, const F& f) {
+    const auto& box = forest.node(leaf).element.box;
+    for (Leaf_position p = 0; p < leaf_position_count; ++p)
+      if ((key.points >> p & 1u) != 0) f(*forest.find_point(*position_point(box, p)));
+  }
+  std::vector<std::uint32_t> last_points_;  // by node: the key's points when last decided
+  std::vector<char> asked_;                 // by node: whether that decision asked for anything
+};
+
 }  // namespace
 
 Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
@@ -228,6 +307,7 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
       for (const auto level : forest.node(leaf).level)
         tree_depth[root[leaf]] = std::max(tree_depth[root[leaf]], static_cast<int>(level));
   }
+  Changed_leaves changed;
   for (;;) {
     if (stats.loops >= options.max_loops)
       throw Limit_error("tessellate: Algorithm 3 did not settle in max_loops = " + std::to_string(options.max_loops) +
@@ -235,39 +315,22 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
     ++stats.loops;
     stats.balance_splits += balance_synchronous(forest).splits;
     const auto root = roots_of_nodes(forest);
-    const Leaf_edge_table edges(forest, frame, cache);
+    const auto leaves = forest.leaves();
+    const auto keys = leaf_keys(forest, frame, leaves, options.threads);
+    const Leaf_edge_table edges(forest, leaves, keys, cache, options.threads);
+    const std::vector<char> decide =
+        options.incremental ? changed.to_decide(forest, leaves, keys) : std::vector<char>(leaves.size(), 1);
 
-    std::set<Lattice_point> insertions(edges.crossings().begin(), edges.crossings().end());
-    std::vector<std::pair<Node_index, Axis_set>> refinements;
-    for (const auto leaf : forest.leaves()) {
-      const Forest_node& node = forest.node(leaf);
-      const Leaf_key key = leaf_key(forest, frame, leaf);
-      ++stats.leaf_decisions;
-      const Leaf_tessellation& t = cache.get(key);
-      const auto missing = t.splittable() ? edges.missing_edges(node, key, t) : decltype(edges.missing_edges(node, key, t)){};
-      if (t.splittable() && missing.empty()) continue;
-      if (t.splittable()) {  // well-shaped, but a face does not match a neighbour's
-        const auto centres = face_centres_for(missing);
-        for (const auto p : centres) insertions.insert(*position_point(node.element.box, p));
-        if (!centres.empty()) continue;
-      } else {
-        const auto candidates = insertion_candidates(node.element, key);
-        auto points = single_insertions(candidates, key, cache);
-        if (points.empty()) {
-          const Axis_set axes = settling_refinement(forest, frame, node, key, tree_depth[root[leaf]], cache);
-          if (!axes.is_empty()) {
-            refinements.emplace_back(leaf, axes);
-            ++stats.settling_refinements;
-            continue;
-          }
-          points = full_insertions(candidates, key, cache);
-        }
-        for (const auto p : points) insertions.insert(*position_point(node.element.box, p));
-        if (!points.empty()) continue;
-      }
-      refinements.emplace_back(leaf, longest_axes(node, key, tree_depth[root[leaf]], options.max_depth, stats,
-                                                  " is not splittable and no edge midpoint helps"));
+    Pass_decisions pass;
+    pass.insertions.insert(edges.crossings().begin(), edges.crossings().end());
+    for (std::size_t i = 0; i < leaves.size(); ++i) {
+      if (!decide[i]) continue;
+      const bool asked =
+          decide_leaf(forest, frame, edges, leaves[i], keys[i], tree_depth[root[leaves[i]]], options, cache, stats, pass);
+      if (options.incremental) changed.decided(leaves[i], keys[i], asked);
     }
+    auto& insertions = pass.insertions;
+    auto& refinements = pass.refinements;
     if (insertions.empty() && refinements.empty()) {
       std::vector<Node_index> cell_leaf;
       const Mesh mesh = detail::assemble_leaves(forest, frame, cache, {}, nullptr, &cell_leaf);

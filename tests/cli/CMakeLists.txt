@@ -105,6 +105,21 @@ add_test(NAME cli.mesh.identical
          COMMAND ${CMAKE_COMMAND} -DMODE=identical -DDIR=${mesh_out}/pyramid -DOTHER=${mesh_out}/pyramid_again -P ${mesh_test})
 set_tests_properties(cli.mesh.identical PROPERTIES LABELS cli FIXTURES_REQUIRED "mesh_pyramid;mesh_pyramid_again")
 
+# Every example meshes to byte-identical files on one thread and on two (--threads, docs/cli.md).
+foreach(example IN LISTS metree_examples)
+  get_filename_component(stem ${example} NAME)
+  string(REPLACE "." "_" stem ${stem})
+  foreach(threads 1 2)
+    add_test(NAME cli.mesh.threads_run.${stem}.${threads}
+             COMMAND ${CMAKE_COMMAND} -DMODE=run -DMETREE=$<TARGET_FILE:metree_cli> "-DARGS=mesh|${example}|--quiet|--threads|${threads}"
+                     -DDIR=${mesh_out}/threads_${stem}_${threads} "-DFILES=${mesh_files}" -P ${mesh_test})
+    set_tests_properties(cli.mesh.threads_run.${stem}.${threads} PROPERTIES LABELS cli FIXTURES_SETUP threads_${stem}_${threads})
+  endforeach()
+  add_test(NAME cli.mesh.threads_agree.${stem}
+           COMMAND ${CMAKE_COMMAND} -DMODE=identical -DDIR=${mesh_out}/threads_${stem}_1 -DOTHER=${mesh_out}/threads_${stem}_2 -P ${mesh_test})
+  set_tests_properties(cli.mesh.threads_agree.${stem} PROPERTIES LABELS cli FIXTURES_REQUIRED "threads_${stem}_1;threads_${stem}_2")
+endforeach()
+
 find_program(METREE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(METREE_GMSH gmsh)
 foreach(case IN ITEMS "pyramid|box_volume" "pyramid_2.2|box_volume" "pyramid_tets|box_volume" "trench_tets|box_volume"

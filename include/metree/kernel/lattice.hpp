@@ -8,6 +8,7 @@
 #include <array>
 #include <compare>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,10 +61,19 @@ class Lattice_frame {
   /// The exact physical coordinate X[i] + (X[i+1] - X[i]) * r / 2^D.
   /// \throws Input_error when `c` lies outside the grid.
   Rational physical(int axis, Lattice_coordinate c) const;
+  /// The physical width of the grid interval that holds the lattice span [lo, hi] along an axis, as a
+  /// reduced fraction num / den of 64-bit integers; nothing when the span crosses a grid line or the
+  /// fraction needs wider integers. A leaf lies in one interval, so its extents scale by this width
+  /// alone: the tessellation's extent ratios need no rational arithmetic then.
+  struct Width {
+    std::int64_t num = 0, den = 1;
+  };
+  std::optional<Width> interval_width(int axis, Lattice_coordinate lo, Lattice_coordinate hi) const;
   Point_3 physical(const Lattice_point& p) const;
 
  private:
   std::array<std::vector<Rational>, 3> lines_;
+  std::array<std::vector<std::optional<Width>>, 3> widths_;
   int max_depth_;
 };
 

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The pipeline benchmark (bench/pipeline/README.md): `metree mesh` (its check and box data included) on the
+# bundled box devices at several densities and, in the same run, TetGen -pqA with a matching volume bound on
+# the same device as a .poly; then the octree baseline (--isotropic). Prints a Markdown table of points,
+# cells, seconds per stage, peak MB and the points-per-second ratio metree / TetGen. A benchmark, not a test.
+#   bash bench/pipeline/run.sh            # mosfet and mct, up to about 10^5 points; 15 to 30 wall minutes here
+#   bash bench/pipeline/run.sh --quick    # the two smallest densities of mosfet
+#   bash bench/pipeline/run.sh --huge     # also mosfet at about 10^6 points (an hour or more)
+# METREE_BENCH_JOBS sets the build's parallelism (default 2), METREE_BENCH_THREADS metree's threads (default 0: all cores).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+mode=${1:-}
+
+bash scripts/setup.sh
+cmake -S . -B build/bench-pipeline -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
+      -DMETREE_BUILD_TESTS=OFF -DMETREE_BUILD_PROOFS=OFF >/dev/null
+cmake --build build/bench-pipeline --target metree_cli -j"${METREE_BENCH_JOBS:-2}" >/dev/null
+metree=$PWD/build/bench-pipeline/metree
+threads=${METREE_BENCH_THREADS:-0}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(free -g | awk '/Mem:/ {print $2}') GiB; $(g++ --version | head -1); TetGen $(dpkg-query -W -f='${Version}' tetgen)"
+echo
+echo "| run | points | cells | refine s | balance s | smoothing s | tessellate s | check s | voronoi s | files s | total s | peak MB | B/point | points/s | TetGen points | TetGen s | TetGen MB | TetGen points/s | metree/TetGen |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+
+# metree mesh DEVICE ARGS..., then TetGen with the volume bound that gives about as many points.
+run() {
+  local device=$1 label=$2
+  shift 2
+  local name
+  name=$(basename "$device" .toml)
+  local out="$work/$name-$RANDOM"
+  local start end
+  start=$(date +%s.%N)
+  "$metree" mesh "$device" -o "$out" --quiet --json --threads "$threads" "$@" >"$out.json"
+  end=$(date +%s.%N)
+  local volume
+  volume=$(python3 bench/pipeline/toml_to_poly.py "$device" "$work/$name.poly")
+  python3 - "$out.json" "$label" "$(echo "$end - $start" | bc)" "$volume" "$work" "$name" <<'PY'
+import json, re, subprocess, sys, time
+summary, label, wall, volume, work, name = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5], sys.argv[6]
+d = json.load(open(summary))
+s, c = d["run"]["seconds"], d["counts"]
+points, cells, peak = c["points"], c["elements"]["total"], d["run"]["peak_memory_bytes"] / 1e6
+# TetGen puts about 2.4 V / a points in a box device with volume bound a (measured on mosfet).
+bound = 2.4 * volume / points
+start = time.perf_counter()
+r = subprocess.run(["/usr/bin/time", "-f", "%M", "tetgen", f"-pqAa{bound:.3g}", "-Q", f"{name}.poly"], cwd=work,
+                   capture_output=True, text=True, check=True)
+tetgen_s = time.perf_counter() - start
+tetgen_mb = int(r.stderr.strip().splitlines()[-1]) / 1e3
+tetgen_points = int(open(f"{work}/{name}.1.node").readline().split()[0])
+rate, tetgen_rate = points / wall, tetgen_points / tetgen_s
+print(f"| {label} | {points:,} | {cells:,} | {s['refine']:.2f} | {s['balance']:.2f} | {s['smoothing']:.2f} | "
+      f"{s['tessellate']:.2f} | {s['check']:.2f} | {s['voronoi']:.2f} | {s['files']:.2f} | {wall:.2f} | {peak:.0f} | "
+      f"{peak * 1e6 / points:.0f} | {rate:,.0f} | {tetgen_points:,} | {tetgen_s:.2f} | {tetgen_mb:.0f} | {tetgen_rate:,.0f} | "
+      f"{rate / tetgen_rate:.3f} |")
+PY
+}
+
+sizes=(0.25 0.1 0.05 0.03)
+[ "$mode" = --quick ] && sizes=(0.25 0.1)
+[ "$mode" = --huge ] && sizes+=(0.012)
+for h in "${sizes[@]}"; do
+  if [ "$h" = 0.25 ]; then run examples/mosfet.toml "mosfet"; else run examples/mosfet.toml "mosfet --max-size $h" --max-size "$h"; fi
+done
+if [ "$mode" != --quick ]; then
+  run examples/mct.toml "mct"
+  run examples/mct.toml "mct --max-size 1,2,20" --max-size 1,2,20
+  run examples/mosfet.toml "mosfet --isotropic --max-size 0.1 (octree)" --isotropic --max-size 0.1
+fi

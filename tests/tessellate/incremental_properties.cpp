@@ -1,0 +1,97 @@
+// The fast parts of Algorithm 3 against their references: the incremental passes against deciding every
+// leaf in every pass, and the integer extent ratios against the rational ones.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <optional>
+
+#include "metree/balance.hpp"
+#include "metree/kernel/errors.hpp"
+#include "metree/tessellate.hpp"
+#include "metree/testing/pipeline_cases.hpp"
+
+namespace metree {
+namespace {
+
+using namespace metree::testing;
+using tessellate::Smoothing_options;
+using tessellate::Smoothing_statistics;
+
+struct Smoothed {
+  forest::Forest forest;
+  std::optional<Smoothing_statistics> stats;  // nothing: a Limit_error
+};
+
+Smoothed smooth(forest::Forest forest, const Lattice_frame& frame, bool incremental) {
+  Smoothing_options options;
+  options.max_loops = 40;
+  options.max_points = 20'000;
+  options.incremental = incremental;
+  tessellate::Tessellation_cache cache;
+  Smoothed r{std::move(forest), std::nullopt};
+  try {
+    r.stats = tessellate::make_leaves_splittable(r.forest, frame, cache, options);
+  } catch (const Limit_error&) {
+  }
+  return r;
+}
+
+// TESS-12: the incremental passes (only the leaves whose neighbourhood changed are decided again) make
+// the very forest of the reference that decides every leaf in every pass: the same nodes in the same
+// order, the same points in the same numbering, the same counts, and no more decisions.
+RC_GTEST_PROP(Smoothing, IncrementalPassesMakeTheReferenceForest, ()) {
+  const Pipeline_case c = *pipeline_case(5);
+  forest::Forest forest(c.shape.roots);
+  apply_steps(forest, c.steps, 3);
+  balance::balance_synchronous(forest);
+  const Lattice_frame frame = spacing_frame(c.spacing);
+  const Smoothed reference = smooth(forest, frame, false);
+  const Smoothed fast = smooth(forest, frame, true);
+  RC_ASSERT(fast.stats.has_value() == reference.stats.has_value());
+  if (!reference.stats) {
+    RC_TAG("Algorithm 3 reached its limit");
+    return;
+  }
+  RC_ASSERT(fast.forest.nodes() == reference.forest.nodes());
+  RC_ASSERT(fast.forest.points() == reference.forest.points());
+  const Smoothing_statistics& f = *fast.stats;
+  const Smoothing_statistics& r = *reference.stats;
+  RC_ASSERT(f.loops == r.loops);
+  RC_ASSERT(f.points_inserted == r.points_inserted);
+  RC_ASSERT(f.refinements == r.refinements);
+  RC_ASSERT(f.settling_refinements == r.settling_refinements);
+  RC_ASSERT(f.deeper_refinements == r.deeper_refinements);
+  RC_ASSERT(f.boundary_refinements == r.boundary_refinements);
+  RC_ASSERT(f.balance_splits == r.balance_splits);
+  RC_ASSERT(f.leaf_decisions <= r.leaf_decisions);
+  if (r.loops > 2) RC_TAG("three passes or more");
+}
+
+// TESS-13: a leaf's extent ratios in 128-bit integers equal the rational computation, on frames with
+// random exact spacings and on every leaf of a randomly refined forest, spans across grid lines included.
+RC_GTEST_PROP(Smoothing, IntegerExtentRatiosAreTheRationalOnes, ()) {
+  const Pipeline_case c = *pipeline_case(8);
+  forest::Forest forest(c.shape.roots);
+  apply_steps(forest, c.steps, 3);
+  const Lattice_frame frame = spacing_frame(c.spacing);
+  for (const auto& node : forest.nodes())
+    RC_ASSERT(tessellate::extent_ratios(node.element, frame) == tessellate::reference::extent_ratios(node.element, frame));
+}
+
+// Where the widths' common denominator passes 2^62 the integers give way to rationals, with the same
+// answer: here 1/3^30 and 1/2^20 (their lcm is about 2^67.6), and a brick over the whole grid cell.
+TEST(Smoothing, ExtentRatiosWithWideDenominatorsTakeTheRationalPath) {
+  const mpz_class three_30 = mpz_class(3) * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 *
+                             3 * 3 * 3 * 3 * 3 * 3 * 3 * 3 * 3;
+  const Rational x(mpz_class(1), three_30), y(mpz_class(1), mpz_class(1) << 20), z(mpz_class(5), three_30);
+  const Lattice_frame frame({std::vector<Rational>{0, x}, std::vector<Rational>{0, y}, std::vector<Rational>{0, z}}, 20);
+  const Lattice_coordinate unit = Lattice_coordinate{1} << 20;
+  const element::Element brick{element::Element_type::brick, 0, element::Lattice_box{{{0, 0, 0}}, {{unit, unit, unit}}}};
+  // Half-extents proportional to (3^-30, 2^-20, 5 3^-30): times 2^20 3^30, (2^20, 3^30, 5 2^20).
+  const std::array<std::int64_t, 3> expected{1 << 20, 205891132094649, 5 << 20};
+  EXPECT_EQ(tessellate::reference::extent_ratios(brick, frame), expected);
+  EXPECT_EQ(tessellate::extent_ratios(brick, frame), expected);
+}
+
+}  // namespace
+}  // namespace metree
