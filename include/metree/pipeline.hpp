@@ -134,9 +134,17 @@ struct Pipeline_options {
 // --- Results ---------------------------------------------------------------------------------------
 
 /// Seconds per stage, for the reports (never asserted by a test).
+/// The process's peak resident bytes at the end of each stage: a high-water mark, so each is at least the
+/// one of the stage before; 0 for a stage that did not run (or where the system does not say).
+struct Stage_peak_bytes {
+  std::uint64_t read = 0, fit = 0, refine = 0, balance = 0, smoothing = 0, tessellate = 0, tets_only = 0, check = 0,
+                voronoi = 0, fields = 0;
+};
+
 struct Stage_seconds {
   double read = 0, fit = 0, refine = 0, balance = 0, smoothing = 0, tessellate = 0, tets_only = 0, check = 0,
          voronoi = 0, fields = 0;
+  Stage_peak_bytes peak_bytes;
 };
 
 /// What mesh_forest makes of a forest: the forest at the end and everything after refinement.

@@ -86,7 +86,17 @@ Json run_summary(const Stage_seconds& s, double files_seconds) {
             {"check", s.check},
             {"voronoi", s.voronoi},
             {"files", files_seconds}}},
-          {"peak_memory_bytes", detail::peak_memory_bytes()}};
+          {"peak_memory_bytes", detail::peak_memory_bytes()},
+          {"peak_memory_bytes_after",
+           {{"read", s.peak_bytes.read},
+            {"fit", s.peak_bytes.fit},
+            {"refine", s.peak_bytes.refine},
+            {"balance", s.peak_bytes.balance},
+            {"smoothing", s.peak_bytes.smoothing},
+            {"tessellate", s.peak_bytes.tessellate},
+            {"tets_only", s.peak_bytes.tets_only},
+            {"check", s.peak_bytes.check},
+            {"voronoi", s.peak_bytes.voronoi}}}};
 }
 
 /// summary.json: Table 1's counts, the checkers' verdicts, the input's SHA-256 and the files.

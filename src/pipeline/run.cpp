@@ -93,6 +93,7 @@ void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& lim
   detail::Stopwatch clock;
   r.smoothed = tessellate::make_leaves_splittable(r.forest, frame, r.templates, smoothing);
   r.seconds.smoothing = clock.lap();
+  r.seconds.peak_bytes.smoothing = detail::peak_memory_bytes();
   report_done(progress, Stage::smoothing, line(r.smoothed, count(r.smoothed.loops, "loops")), r.seconds.smoothing);
 }
 
@@ -101,6 +102,7 @@ void assemble(Mesh_result& r, const Lattice_frame& frame, std::vector<std::strin
   detail::Stopwatch clock;
   Mesh mesh = tessellate::assemble_mesh(r.forest, frame, r.templates, std::move(region_names), &r.cells);
   r.seconds.tessellate = clock.lap();
+  r.seconds.peak_bytes.tessellate = detail::peak_memory_bytes();
   report_done(progress, Stage::tessellate, "tessellate: " + count(mesh.cells.size(), "cells") + ", " + count(mesh.points.size(), "points"),
               r.seconds.tessellate);
   r.leaves_per_second = static_cast<double>(r.smoothed.leaf_decisions + r.cells.leaves) /
@@ -108,6 +110,8 @@ void assemble(Mesh_result& r, const Lattice_frame& frame, std::vector<std::strin
   if (options.tets_only) {
     mesh = tessellate::cut_into_tetrahedra(mesh);
     r.seconds.tets_only = clock.lap();
+    r.seconds.peak_bytes.tets_only = detail::peak_memory_bytes();
+  r.seconds.peak_bytes.tets_only = detail::peak_memory_bytes();
     report_done(progress, Stage::tets_only, "tets-only: " + count(mesh.cells.size(), "tetrahedra"), r.seconds.tets_only);
   }
   r.mesh = std::move(mesh);
@@ -129,6 +133,7 @@ void check(Mesh_result& r, const Lattice_frame& frame, const Mesh_options& optio
   detail::Stopwatch clock;
   r.report = check::check_mesh(*r.mesh, expected_volumes(r.forest, frame), options.threads);
   r.seconds.check = clock.lap();
+  r.seconds.peak_bytes.check = detail::peak_memory_bytes();
   if (options.require_admissible) require_admissible(*r.mesh, *r.report);
   report_done(progress, Stage::check, "check: " + verdict_text(*r.report), r.seconds.check);
 }
@@ -137,6 +142,7 @@ void assemble_box_data(Mesh_result& r, const Progress& progress) {
   detail::Stopwatch clock;
   r.box_data = voronoi::assemble_voronoi_surfaces(*r.mesh);
   r.seconds.voronoi = clock.lap();
+  r.seconds.peak_bytes.voronoi = detail::peak_memory_bytes();
   report_done(progress, Stage::voronoi,
               "voronoi: " + count(r.box_data->couplings.size(), "couplings") + ", " + count(r.box_data->volumes.size(), "box volumes"),
               r.seconds.voronoi);
@@ -145,6 +151,11 @@ void assemble_box_data(Mesh_result& r, const Progress& progress) {
 Stage_seconds add(Stage_seconds a, const Stage_seconds& b) {
   a.balance += b.balance, a.smoothing += b.smoothing, a.tessellate += b.tessellate, a.tets_only += b.tets_only;
   a.check += b.check, a.voronoi += b.voronoi, a.fields += b.fields;
+  auto& p = a.peak_bytes;
+  const auto& q = b.peak_bytes;
+  p.balance = std::max(p.balance, q.balance), p.smoothing = std::max(p.smoothing, q.smoothing);
+  p.tessellate = std::max(p.tessellate, q.tessellate), p.tets_only = std::max(p.tets_only, q.tets_only);
+  p.check = std::max(p.check, q.check), p.voronoi = std::max(p.voronoi, q.voronoi), p.fields = std::max(p.fields, q.fields);
   return a;
 }
 
@@ -185,6 +196,7 @@ Mesh_result mesh_forest(forest::Forest forest, const Lattice_frame& frame, std::
   detail::Stopwatch clock;
   r.balanced = balance_forest(r.forest, options.balance);
   r.seconds.balance = clock.lap();
+  r.seconds.peak_bytes.balance = detail::peak_memory_bytes();
   report_done(progress, Stage::balance, "balance: " + count(r.balanced.passes, "passes") + ", " + count(r.balanced.splits, "splits"),
               r.seconds.balance);
   if (options.smoothing) smooth(r, frame, limits, options, progress);
@@ -202,10 +214,12 @@ Pipeline_result run_pipeline(Pipeline_input input, const Pipeline_options& optio
   const Forest_limits limits = forest_limits(input.refinement.refinement);
   Stage_seconds seconds;
   seconds.read = input.seconds + clock.lap();
+  seconds.peak_bytes.read = detail::peak_memory_bytes();
 
   // Two lattice levels beyond max_depth stay free for the points Algorithm 3 inserts.
   geometry::Macro_grid grid = geometry::fit_device(input.device, {options.grid, limits.max_depth + 2});
   seconds.fit = clock.lap();
+  seconds.peak_bytes.fit = detail::peak_memory_bytes();
   report_done(options.progress, Stage::fit, "fit: " + count(grid.elements.size(), "macro-elements"), seconds.read + seconds.fit);
 
   std::vector<std::string> region_names;
@@ -213,6 +227,7 @@ Pipeline_result run_pipeline(Pipeline_input input, const Pipeline_options& optio
   forest::Refine_statistics refined;
   forest::Forest forest = refine(input, grid, region_names, limits, options, refined);
   seconds.refine = clock.lap();
+  seconds.peak_bytes.refine = detail::peak_memory_bytes();
   report_done(options.progress, Stage::refine,
               "refine: " + count(refined.rounds, "rounds") + ", " + count(refined.splits, "splits") + ", " +
                   count(forest.point_count(), "points"),
@@ -229,6 +244,7 @@ Pipeline_result run_pipeline(Pipeline_input input, const Pipeline_options& optio
     clock.lap();
     result.point_fields = detail::point_fields(result);
     result.seconds.fields = clock.lap();
+    result.seconds.peak_bytes.fields = detail::peak_memory_bytes();
   }
   return result;
 }
