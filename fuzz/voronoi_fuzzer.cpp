@@ -8,7 +8,8 @@
 // points (VOR-1), box volumes summing to each region's exact volume (VOR-2), the volume identity by the
 // divergence theorem (VOR-3), lambda >= 0 and V > 0 (VOR-4), interfaces splitting boxes and faces exactly
 // (VOR-5), and, for meshes of at most 150 points, the couplings equal to the global Voronoi diagram of
-// CGAL's exact Delaunay triangulation cut to each region (VOR-6). The same mesh twice gives the same data.
+// CGAL's exact Delaunay triangulation cut to each region (VOR-6). The same mesh twice gives the same data,
+// and the fast path's data are its reference's, on the mesh and on it cut into tetrahedra (VOR-FAST-1).
 //
 // Input layout (fuzz/README.md):
 //   bytes 0-2   the forest (decode_forest.h)
@@ -24,7 +25,9 @@
 #include "metree/testing/box_data_oracles.hpp"
 #include "metree/testing/global_voronoi.hpp"
 #include "metree/testing/meshed_forest.hpp"
+#include "metree/tessellate.hpp"
 #include "metree/voronoi.hpp"
+#include "metree/voronoi/reference.hpp"
 
 
 namespace {
@@ -52,6 +55,11 @@ int run(const std::uint8_t* data, std::size_t size) {
   const Mesh& mesh = r.mesh;
   const Box_data box = voronoi::assemble_voronoi_surfaces(mesh);
   METREE_FUZZ_CHECK(voronoi::assemble_voronoi_surfaces(mesh) == box, "deterministic", "two runs on one mesh differ");
+  METREE_FUZZ_CHECK(voronoi::reference::assemble_voronoi_surfaces(mesh) == box, "VOR-FAST-1 fast equals reference",
+                    "the fast box data differ from the reference's");
+  const Mesh tetrahedra = tessellate::cut_into_tetrahedra(mesh);
+  METREE_FUZZ_CHECK(voronoi::reference::assemble_voronoi_surfaces(tetrahedra) == voronoi::assemble_voronoi_surfaces(tetrahedra),
+                    "VOR-FAST-1 fast equals reference", "the fast box data of the tetrahedra differ from the reference's");
   check(testing::closed_box_failure(mesh, box), "VOR-1 closed boxes");
   check(testing::region_volume_failure(mesh, box), "VOR-2 box volumes sum to the region volumes");
   check(testing::volume_identity_failure(mesh, box), "VOR-3 volume identity");

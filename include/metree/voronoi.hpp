@@ -20,6 +20,10 @@
 // On an admissible mesh (Definitions 3, 4, 6: every cell's circumsphere empty, no Voronoi vertex outside
 // its region) these are the Voronoi diagram of all mesh points cut to each region, every lambda >= 0
 // and every V > 0; tests/voronoi checks this against CGAL's global Delaunay triangulation.
+//
+// The computation runs on the points' integer lattice with fixed-width integers whose bit bounds are
+// derived in docs/voronoi.md, and divides once per result; meshes off a small lattice go to
+// voronoi::reference (metree/voronoi/reference.hpp), whose rationals it returns exactly.
 #include <cstdint>
 
 #include "metree/kernel/box_data.hpp"

@@ -1,128 +1,226 @@
-// Assemble_Voronoi_Surfaces, cell by cell (docs/voronoi.md). Exact throughout: circumcentres are
-// rational constructions, and every area is taken as a vector area dotted with the edge, over |e|^2.
+// Assemble_Voronoi_Surfaces, fast and exact (docs/voronoi.md, "The fast path"): the reference's
+// formulas on the points' integer lattice, each piece a fraction of fixed-width integers
+// (cell_lattice.hpp), summed per edge in flat vectors. Every mesh it cannot take - points off a small
+// lattice, a malformed cell, a cell without a circumcentre, a face without one - goes to the reference,
+// which then computes or throws what it always did.
 #include "metree/voronoi.hpp"
 
-#include <CGAL/enum.h>
+#include <boost/multiprecision/cpp_int.hpp>
 
 #include <algorithm>
-#include <map>
-#include <optional>
-#include <set>
-#include <string>
-#include <tuple>
+#include <bit>
+#include <numeric>
 #include <utility>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
 
-#include "metree/kernel/errors.hpp"
-#include "metree/kernel/number.hpp"
-#include "metree/kernel/vector.hpp"
+#include "cell_lattice.hpp"
+#include "key_index.hpp"
+#include "lattice_points.hpp"
+#include "metree/voronoi/reference.hpp"
 
 namespace metree::voronoi {
 namespace {
 
+using detail::Cell_lattice;
+using detail::Lattice_points;
+using Edge_index = detail::Key_index<3>;    // (i < j, region)
+using Volume_index = detail::Key_index<2>;  // (point, region)
+__extension__ using Int128 = __int128;
+__extension__ using Unsigned128 = unsigned __int128;
+using Int256 = boost::multiprecision::int256_t;
+using Int512 = boost::multiprecision::int512_t;
 
-std::string cell_name(std::size_t cell) { return "cell " + std::to_string(cell); }
+/// The largest bits b (every coordinate difference within a cell below 2^b) for which each pair of
+/// integer types is safe, and the most bits of a lattice coordinate (docs/voronoi.md, "Integers on the
+/// lattice").
+constexpr int max_bits_int128 = 14;
+constexpr int max_bits_int128_int256 = 30;
+constexpr int max_lattice_bits = 62;
 
-/// The centre of the sphere through all of the cell's vertices. \throws Input_error when they span no
-/// tetrahedron or are not cospherical (the cell is then no cell of a Delaunay subdivision).
-Point_3 cell_circumcentre(const Mesh& mesh, std::size_t index) {
-  const Cell& cell = mesh.cells[index];
-  std::vector<Point_3> p;
-  for (const std::uint32_t v : cell.vertices) p.push_back(to_point_3(mesh.points[v]));
-  // The first four vertices that span a tetrahedron, in order of appearance.
-  for (std::size_t a = 0; a < p.size(); ++a)
-    for (std::size_t b = a + 1; b < p.size(); ++b)
-      for (std::size_t c = b + 1; c < p.size(); ++c)
-        for (std::size_t d = c + 1; d < p.size(); ++d) {
-          if (CGAL::orientation(p[a], p[b], p[c], p[d]) == CGAL::COPLANAR) continue;
-          const Point_3 centre = CGAL::circumcenter(p[a], p[b], p[c], p[d]);
-          const Rational r2 = CGAL::squared_distance(centre, p[a]);
-          for (const Point_3& q : p)
-            if (CGAL::squared_distance(centre, q) != r2)
-              throw Input_error(cell_name(index) + ": its vertices do not lie on one sphere, so it has no circumcentre");
-          return centre;
-        }
-  throw Input_error(cell_name(index) + ": its vertices span no tetrahedron");
-}
-
-void validate(const Mesh& mesh) {
-  for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
-    const Cell& cell = mesh.cells[k];
-    if (cell.vertices.size() != vertex_count(cell.type))
-      throw Input_error(cell_name(k) + ": a " + std::string(to_string(cell.type)) + " has " +
-                        std::to_string(vertex_count(cell.type)) + " vertices, this one " + std::to_string(cell.vertices.size()));
+/// Whether every cell has its type's vertex count and indices in range (else the reference throws).
+bool is_well_formed(const Mesh& mesh) {
+  for (const Cell& cell : mesh.cells) {
+    if (cell.vertices.size() != vertex_count(cell.type)) return false;
     for (const std::uint32_t v : cell.vertices)
-      if (v >= mesh.points.size())
-        throw Input_error(cell_name(k) + ": vertex index " + std::to_string(v) + " out of range (the mesh has " +
-                          std::to_string(mesh.points.size()) + " points)");
+      if (v >= mesh.points.size()) return false;
   }
+  return true;
 }
 
-int sign(const Rational& x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
-
-/// lambda_ab^K's part from face F of K: the signed triangle (m, c_F, c_K) over |e|^2, e = p_b - p_a.
-/// `off_edge` is a vertex of F other than a and b; `off_face` a vertex of K not on F.
-///
-/// The triangle lies in the bisector plane of ab (all three points are equidistant from p_a and p_b), so
-/// its vector area (c_F - m) x (c_K - c_F) / 2 is parallel to e and its area over |e| is that vector
-/// dotted with e over |e|^2. Orientation: c_F - m runs in F's plane normal to e, c_K - c_F along F's
-/// normal; the reference triple (off_edge - m, off_face - m, e) has the orientation that both have when c_F
-/// lies on F's side of ab and c_K on K's side of F, which is when the piece is part of the box.
-Rational face_piece(const Point_3& a, const Point_3& b, const Point_3& off_edge, const Point_3& off_face,
-                    const Point_3& c_K) {
-  const Point_3 m = CGAL::midpoint(a, b);
-  const Vector_3 e = b - a;
-  const Point_3 c_F = CGAL::circumcenter(a, b, off_edge);
-  const Rational piece = CGAL::cross_product(c_F - m, c_K - c_F) * e;
-  const int orientation = sign(CGAL::cross_product(off_edge - m, off_face - m) * e);
-  return orientation * piece / (2 * e.squared_length());
+/// The local vertex of a cell that is not on `face` (the first; convex cells: not on its plane).
+std::size_t off_face_vertex(const Local_face& face) {
+  std::uint8_t off = 0;
+  while (std::find(face.vertices.begin(), face.vertices.begin() + face.size, off) != face.vertices.begin() + face.size) ++off;
+  return off;
 }
 
-using Edge_key = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;  // (i < j, region)
+Edge_index::Key edge_key(const Cell& cell, std::uint8_t a, std::uint8_t b) {
+  const auto [i, j] = std::minmax(cell.vertices[a], cell.vertices[b]);
+  return {i, j, cell.region};
+}
+
+Edge_index edge_index(const Mesh& mesh) {
+  std::vector<Edge_index::Key> keys;
+  keys.reserve(mesh.cells.size() * 12);
+  for (const Cell& cell : mesh.cells)
+    for (const Local_face& face : cell_faces(cell.type))
+      for (std::size_t s = 0; s < face.size; ++s) {
+        // Each edge is a side of two faces: the one that runs from the smaller local vertex keeps it.
+        const std::uint8_t a = face.vertices[s], b = face.vertices[(s + 1) % face.size];
+        if (a < b) keys.push_back(edge_key(cell, a, b));
+      }
+  return Edge_index(keys, mesh.points.size());
+}
+
+Volume_index volume_index(const Mesh& mesh) {
+  std::vector<Volume_index::Key> keys;
+  keys.reserve(mesh.cells.size() * 8);
+  for (const Cell& cell : mesh.cells)
+    for (const std::uint32_t v : cell.vertices) keys.push_back({v, cell.region});
+  return Volume_index(keys, mesh.points.size());
+}
+
+template <class Int>
+void assign(mpz_t out, const Int& x) {
+  const auto& backend = x.backend();
+  mpz_import(out, backend.size(), -1, sizeof(boost::multiprecision::limb_type), 0, 0, backend.limbs());
+  if (x < 0) mpz_neg(out, out);
+}
+
+void assign(mpz_t out, Unsigned128 x) {
+  const std::array<std::uint64_t, 2> limbs{static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(x >> 64)};
+  mpz_import(out, 2, -1, sizeof(std::uint64_t), 0, 0, limbs.data());
+}
+
+void assign(mpz_t out, Int128 x) {
+  assign(out, static_cast<Unsigned128>(x < 0 ? -x : x));
+  if (x < 0) mpz_neg(out, out);
+}
+
+/// A cell's vertices relative to its first, divided by the greatest common divisor of all their
+/// coordinates (`scale`): the pieces scale with the cell (a piece is a length), and on these small
+/// integers most cells fit the narrowest integer types.
+struct Scaled_cell {
+  std::array<detail::Lattice_vector, detail::max_cell_vertices> vertices;
+  detail::Coordinate scale = 0;  ///< 0 when all the vertices coincide
+  int bits = 0;                  ///< every coordinate difference of two vertices is below 2^bits in magnitude
+};
+
+Scaled_cell scaled_cell(const Cell& cell, const Lattice_points& points) {
+  Scaled_cell result;
+  const detail::Lattice_vector& origin = points.coordinates[cell.vertices[0]];
+  for (std::size_t k = 0; k < cell.vertices.size(); ++k) {
+    result.vertices[k] = detail::difference(points.coordinates[cell.vertices[k]], origin);
+    for (const detail::Coordinate x : result.vertices[k]) result.scale = std::gcd(result.scale, x);
+  }
+  if (result.scale == 0) return result;
+  std::array<detail::Coordinate, 3> low{}, high{};
+  for (std::size_t k = 0; k < cell.vertices.size(); ++k)
+    for (std::size_t i = 0; i < 3; ++i) {
+      detail::Coordinate& x = result.vertices[k][i];
+      x /= result.scale;
+      low[i] = std::min(low[i], x), high[i] = std::max(high[i], x);
+    }
+  for (std::size_t i = 0; i < 3; ++i) result.bits = std::max(result.bits, static_cast<int>(std::bit_width(static_cast<std::uint64_t>(high[i] - low[i]))));
+  return result;
+}
+
+/// Adds the cell's pieces to `sums` (lattice units); false when the cell or a face has no circumcentre.
+template <class Narrow, class Wide>
+bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_index& edges, std::vector<Rational>& sums) {
+  const auto lattice = Cell_lattice<Narrow, Wide>::make(std::span(scaled.vertices.data(), cell.vertices.size()));
+  if (!lattice) return false;
+  Rational piece;
+  // Each edge of the cell is a side of exactly two of its faces: one piece per (face, side).
+  for (const Local_face& face : cell_faces(cell.type)) {
+    const std::size_t off_face = off_face_vertex(face);
+    for (std::size_t s = 0; s < face.size; ++s) {
+      const std::uint8_t a = face.vertices[s], b = face.vertices[(s + 1) % face.size], q = face.vertices[(s + 2) % face.size];
+      const auto fraction = lattice->face_piece(a, b, q, off_face);
+      if (!fraction) return false;
+      if (fraction->numerator == 0) continue;
+      assign(piece.get_num_mpz_t(), fraction->numerator);
+      mpz_mul_si(piece.get_num_mpz_t(), piece.get_num_mpz_t(), scaled.scale);
+      assign(piece.get_den_mpz_t(), fraction->denominator);
+      piece.canonicalize();
+      sums[edges.position(edge_key(cell, a, b))] += piece;
+    }
+  }
+  return true;
+}
+
+/// The couplings of every edge of `edges` times the lattice denominator (lattice units), or nothing
+/// when some cell or face has no circumcentre. Each cell takes the narrowest integers its bits allow.
+std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges) {
+  std::vector<Rational> sums(edges.keys().size());
+  for (const Cell& cell : mesh.cells) {
+    const Scaled_cell scaled = scaled_cell(cell, points);
+    if (scaled.scale == 0) return std::nullopt;
+    const bool added = scaled.bits <= max_bits_int128      ? add_cell_pieces<Int128, Int128>(cell, scaled, edges, sums)
+                       : scaled.bits <= max_bits_int128_int256 ? add_cell_pieces<Int128, Int256>(cell, scaled, edges, sums)
+                                                           : add_cell_pieces<Int512, Int512>(cell, scaled, edges, sums);
+    if (!added) return std::nullopt;
+  }
+  return sums;
+}
+
+/// |p_j - p_i|^2 in lattice units. \pre |coordinates| < 2^62
+Unsigned128 squared_length(const Lattice_points& points, std::uint32_t i, std::uint32_t j) {
+  Unsigned128 sum = 0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const Int128 d = Int128(points.coordinates[j][c]) - points.coordinates[i][c];
+    sum += static_cast<Unsigned128>(d * d);
+  }
+  return sum;
+}
+
+/// The Box_data of couplings given in lattice units: each divided by the denominator once.
+Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges, const std::vector<Rational>& sums) {
+  Box_data data;
+  data.couplings.reserve(sums.size());
+  const Volume_index boxes = volume_index(mesh);
+  std::vector<Rational> volumes(boxes.keys().size());  // times 6 denominator^3
+  Rational pyramid;
+  for (std::size_t k = 0; k < sums.size(); ++k) {
+    const auto& [i, j, region] = edges.keys()[k];
+    if (sums[k] == 0) {
+      data.degenerate_edges.push_back({i, j, region});
+      continue;
+    }
+    data.couplings.push_back({i, j, region, sums[k] / points.denominator});
+    // The pyramids over the face with apexes p_i and p_j, each of height |e| / 2 (lambda |e|^2 / 6).
+    assign(pyramid.get_num_mpz_t(), squared_length(points, i, j));
+    mpz_set_ui(pyramid.get_den_mpz_t(), 1);
+    pyramid *= sums[k];
+    volumes[boxes.position({i, region})] += pyramid;
+    volumes[boxes.position({j, region})] += pyramid;
+  }
+  const mpz_class scale = 6 * points.denominator * points.denominator * points.denominator;
+  data.volumes.reserve(volumes.size());
+  for (std::size_t k = 0; k < volumes.size(); ++k)
+    data.volumes.push_back({boxes.keys()[k][0], boxes.keys()[k][1], volumes[k] / scale});
+  return data;
+}
+
+std::optional<Box_data> lattice_box_data(const Mesh& mesh, const Lattice_points& points) {
+  const Edge_index edges = edge_index(mesh);
+  const auto sums = lattice_couplings(mesh, points, edges);
+  if (!sums) return std::nullopt;
+  return box_data(mesh, points, edges, *sums);
+}
 
 }  // namespace
 
 Box_data assemble_voronoi_surfaces(const Mesh& mesh) {
-  validate(mesh);
-  std::map<Edge_key, Rational> couplings;
-  std::set<std::pair<std::uint32_t, std::uint32_t>> touched;  // (point, region)
-  for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
-    const Cell& cell = mesh.cells[k];
-    const Point_3 c_K = cell_circumcentre(mesh, k);
-    for (const std::uint32_t v : cell.vertices) touched.insert({v, cell.region});
-    // Each edge of the cell is a side of exactly two of its faces: one piece per (face, side).
-    for (const Local_face& face : cell_faces(cell.type)) {
-      std::uint8_t off_face = 0;  // a local vertex not on the face (convex cells: not on its plane)
-      while (std::find(face.vertices.begin(), face.vertices.begin() + face.size, off_face) != face.vertices.begin() + face.size)
-        ++off_face;
-      const Point_3 r = to_point_3(mesh.points[cell.vertices[off_face]]);
-      for (std::size_t s = 0; s < face.size; ++s) {
-        const std::uint32_t a = cell.vertices[face.vertices[s]], b = cell.vertices[face.vertices[(s + 1) % face.size]];
-        const std::uint32_t q = cell.vertices[face.vertices[(s + 2) % face.size]];
-        const Rational piece = face_piece(to_point_3(mesh.points[a]), to_point_3(mesh.points[b]), to_point_3(mesh.points[q]), r, c_K);
-        couplings[{std::min(a, b), std::max(a, b), cell.region}] += piece;
-      }
-    }
-  }
-
-  Box_data data;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, Rational> volumes;  // (point, region)
-  for (const auto& key : touched) volumes[key] = 0;
-  for (const auto& [key, lambda] : couplings) {
-    const auto& [i, j, region] = key;
-    if (lambda == 0) {
-      data.degenerate_edges.push_back({i, j, region});
-      continue;
-    }
-    data.couplings.push_back({i, j, region, lambda});
-    // The pyramids over the face with apexes p_i and p_j, each of height |e| / 2.
-    Rational e2 = 0;
-    for (std::size_t c = 0; c < 3; ++c) e2 += (mesh.points[j][c] - mesh.points[i][c]) * (mesh.points[j][c] - mesh.points[i][c]);
-    const Rational pyramid = lambda * e2 / 6;
-    volumes[{i, region}] += pyramid;
-    volumes[{j, region}] += pyramid;
-  }
-  for (const auto& [key, volume] : volumes) data.volumes.push_back({key.first, key.second, volume});
-  return data;
+  if (!is_well_formed(mesh)) return reference::assemble_voronoi_surfaces(mesh);
+  const auto points = detail::lattice_points(mesh.points, max_lattice_bits);
+  if (!points) return reference::assemble_voronoi_surfaces(mesh);
+  auto data = lattice_box_data(mesh, *points);
+  if (!data) return reference::assemble_voronoi_surfaces(mesh);
+  return std::move(*data);
 }
 
 }  // namespace metree::voronoi

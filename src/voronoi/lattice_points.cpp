@@ -1,0 +1,48 @@
+#include "lattice_points.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace metree::voronoi::detail {
+namespace {
+
+/// Past this the lattice is hopeless (some coordinate would need more bits than any path takes), and
+/// computing it could cost more than the reference.
+constexpr std::size_t max_denominator_bits = 256;
+
+std::optional<mpz_class> common_denominator(std::span<const Rational_point> points) {
+  mpz_class common = 1;
+  for (const Rational_point& p : points)
+    for (const Rational& x : p) {
+      if (mpz_divisible_p(common.get_mpz_t(), x.get_den_mpz_t())) continue;
+      mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), x.get_den_mpz_t());
+      if (mpz_sizeinbase(common.get_mpz_t(), 2) > max_denominator_bits) return std::nullopt;
+    }
+  return common;
+}
+
+}  // namespace
+
+std::optional<Lattice_points> lattice_points(std::span<const Rational_point> points, int max_bits) {
+  const auto denominator = common_denominator(points);
+  if (!denominator) return std::nullopt;
+  Lattice_points result;
+  result.denominator = *denominator;
+  result.coordinates.reserve(points.size());
+  mpz_class scaled, factor;
+  for (const Rational_point& p : points) {
+    Lattice_vector x{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      mpz_divexact(factor.get_mpz_t(), result.denominator.get_mpz_t(), p[i].get_den_mpz_t());
+      mpz_mul(scaled.get_mpz_t(), p[i].get_num_mpz_t(), factor.get_mpz_t());
+      const int bits = sgn(scaled) == 0 ? 0 : static_cast<int>(mpz_sizeinbase(scaled.get_mpz_t(), 2));
+      if (bits > max_bits) return std::nullopt;
+      result.bits = std::max(result.bits, bits);
+      x[i] = scaled.get_si();
+    }
+    result.coordinates.push_back(x);
+  }
+  return result;
+}
+
+}  // namespace metree::voronoi::detail
