@@ -53,6 +53,8 @@ Json mesh_json(const pipeline::Pipeline_result& p) {
          {"prism_elements", cells[2]},
          {"hexahedra", cells[3]},
          {"templates", p.meshed.templates.misses()},
+         {"template_hits", p.meshed.templates.hits()},
+         {"leaf_decisions", smoothed.leaf_decisions},
          {"leaves_per_second", p.meshed.leaves_per_second},
          {"bytes_per_leaf", p.meshed.counts.bytes_per_leaf},
          {"bytes_per_point", p.meshed.counts.bytes_per_point}};
