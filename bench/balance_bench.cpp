@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   std::printf("  peak RSS %.1f MB\n", peak_megabytes());
 
   const Stopwatch balance_watch;
-  const Balance_statistics stats = balance(forest);
+  const Balance_statistics stats = metree::balance::balance(forest);
   const Seconds metree_seconds = balance_watch.elapsed();
   const Forest_counts counts = forest.counts();
   const double metree_peak = peak_megabytes();
@@ -207,11 +207,14 @@ int main(int argc, char** argv) {
     Random_octree_options small = octree;
     small.target_leaves = std::min(octree.target_leaves, options.reference_leaves);
     Forest work = make_random_octree(small);
-    Forest reference = work;
+    Forest reference = work, synchronous = work, synchronous_reference = work;
     std::printf("  at %zu leaves:\n", small.target_leaves);
-    print_balance("  balance (work list)", work, balance);
+    print_balance("  balance (work list)", work, metree::balance::balance);
     print_balance("  balance_reference", reference, balance_reference);
     std::printf("  the same forest: %s\n", work.nodes() == reference.nodes() ? "yes" : "NO");
+    print_balance("  balance_synchronous", synchronous, balance_synchronous);
+    print_balance("  balance_synchronous_reference", synchronous_reference, balance_synchronous_reference);
+    std::printf("  the same forest: %s\n", synchronous.nodes() == synchronous_reference.nodes() ? "yes" : "NO");
   }
 
   std::printf("\n== anisotropic\n  ");

@@ -2,12 +2,13 @@
 //
 // The input decodes (fuzz/decode_forest.h) to a small forest of macro-elements that share whole faces
 // and a sequence of refinement requests, as for the forest harness; the forest is then balanced by the
-// work list (`balance`), the reference (`balance_reference`) and the synchronous passes
-// (`balance_synchronous`). Oracles, each aborting with a message: each balanced forest is 1-irregular
-// (overrefined_leaves, independent of the algorithms); balancing only splits leaves (the input's nodes
-// stay, with their elements, and its inner nodes unchanged); the work list and the reference produce the
-// identical forest, in as many rounds as passes; the leaves tile the roots (exact volumes); balancing
-// again changes nothing. Running out of lattice resolution cannot happen (roots of side 2^20, at most 6
+// work list (`balance`), the reference (`balance_reference`), the synchronous work list
+// (`balance_synchronous`) and its reference (`balance_synchronous_reference`). Oracles, each aborting
+// with a message: each balanced forest is 1-irregular (overrefined_leaves, independent of the
+// algorithms); balancing only splits leaves (the input's nodes stay, with their elements, and its inner
+// nodes unchanged); each work list and its reference produce the identical forest, in as many rounds as
+// passes; the tabulated leaf check equals the reference check on every leaf of the input; the leaves
+// tile the roots (exact volumes); balancing again changes nothing. Running out of lattice resolution cannot happen (roots of side 2^20, at most 6
 // requested levels per axis), so Limit_error is a failure here.
 //
 // Input layout (fuzz/README.md): that of the forest harness.
@@ -65,10 +66,15 @@ int run(const std::uint8_t* data, std::size_t size) {
   Forest input(roots);
   metree::fuzz::apply_requests(in, input, max_requests, max_level);
 
-  Forest forest = input, reference = input, synchronous = input;
+  for (const Node_index leaf : input.leaves())
+    METREE_FUZZ_CHECK(metree::balance::overrefined_edge_axes(input, leaf) ==
+                          metree::balance::overrefined_edge_axes_reference(input, leaf),
+                      "the tabulated leaf check equals the reference", metree::element::to_string(input.node(leaf).element));
+  Forest forest = input, reference = input, synchronous = input, synchronous_reference = input;
   const auto f = metree::balance::balance(forest);
   const auto r = metree::balance::balance_reference(reference);
-  metree::balance::balance_synchronous(synchronous);
+  const auto synchronous_stats = metree::balance::balance_synchronous(synchronous);
+  const auto synchronous_reference_stats = metree::balance::balance_synchronous_reference(synchronous_reference);
   check_one_irregular(forest, "balance");
   check_one_irregular(reference, "balance_reference");
   check_one_irregular(synchronous, "balance_synchronous");
@@ -78,6 +84,11 @@ int run(const std::uint8_t* data, std::size_t size) {
                     std::to_string(forest.node_count()) + " nodes against " + std::to_string(reference.node_count()));
   METREE_FUZZ_CHECK(f.passes == r.passes && f.splits == r.splits, "the work list needs as many rounds as passes",
                     std::to_string(f.passes) + " rounds, " + std::to_string(r.passes) + " passes");
+  METREE_FUZZ_CHECK(synchronous.nodes() == synchronous_reference.nodes() && synchronous.points() == synchronous_reference.points() &&
+                        synchronous_stats.passes == synchronous_reference_stats.passes &&
+                        synchronous_stats.splits == synchronous_reference_stats.splits,
+                    "the synchronous work list equals its reference",
+                    std::to_string(synchronous.node_count()) + " nodes against " + std::to_string(synchronous_reference.node_count()));
   metree::fuzz::check_tiling(forest, roots, "balance");
   metree::fuzz::check_tiling(synchronous, roots, "balance_synchronous");
   const auto again = metree::balance::balance(forest);

@@ -6,11 +6,12 @@
 // of pm or of mq is too. Such a leaf is refined across the axes parallel to its offending edges (both
 // axes of a face diagonal, all three of a space diagonal), closed by Forest::refine.
 //
-// Two implementations of Algorithm 2 that produce the identical forest (docs/forest.md gives the argument):
-//   balance_reference  Algorithm 2 as printed: full passes over the leaves until a pass splits nothing.
-//   balance            a work list of the leaves whose edges may carry a new quarter point, found
-//                      through a table of watched lattice points; close to linear in the leaves.
-// and balance_synchronous, an order-independent variant (see there).
+// Two implementations of Algorithm 2 that produce the identical forest (docs/balance.md gives the argument):
+//   balance_reference  Algorithm 2 as printed: full passes over the leaves until a pass splits nothing,
+//                      with the reference leaf check.
+//   balance            a work list: after a split only the leaves that hold one of its new points are
+//                      checked again (found by Forest::leaves_meeting); close to linear in the leaves.
+// and balance_synchronous, an order-independent variant (see there), likewise with its reference.
 #include <cstddef>
 #include <vector>
 
@@ -35,7 +36,8 @@ struct Face_quarter_points {
 };
 std::vector<Face_quarter_points> face_quarter_points(const element::Element& element);
 
-/// The global axes across which Algorithm 2 refines this leaf: the union of the axes of its edges that
+/// The global axes across which Algorithm 2 refines this leaf (probe positions tabulated per type and
+/// orientation; equal to overrefined_edge_axes_reference): the union of the axes of its edges that
 /// are bisected more than once according to the forest's point table, and of its faces that carry a
 /// point of the table at an interior quarter position; empty when the leaf is 1-irregular in this sense.
 ///
@@ -44,13 +46,16 @@ std::vector<Face_quarter_points> face_quarter_points(const element::Element& ele
 /// the neighbour's brick child touches the diagonal, without any point on its own edges; the leaf's
 /// point set of Definition 6 would then miss a vertex of its neighbours.
 element::Axis_set overrefined_edge_axes(const forest::Forest& forest, forest::Node_index leaf);
+/// The same verdict computed as it is defined: the leaf's vertices, its edges' midpoints and quarter
+/// points by lattice_midpoint, its faces' points by face_quarter_points.
+element::Axis_set overrefined_edge_axes_reference(const forest::Forest& forest, forest::Node_index leaf);
 
 /// Algorithm 2 with a work list. \throws Limit_error (the forest then partly balanced) when a split
 /// would exhaust the lattice resolution.
 Balance_statistics balance(forest::Forest& forest);
 
-/// Algorithm 2 verbatim: repeated traversals of all leaves in depth-first order.
-/// \throws Limit_error as balance.
+/// Algorithm 2 verbatim: repeated traversals of all leaves in depth-first order, each leaf judged by
+/// overrefined_edge_axes_reference. \throws Limit_error as balance.
 Balance_statistics balance_reference(forest::Forest& forest);
 
 /// A variant that does not depend on the order of the leaves: each pass first decides for every leaf on
@@ -58,8 +63,14 @@ Balance_statistics balance_reference(forest::Forest& forest);
 /// Algorithm 2's Gauss-Seidel sweep). Algorithm 2's result depends on the traversal order, because a
 /// leaf that sees two over-refined edges at once splits across both axes while one that sees them one
 /// after the other may split only some children the second time; this variant therefore commutes with
-/// the cube symmetries, balance and balance_reference do not. \throws Limit_error as balance.
+/// the cube symmetries, balance and balance_reference do not. After the first pass only the children of
+/// the last pass's splits and the leaves holding their new points are decided again, which changes
+/// leaf_checks only. \throws Limit_error as balance.
 Balance_statistics balance_synchronous(forest::Forest& forest);
+
+/// balance_synchronous as stated: every pass decides for all leaves, by overrefined_edge_axes_reference.
+/// The same forest, passes and splits as balance_synchronous. \throws Limit_error as balance.
+Balance_statistics balance_synchronous_reference(forest::Forest& forest);
 
 /// The checker, independent of both: every leaf edge of the forest carries at most one midpoint in the
 /// point table. Returns the leaves that violate it (empty when the forest is 1-irregular).

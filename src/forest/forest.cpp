@@ -1,4 +1,4 @@
-// The mixed element forest and its point hash table (Sections 4.1.1 and 4.1.2).
+// The mixed element forest (Sections 4.1.1 and 4.1.2); the point table is point_table.cpp.
 #include "metree/forest/forest.hpp"
 
 #include <algorithm>
@@ -14,7 +14,6 @@ using element::Element;
 using element::smallest_closed_superset;
 using element::split;
 using element::validate;
-using element::vertices;
 
 namespace {
 
@@ -55,6 +54,41 @@ Axis_set axes_of_edge(const Lattice_point& a, const Lattice_point& b) {
   return Axis_set(bits);
 }
 
+namespace {
+
+// The box corner of every local vertex, for every type and orientation: element::vertices' formula,
+// tabulated once so that the corners of a node cost no allocation and no symmetry arithmetic.
+struct Vertex_corner_table {
+  std::array<std::array<std::array<std::uint8_t, 8>, 24>, 3> corner{};
+
+  Vertex_corner_table() {
+    for (const auto type : element::all_element_types) {
+      const auto& t = element::topology(type);
+      for (int o = 0; o < element::orientation_count(type); ++o) {
+        const auto s = element::orientation_symmetry(type, o);
+        for (int k = 0; k < t.vertex_count; ++k)
+          corner[static_cast<std::size_t>(type)][static_cast<std::size_t>(o)][static_cast<std::size_t>(k)] =
+              static_cast<std::uint8_t>(s.apply_to_corner(t.vertex_corner[static_cast<std::size_t>(k)]));
+      }
+    }
+  }
+};
+
+}  // namespace
+
+Element_vertices element_vertices(const Element& e) {
+  static const Vertex_corner_table table;
+  const auto& corners = table.corner[static_cast<std::size_t>(e.type)][e.orientation];
+  Element_vertices v;
+  v.count = element::topology(e.type).vertex_count;
+  for (int k = 0; k < v.count; ++k) {
+    const unsigned c = corners[static_cast<std::size_t>(k)];
+    for (int axis = 0; axis < 3; ++axis)
+      v.points[static_cast<std::size_t>(k)][axis] = ((c >> axis) & 1u) != 0 ? e.box.max[axis] : e.box.min[axis];
+  }
+  return v;
+}
+
 Forest::Forest(const std::vector<Root>& roots) {
   if (roots.size() > max_count)
     throw Limit_error("forest: " + std::to_string(roots.size()) + " roots exceed the 32-bit node numbers (at most " +
@@ -68,17 +102,11 @@ Forest::Forest(const std::vector<Root>& roots) {
     nodes_.push_back(node);
   }
   root_count_ = roots.size();
+  root_order_.resize(root_count_);
+  for (std::size_t r = 0; r < root_count_; ++r) root_order_[r] = static_cast<Node_index>(r);
+  if (root_count_ != 0) build_root_clusters(0, 0, root_count_);
   for (const auto& node : nodes_)
-    for (const auto& p : vertices(node.element)) insert_point(p);
-}
-
-void Forest::insert_point(const Lattice_point& p) {
-  if (points_.find(p) != points_.end()) return;
-  if (point_list_.size() >= max_count)
-    throw Limit_error("forest: more than " + std::to_string(max_count) + " points exceed the 32-bit point numbers");
-  points_.emplace(p, static_cast<Point_number>(point_list_.size()));
-  point_list_.push_back(p);
-  if (observer_ != nullptr) observer_(observer_context_, p);
+    for (const auto& p : element_vertices(node.element)) points_.insert(p);
 }
 
 std::vector<Node_index> Forest::leaves() const {
@@ -118,6 +146,7 @@ Node_index Forest::refine(Node_index leaf, Axis_set requested) {
     node.region = nodes_[leaf].region;
     node.parent = leaf;
     node.level = parent_level;
+    node.depth = static_cast<std::uint16_t>(nodes_[leaf].depth + 1);
     for (int axis = 0; axis < 3; ++axis)
       if (axes.contains(axis)) ++node.level[static_cast<std::size_t>(axis)];
     nodes_.push_back(node);
@@ -127,26 +156,16 @@ Node_index Forest::refine(Node_index leaf, Axis_set requested) {
   split_node.child_count = static_cast<std::uint8_t>(children.size());
   split_node.split_axes = axes;
   for (const auto& child : children)
-    for (const auto& p : vertices(child)) insert_point(p);
+    for (const auto& p : element_vertices(child)) points_.insert(p);
   return first;
-}
-
-std::optional<Point_number> Forest::find_point(const Lattice_point& p) const {
-  const auto it = points_.find(p);
-  if (it == points_.end()) return std::nullopt;
-  return it->second;
 }
 
 bool Forest::precedes(Node_index a, Node_index b) const {
   // Depth-first order is the lexicographic order of the paths from the roots (an ancestor first). Lift
   // the deeper node to the other's depth, then both to just below their lowest common ancestor; siblings
-  // and roots are ordered by index, since children are contiguous in split-table order. No allocation.
-  auto depth = [this](Node_index n) {
-    int d = 0;
-    for (; nodes_[n].parent != no_node; n = nodes_[n].parent) ++d;
-    return d;
-  };
-  const int depth_a = depth(a), depth_b = depth(b);
+  // and roots are ordered by index, since children are contiguous in split-table order. No allocation,
+  // and the cost is the distance to the common ancestor, small for the neighbours balance compares.
+  const int depth_a = nodes_[a].depth, depth_b = nodes_[b].depth;
   Node_index x = a, y = b;
   for (int d = depth_a; d > depth_b; --d) x = nodes_[x].parent;
   for (int d = depth_b; d > depth_a; --d) y = nodes_[y].parent;
@@ -166,18 +185,9 @@ Forest_counts Forest::counts() const {
       ++c.leaves;
       ++c.leaves_by_type[static_cast<std::size_t>(node.element.type)];
     }
-  c.points = point_list_.size();
+  c.points = points_.size();
   c.node_bytes = sizeof(Forest_node) * nodes_.capacity();
-  // libstdc++'s unordered_map: one pointer per bucket; one heap node per entry holding the next pointer,
-  // the key, the value and the cached hash; plus the point list (capacity).
-  struct Entry {
-    void* next;
-    Lattice_point key;
-    Point_number value;
-    std::size_t hash;
-  };
-  c.point_table_bytes = points_.bucket_count() * sizeof(void*) + points_.size() * sizeof(Entry) +
-                        point_list_.capacity() * sizeof(Lattice_point);
+  c.point_table_bytes = points_.bytes();
   c.bytes_per_leaf = c.leaves == 0 ? 0.0 : static_cast<double>(c.node_bytes) / static_cast<double>(c.leaves);
   c.bytes_per_point = c.points == 0 ? 0.0 : static_cast<double>(c.point_table_bytes) / static_cast<double>(c.points);
   return c;

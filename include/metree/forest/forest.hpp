@@ -3,26 +3,25 @@
 //
 // Every macro-element is the root of a tree. All nodes live in one vector with 32-bit indices; the
 // children of a node are contiguous and in the order split() returns them. Every corner of every node
-// is entered once in one hash table keyed by its lattice coordinates, which gives it a point number
-// (numbers count up in insertion order) and answers "does the midpoint of this edge exist" in O(1).
-// docs/forest.md describes the layout and its measured size.
+// is entered once in one hash table keyed by its lattice coordinates (point_table.hpp), which gives it a
+// point number (numbers count up in insertion order) and answers "does the midpoint of this edge exist"
+// in O(1). docs/forest.md describes the layout and its measured size.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "metree/element/element.hpp"
 #include "metree/element/split.hpp"
 #include "metree/element/symmetry.hpp"
+#include "metree/forest/point_table.hpp"
 #include "metree/kernel/lattice.hpp"
 
 namespace metree::forest {
 
 using Node_index = std::uint32_t;
-using Point_number = std::uint32_t;
 inline constexpr Node_index no_node = std::numeric_limits<Node_index>::max();
 
 /// One tree node (Fig. 9, without the flags and cut information of later stages).
@@ -35,15 +34,28 @@ struct Forest_node {
   std::uint8_t child_count = 0;
   /// How often the node's ancestors were split across each global axis (0 for a root).
   std::array<std::uint8_t, 3> level{};
+  /// The number of its ancestors (0 for a root); it fits in the padding, so precedes need not count.
+  std::uint16_t depth = 0;
 
   bool is_leaf() const { return first_child == no_node; }
   friend bool operator==(const Forest_node&, const Forest_node&) = default;
 };
 
-/// A good 64-bit mix of the three coordinates (splitmix64 finaliser on each, combined).
+/// A good 64-bit mix of the three coordinates (splitmix64 finaliser on each, combined), for
+/// std::unordered_map keyed by lattice points; the forest's own table uses point_table_hash.
 struct Lattice_point_hash {
   std::size_t operator()(const Lattice_point& p) const noexcept;
 };
+
+/// The vertices of an element in local order, equal to element::vertices, without allocating.
+struct Element_vertices {
+  std::array<Lattice_point, 8> points;
+  int count = 0;
+  const Lattice_point* begin() const { return points.data(); }
+  const Lattice_point* end() const { return points.data() + count; }
+  const Lattice_point& operator[](std::size_t k) const { return points[k]; }
+};
+Element_vertices element_vertices(const element::Element& element);
 
 /// The midpoint of a and b when it is a lattice point (every coordinate sum even), without overflow.
 std::optional<Lattice_point> lattice_midpoint(const Lattice_point& a, const Lattice_point& b);
@@ -59,7 +71,7 @@ struct Forest_counts {
   std::array<std::size_t, 3> leaves_by_type{};  // indexed by Element_type
   std::size_t points = 0;
   std::size_t node_bytes = 0;         // sizeof(Forest_node) * nodes
-  std::size_t point_table_bytes = 0;  // buckets, entries and the point list (an estimate of the allocator's use)
+  std::size_t point_table_bytes = 0;  // the slot array and the point list (capacities)
   double bytes_per_leaf = 0;          // node_bytes / leaves
   double bytes_per_point = 0;         // point_table_bytes / points
 };
@@ -96,40 +108,38 @@ class Forest {
 
   /// Enters a point that is not a corner of any node (Algorithm 3 inserts edge midpoints of leaves).
   /// Returns whether it was new. \throws Limit_error when the 32-bit point numbers overflow.
-  bool add_point(const Lattice_point& p) {
-    if (contains_point(p)) return false;
-    insert_point(p);
-    return true;
-  }
+  bool add_point(const Lattice_point& p) { return points_.insert(p); }
 
   /// The point number of a lattice point, if it is in the table.
-  std::optional<Point_number> find_point(const Lattice_point& p) const;
-  bool contains_point(const Lattice_point& p) const { return points_.find(p) != points_.end(); }
-  std::size_t point_count() const { return point_list_.size(); }
+  std::optional<Point_number> find_point(const Lattice_point& p) const { return points_.find(p); }
+  bool contains_point(const Lattice_point& p) const { return points_.contains(p); }
+  std::size_t point_count() const { return points_.size(); }
   /// The points in order of their numbers.
-  const std::vector<Lattice_point>& points() const { return point_list_; }
+  const std::vector<Lattice_point>& points() const { return points_.points(); }
+
+  /// Appends to `out` every leaf whose closed box meets the closed box `box` (a superset of the leaves
+  /// whose closed element meets it), in no particular order. Balance uses it to find the leaves a split
+  /// can have put new points on. Roots are found through a bounding-box tree built by the constructor.
+  void leaves_meeting(const element::Lattice_box& box, std::vector<Node_index>& out) const;
 
   /// Depth-first order of two leaves (or of any two nodes neither of which is an ancestor of the other).
   bool precedes(Node_index a, Node_index b) const;
 
   Forest_counts counts() const;
 
-  /// Called by refine for every point it newly enters (balance uses it); empty by default.
-  using Point_observer = void (*)(void* context, const Lattice_point& point);
-  void set_point_observer(Point_observer observer, void* context) {
-    observer_ = observer;
-    observer_context_ = context;
-  }
-
  private:
-  void insert_point(const Lattice_point& p);
+  void build_root_clusters(std::size_t cluster, std::size_t begin, std::size_t end);
+  void collect_roots_meeting(const element::Lattice_box& box, std::size_t cluster, std::size_t begin,
+                             std::size_t end, std::vector<Node_index>& out) const;
+  void collect_leaves_meeting(const element::Lattice_box& box, Node_index n, std::vector<Node_index>& out) const;
 
   std::vector<Forest_node> nodes_;
   std::size_t root_count_ = 0;
-  std::unordered_map<Lattice_point, Point_number, Lattice_point_hash> points_;
-  std::vector<Lattice_point> point_list_;
-  Point_observer observer_ = nullptr;
-  void* observer_context_ = nullptr;
+  Point_table points_;
+  // The roots as a binary tree of bounding boxes: cluster c covers root_order_[begin, end), its halves
+  // are clusters 2c + 1 and 2c + 2 (leaf_search.cpp).
+  std::vector<Node_index> root_order_;
+  std::vector<element::Lattice_box> root_clusters_;
 };
 
 }  // namespace metree::forest

@@ -1,0 +1,65 @@
+#pragma once
+// The forest's point table (Section 4.1.2): lattice points numbered in insertion order, with O(1)
+// membership. docs/forest.md ("The point hash table") gives the layout and its measured size.
+//
+// Open addressing with linear probing in a power-of-two array of 64-bit slots. A slot holds the point
+// number plus one (0 marks an empty slot) and 32 bits of the point's hash; the key itself lives only in
+// the point list, so a slot costs 8 bytes and a look-up of an absent point (balance asks mostly about
+// absent points) usually reads one cache line and never the point list. Points are never removed.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "metree/kernel/lattice.hpp"
+
+namespace metree::forest {
+
+using Point_number = std::uint32_t;
+
+/// A cheap, well-mixed 64-bit hash of a lattice point (a multiply per coordinate, then a xorshift-
+/// multiply finaliser, so that coordinates that are multiples of large powers of two still spread).
+std::uint64_t point_table_hash(const Lattice_point& p);
+
+class Point_table {
+ public:
+  Point_table();
+
+  /// The number of p, if p is in the table.
+  std::optional<Point_number> find(const Lattice_point& p) const {
+    const std::uint64_t slot = slots_[find_slot(p, point_table_hash(p))];
+    if (slot == 0) return std::nullopt;
+    return static_cast<Point_number>((slot & number_mask) - 1);
+  }
+  bool contains(const Lattice_point& p) const { return slots_[find_slot(p, point_table_hash(p))] != 0; }
+
+  /// Enters p with the next number, unless it is there. Returns whether it was new.
+  /// \throws Limit_error (table unchanged) when the 32-bit point numbers are exhausted.
+  bool insert(const Lattice_point& p);
+
+  std::size_t size() const { return points_.size(); }
+  /// The points in order of their numbers.
+  const std::vector<Lattice_point>& points() const { return points_; }
+  /// Bytes held: the slot array and the point list (capacities).
+  std::size_t bytes() const;
+
+ private:
+  static constexpr std::uint64_t number_mask = 0xffffffffULL;
+
+  // The slot holding p, or the empty slot where the probe for p ends.
+  std::size_t find_slot(const Lattice_point& p, std::uint64_t hash) const {
+    const std::uint64_t tag = hash << 32;
+    for (std::size_t i = hash >> shift_;; i = (i + 1) & (slots_.size() - 1)) {
+      const std::uint64_t slot = slots_[i];
+      if (slot == 0) return i;
+      if ((slot & ~number_mask) == tag && points_[(slot & number_mask) - 1] == p) return i;
+    }
+  }
+  void grow();
+
+  std::vector<std::uint64_t> slots_;
+  std::vector<Lattice_point> points_;
+  int shift_;  // 64 - log2(slot count): the slot index is the hash's top bits
+};
+
+}  // namespace metree::forest
