@@ -2,7 +2,7 @@
 # The balance benchmark against p4est (bench/README.md): installs what it needs, configures a Release
 # build in build/bench with -DMETREE_BUILD_BENCH=ON, builds only the benchmark, runs it and prints the
 # figures. Arguments go to the benchmark: --quick (10^5 leaves), --leaves N, --seed S, ...
-#   bash bench/run.sh            # 10^6 leaves: about 10 CPU minutes (bench/README.md)
+#   bash bench/run.sh            # 10^6 leaves: about 2 CPU minutes (bench/README.md)
 #   bash bench/run.sh --quick
 # METREE_BENCH_JOBS sets the build's parallelism (default 1: the machine is shared).
 set -euo pipefail

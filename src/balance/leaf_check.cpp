@@ -22,8 +22,8 @@ using forest::Node_index;
 
 namespace {
 
-// A box position in quarters, c_0 + 5 c_1 + 25 c_2.
-using Position = std::uint8_t;
+// A box position in quarters: c_0, c_1, c_2, each in 0..4.
+using Position = std::array<std::uint8_t, 3>;
 
 struct Edge_probe {
   Position midpoint, first_quarter, second_quarter;
@@ -43,7 +43,8 @@ struct Probe_set {
 };
 
 Position position_of(const Lattice_point& quarters) {
-  return static_cast<Position>(quarters[0] + 5 * quarters[1] + 25 * quarters[2]);
+  return {static_cast<std::uint8_t>(quarters[0]), static_cast<std::uint8_t>(quarters[1]),
+          static_cast<std::uint8_t>(quarters[2])};
 }
 
 Probe_set probe_set(element::Element_type type, int orientation) {
@@ -97,11 +98,11 @@ class Quarter_grid {
   }
 
   /// The lattice point at a position, if it is one.
-  bool point(Position position, Lattice_point& p) const {
-    for (int axis = 0; axis < 3; ++axis, position /= 5) {
-      const unsigned c = position % 5;
-      if (((lattice_[static_cast<std::size_t>(axis)] >> c) & 1u) == 0) return false;
-      p[axis] = static_cast<Lattice_coordinate>(coordinate_[static_cast<std::size_t>(axis)][c]);
+  bool point(const Position& position, Lattice_point& p) const {
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const unsigned c = position[axis];
+      if (((lattice_[axis] >> c) & 1u) == 0) return false;
+      p[static_cast<int>(axis)] = static_cast<Lattice_coordinate>(coordinate_[axis][c]);
     }
     return true;
   }
@@ -111,29 +112,74 @@ class Quarter_grid {
   std::array<std::uint8_t, 3> lattice_;
 };
 
+// A point the check asks about, its hash computed and its slot requested ahead of the look-up.
+struct Probe {
+  Lattice_point point;
+  std::uint64_t hash;
+  bool is_lattice;
+};
+
+class Probes {
+ public:
+  Probes(const forest::Point_table& table, const Lattice_box& box) : table_(table), grid_(box) {}
+
+  Probe request(const Position& position) const {
+    Probe probe;
+    probe.hash = 0;
+    probe.is_lattice = grid_.point(position, probe.point);
+    if (probe.is_lattice) {
+      probe.hash = forest::point_table_hash(probe.point);
+      table_.prefetch(probe.hash);
+    }
+    return probe;
+  }
+  bool is_point(const Probe& probe) const { return probe.is_lattice && table_.contains(probe.point, probe.hash); }
+
+ private:
+  const forest::Point_table& table_;
+  Quarter_grid grid_;
+};
+
 }  // namespace
 
+// In three waves, each requested before it is looked up: the edge midpoints and face positions (all
+// independent), then the quarter points of the edges whose midpoint exists. The verdict is a union of
+// axis sets, so a probe whose axes are all in it already cannot change it and is skipped.
 Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf) {
   static const Probe_tables tables;
   const Element& element = forest.node(leaf).element;
   const Probe_set& set = tables.sets[static_cast<std::size_t>(element.type)][element.orientation];
-  const Quarter_grid grid(element.box);
-  const auto is_point = [&](Position position) {
-    Lattice_point p;
-    return grid.point(position, p) && forest.contains_point(p);
-  };
-  // The verdict is a union of axis sets: a probe whose axes are all in it already cannot change it.
-  unsigned bits = 0;
+  const Probes probes(forest.point_table(), element.box);
+  std::array<Probe, 12> midpoints;
+  std::array<std::array<Probe, 8>, 6> face_points;
+  for (int k = 0; k < set.edge_count; ++k)
+    midpoints[static_cast<std::size_t>(k)] = probes.request(set.edges[static_cast<std::size_t>(k)].midpoint);
+  for (int f = 0; f < set.face_count; ++f) {
+    const Face_probe& face = set.faces[static_cast<std::size_t>(f)];
+    for (int k = 0; k < face.count; ++k)
+      face_points[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)] =
+          probes.request(face.positions[static_cast<std::size_t>(k)]);
+  }
+  std::array<std::array<Probe, 2>, 12> quarters;
+  unsigned bisected = 0;  // the edges whose midpoint exists
   for (int k = 0; k < set.edge_count; ++k) {
     const Edge_probe& e = set.edges[static_cast<std::size_t>(k)];
-    if ((bits & e.axes) == e.axes || !is_point(e.midpoint)) continue;
-    if (is_point(e.first_quarter) || is_point(e.second_quarter)) bits |= e.axes;
+    if (!probes.is_point(midpoints[static_cast<std::size_t>(k)])) continue;
+    bisected |= 1u << k;
+    quarters[static_cast<std::size_t>(k)] = {probes.request(e.first_quarter), probes.request(e.second_quarter)};
+  }
+  unsigned bits = 0;
+  for (int k = 0; k < set.edge_count; ++k) {
+    const auto axes = set.edges[static_cast<std::size_t>(k)].axes;
+    const auto& q = quarters[static_cast<std::size_t>(k)];
+    if (((bisected >> k) & 1u) != 0 && (bits & axes) != axes && (probes.is_point(q[0]) || probes.is_point(q[1])))
+      bits |= axes;
   }
   for (int f = 0; f < set.face_count; ++f) {
     const Face_probe& face = set.faces[static_cast<std::size_t>(f)];
     if ((bits & face.axes) == face.axes) continue;
     for (int k = 0; k < face.count; ++k)
-      if (is_point(face.positions[static_cast<std::size_t>(k)])) {
+      if (probes.is_point(face_points[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)])) {
         bits |= face.axes;
         break;
       }

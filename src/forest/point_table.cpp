@@ -14,18 +14,6 @@ constexpr int initial_log2_slots = 6;
 
 }  // namespace
 
-std::uint64_t point_table_hash(const Lattice_point& p) {
-  // Odd multipliers from splitmix64 and xxHash; the finaliser moves the mixed high bits down, where the
-  // 32-bit tag is taken, and the top bits (the slot index) depend on every coordinate bit.
-  std::uint64_t h = static_cast<std::uint64_t>(p[0]) * 0x9e3779b97f4a7c15ULL;
-  h ^= static_cast<std::uint64_t>(p[1]) * 0xc2b2ae3d27d4eb4fULL;
-  h ^= static_cast<std::uint64_t>(p[2]) * 0x165667b19e3779f9ULL;
-  h ^= h >> 29;
-  h *= 0xbf58476d1ce4e5b9ULL;
-  h ^= h >> 32;
-  return h;
-}
-
 Point_table::Point_table() : slots_(std::size_t{1} << initial_log2_slots, 0), shift_(64 - initial_log2_slots) {}
 
 bool Point_table::insert(const Lattice_point& p) {

@@ -113,6 +113,7 @@ class Forest {
   /// The point number of a lattice point, if it is in the table.
   std::optional<Point_number> find_point(const Lattice_point& p) const { return points_.find(p); }
   bool contains_point(const Lattice_point& p) const { return points_.contains(p); }
+  const Point_table& point_table() const { return points_; }
   std::size_t point_count() const { return points_.size(); }
   /// The points in order of their numbers.
   const std::vector<Lattice_point>& points() const { return points_.points(); }

@@ -19,7 +19,18 @@ using Point_number = std::uint32_t;
 
 /// A cheap, well-mixed 64-bit hash of a lattice point (a multiply per coordinate, then a xorshift-
 /// multiply finaliser, so that coordinates that are multiples of large powers of two still spread).
-std::uint64_t point_table_hash(const Lattice_point& p);
+/// Inline: balance computes one for every point it asks about.
+inline std::uint64_t point_table_hash(const Lattice_point& p) {
+  // Odd multipliers from splitmix64 and xxHash; the finaliser moves the mixed high bits down, where the
+  // 32-bit tag is taken, and the top bits (the slot index) depend on every coordinate bit.
+  std::uint64_t h = static_cast<std::uint64_t>(p[0]) * 0x9e3779b97f4a7c15ULL;
+  h ^= static_cast<std::uint64_t>(p[1]) * 0xc2b2ae3d27d4eb4fULL;
+  h ^= static_cast<std::uint64_t>(p[2]) * 0x165667b19e3779f9ULL;
+  h ^= h >> 29;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 32;
+  return h;
+}
 
 class Point_table {
  public:
@@ -31,7 +42,12 @@ class Point_table {
     if (slot == 0) return std::nullopt;
     return static_cast<Point_number>((slot & number_mask) - 1);
   }
-  bool contains(const Lattice_point& p) const { return slots_[find_slot(p, point_table_hash(p))] != 0; }
+  bool contains(const Lattice_point& p) const { return contains(p, point_table_hash(p)); }
+  /// contains(p) for hash = point_table_hash(p), computed beforehand.
+  bool contains(const Lattice_point& p, std::uint64_t hash) const { return slots_[find_slot(p, hash)] != 0; }
+  /// Starts loading the slot where a look-up with this hash begins, so that the cache misses of many
+  /// independent look-ups (balance asks about dozens of points per leaf) overlap.
+  void prefetch(std::uint64_t hash) const { __builtin_prefetch(&slots_[hash >> shift_]); }
 
   /// Enters p with the next number, unless it is there. Returns whether it was new.
   /// \throws Limit_error (table unchanged) when the 32-bit point numbers are exhausted.
@@ -46,13 +62,18 @@ class Point_table {
  private:
   static constexpr std::uint64_t number_mask = 0xffffffffULL;
 
+  // Three comparisons; the defaulted operator== goes through a memcmp call.
+  static bool is_same_point(const Lattice_point& a, const Lattice_point& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  }
+
   // The slot holding p, or the empty slot where the probe for p ends.
   std::size_t find_slot(const Lattice_point& p, std::uint64_t hash) const {
     const std::uint64_t tag = hash << 32;
     for (std::size_t i = hash >> shift_;; i = (i + 1) & (slots_.size() - 1)) {
       const std::uint64_t slot = slots_[i];
       if (slot == 0) return i;
-      if ((slot & ~number_mask) == tag && points_[(slot & number_mask) - 1] == p) return i;
+      if ((slot & ~number_mask) == tag && is_same_point(points_[(slot & number_mask) - 1], p)) return i;
     }
   }
   void grow();
