@@ -92,6 +92,8 @@ class Quarter_grid {
       const std::uint64_t extent = static_cast<std::uint64_t>(box.max[axis]) - min;
       auto& c = coordinate_[static_cast<std::size_t>(axis)];
       c = {min, min + extent / 4, min + extent / 2, min + extent / 4 * 3, static_cast<std::uint64_t>(box.max[axis])};
+      // Bit c: quarter c is a lattice coordinate. The ends always are, the middle when the extent is
+      // even, the quarters when it is divisible by 4.
       lattice_[static_cast<std::size_t>(axis)] = static_cast<std::uint8_t>(
           0b10001u | ((extent % 2 == 0) ? 0b00100u : 0u) | ((extent % 4 == 0) ? 0b01010u : 0u));
     }
