@@ -3,9 +3,9 @@
 # bundled box devices at several densities and, in the same run, TetGen -pqA with a matching volume bound on
 # the same device as a .poly; then the octree baseline (--isotropic). Prints a Markdown table of points,
 # cells, seconds per stage, peak MB and the points-per-second ratio metree / TetGen. A benchmark, not a test.
-#   bash bench/pipeline/run.sh            # mosfet and mct, up to about 10^5 points; 15 to 30 wall minutes here
+#   bash bench/pipeline/run.sh            # mosfet at three densities (to about 10^5 points), mct at two, the octree
 #   bash bench/pipeline/run.sh --quick    # the two smallest densities of mosfet
-#   bash bench/pipeline/run.sh --huge     # also mosfet at about 10^6 points (an hour or more)
+#   bash bench/pipeline/run.sh --huge     # also mosfet at --max-size 0.03 and 0.02 (towards 10^6 points)
 # METREE_BENCH_JOBS sets the build's parallelism (default 2), METREE_BENCH_THREADS metree's threads (default 0: all cores).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -62,14 +62,14 @@ print(f"| {label} | {points:,} | {cells:,} | {s['refine']:.2f} | {s['balance']:.
 PY
 }
 
-sizes=(0.25 0.1 0.05 0.03)
+sizes=(0.25 0.1 0.05)
 [ "$mode" = --quick ] && sizes=(0.25 0.1)
-[ "$mode" = --huge ] && sizes+=(0.012)
+[ "$mode" = --huge ] && sizes+=(0.03 0.02)
 for h in "${sizes[@]}"; do
   if [ "$h" = 0.25 ]; then run examples/mosfet.toml "mosfet"; else run examples/mosfet.toml "mosfet --max-size $h" --max-size "$h"; fi
 done
 if [ "$mode" != --quick ]; then
   run examples/mct.toml "mct"
   run examples/mct.toml "mct --max-size 1,2,20" --max-size 1,2,20
-  run examples/mosfet.toml "mosfet --isotropic --max-size 0.1 (octree)" --isotropic --max-size 0.1
+  run examples/mosfet.toml "mosfet --isotropic (the octree)" --isotropic
 fi
