@@ -165,9 +165,8 @@ std::array<std::int64_t, 3> extent_ratios(const element::Element& element, const
 /// two triangles.
 class Leaf_edge_table {
  public:
-  Leaf_edge_table(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache);
-  /// The same, given leaf_keys(forest, frame, leaves) for leaves = forest.leaves(), built on `threads`
-  /// threads (0: one per core); the table does not depend on their number.
+  /// The table of `leaves` = forest.leaves() with `keys` = leaf_keys(forest, frame, leaves), built on
+  /// `threads` threads (0: one per core); the table does not depend on their number.
   Leaf_edge_table(const forest::Forest& forest, const std::vector<forest::Node_index>& leaves,
                   const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads = 1);
   bool contains(const Lattice_point& a, const Lattice_point& b) const;

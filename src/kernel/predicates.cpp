@@ -2,6 +2,7 @@
 // type and evaluated first on intervals, then, when a sign is uncertain, on the point set's exact path:
 // 256- or 512-bit integers on the lattice of the common denominator, or GMP rationals.
 #include "metree/kernel/predicates.hpp"
+#include "metree/kernel/integer_vectors.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -20,28 +21,12 @@ using Interval = CGAL::Interval_nt<false>;  // requires upward rounding: every u
 using Int256 = boost::multiprecision::int256_t;
 using Int512 = boost::multiprecision::int512_t;
 __extension__ typedef unsigned __int128 Unsigned_lattice_int;
-template <class NT>
-using Vec = std::array<NT, 3>;
+using integer_vectors::cross;
+using integer_vectors::det3;
+using integer_vectors::dot;
+using integer_vectors::minus;
+using integer_vectors::Vec;
 
-template <class NT>
-Vec<NT> minus(const Vec<NT>& a, const Vec<NT>& b) {
-  return {NT(a[0] - b[0]), NT(a[1] - b[1]), NT(a[2] - b[2])};
-}
-
-template <class NT>
-NT dot(const Vec<NT>& a, const Vec<NT>& b) {
-  return NT(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
-
-template <class NT>
-Vec<NT> cross(const Vec<NT>& a, const Vec<NT>& b) {
-  return {NT(a[1] * b[2] - a[2] * b[1]), NT(a[2] * b[0] - a[0] * b[2]), NT(a[0] * b[1] - a[1] * b[0])};
-}
-
-template <class NT>
-NT det3(const Vec<NT>& a, const Vec<NT>& b, const Vec<NT>& c) {
-  return dot(a, cross(b, c));
-}
 
 template <class NT>
 Vec<NT> scaled(const NT& s, const Vec<NT>& v) {
@@ -189,18 +174,6 @@ mpz_class to_mpz(Lattice_int x) {
   return negative ? mpz_class(-z) : z;
 }
 
-/// The least common multiple of the coordinates' denominators, or nothing when it has more than
-/// `max_bits` bits (no lattice path could use it).
-std::optional<mpz_class> common_denominator(std::span<const Rational_point> points, std::size_t max_bits) {
-  mpz_class common = 1;
-  for (const Rational_point& p : points)
-    for (const Rational& x : p) {
-      if (mpz_divisible_p(common.get_mpz_t(), x.get_den_mpz_t())) continue;
-      mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), x.get_den_mpz_t());
-      if (mpz_sizeinbase(common.get_mpz_t(), 2) > max_bits) return std::nullopt;
-    }
-  return common;
-}
 
 }  // namespace
 
@@ -211,7 +184,7 @@ Point_set::Point_set(std::span<const Rational_point> points) : points_(points) {
     for (std::size_t i = 0; i < 3; ++i) std::tie(box.lo[i], box.hi[i]) = CGAL::to_interval(p[i]);
     enclosures_.push_back(box);
   }
-  const auto denominator = common_denominator(points, 2 * lattice_512_bits);
+  const auto denominator = integer_vectors::common_denominator(points, 2 * lattice_512_bits);
   if (!denominator) {
     bits_ = -1;
     return;
@@ -462,3 +435,18 @@ Rational Point_set::Volume_sum::value() const {
 }
 
 }  // namespace metree::predicates
+
+namespace metree::integer_vectors {
+
+std::optional<mpz_class> common_denominator(std::span<const Rational_point> points, std::size_t max_bits) {
+  mpz_class common = 1;
+  for (const Rational_point& p : points)
+    for (const Rational& x : p) {
+      if (mpz_divisible_p(common.get_mpz_t(), x.get_den_mpz_t())) continue;
+      mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), x.get_den_mpz_t());
+      if (mpz_sizeinbase(common.get_mpz_t(), 2) > max_bits) return std::nullopt;
+    }
+  return common;
+}
+
+}  // namespace metree::integer_vectors

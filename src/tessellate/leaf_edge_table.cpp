@@ -58,9 +58,6 @@ void merge_into(std::vector<T>& all, const std::vector<T>& part) {
 
 }  // namespace
 
-Leaf_edge_table::Leaf_edge_table(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache)
-    : Leaf_edge_table(forest, forest.leaves(), leaf_keys(forest, frame, forest.leaves()), cache) {}
-
 Leaf_edge_table::Leaf_edge_table(const Forest& forest, const std::vector<Node_index>& leaves,
                                  const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads)
     : forest_(&forest) {

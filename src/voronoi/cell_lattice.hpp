@@ -17,6 +17,7 @@
 #include <span>
 
 #include "lattice_points.hpp"
+#include "metree/kernel/integer_vectors.hpp"
 
 namespace metree::voronoi::detail {
 
@@ -48,8 +49,9 @@ class Cell_lattice {
   Wide twice_determinant_{};                                     ///< Q
 };
 
-template <class T>
-using Vec = std::array<T, 3>;
+using integer_vectors::cross;
+using integer_vectors::dot;
+using integer_vectors::Vec;
 
 template <class T>
 Vec<T> widened(const Lattice_vector& v) {
@@ -58,16 +60,6 @@ Vec<T> widened(const Lattice_vector& v) {
 
 inline Lattice_vector difference(const Lattice_vector& a, const Lattice_vector& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-
-template <class T>
-T dot(const Vec<T>& a, const Vec<T>& b) {
-  return T(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
-
-template <class T>
-Vec<T> cross(const Vec<T>& a, const Vec<T>& b) {
-  return {T(a[1] * b[2] - a[2] * b[1]), T(a[2] * b[0] - a[0] * b[2]), T(a[0] * b[1] - a[1] * b[0])};
 }
 
 template <class T>

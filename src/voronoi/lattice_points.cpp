@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "metree/kernel/integer_vectors.hpp"
+
 namespace metree::voronoi::detail {
 namespace {
 
@@ -10,21 +12,10 @@ namespace {
 /// computing it could cost more than the reference.
 constexpr std::size_t max_denominator_bits = 256;
 
-std::optional<mpz_class> common_denominator(std::span<const Rational_point> points) {
-  mpz_class common = 1;
-  for (const Rational_point& p : points)
-    for (const Rational& x : p) {
-      if (mpz_divisible_p(common.get_mpz_t(), x.get_den_mpz_t())) continue;
-      mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), x.get_den_mpz_t());
-      if (mpz_sizeinbase(common.get_mpz_t(), 2) > max_denominator_bits) return std::nullopt;
-    }
-  return common;
-}
-
 }  // namespace
 
 std::optional<Lattice_points> lattice_points(std::span<const Rational_point> points, int max_bits) {
-  const auto denominator = common_denominator(points);
+  const auto denominator = integer_vectors::common_denominator(points, max_denominator_bits);
   if (!denominator) return std::nullopt;
   Lattice_points result;
   result.denominator = *denominator;
