@@ -22,7 +22,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/metree-fuzz.XXXXXX") || exit 1
 
 # Longest input per harness: element inputs are a few dozen bytes; number texts reach the parser's
 # 4096-character limit.
-declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [forest]=128 [balance]=128 [tessellate]=64 [voronoi]=64 [check]=256 [io]=8192 [solve]=512)
+declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [forest]=128 [balance]=128 [tessellate]=64 [voronoi]=64 [check]=256 [io]=16384 [solve]=512)
 
 # UBSan reports become crashes. ASan's leak checker stays off (GMP keeps its allocations); a small
 # quarantine and short allocation stacks make the GMP-heavy element harness about 2.5 times faster.

@@ -1,7 +1,8 @@
 #pragma once
 // The io stage (docs/io.md, docs/formats.md): plain meshes (metree/kernel/mesh.hpp) to and from the files
-// that other tools read - Gmsh MSH 4.1 and 2.2 ASCII, VTK XML .vtu (ASCII), TetGen .node/.ele - and
-// metree's own points.csv, which carries the exact coordinates that the decimal formats round.
+// that other tools read - Gmsh MSH 4.1 and 2.2, VTK XML .vtu, VTK legacy .vtk, Medit .mesh, TetGen
+// .node/.ele - and metree's own points.csv, which carries the exact coordinates that the decimal formats
+// round.
 //
 // Writers return the file's text; nothing here touches the disk except the *_file functions and the two
 // atomic writers. Readers take every coordinate exactly from its decimal text ("0.1" is 1/10) and turn
@@ -68,14 +69,25 @@ std::string write_edges_csv(const Mesh& mesh, const Box_data& data);
 
 // --- Readers (the text of one file; `file` names it in messages) --------------------------------------
 
-/// MSH 4.1 or 2.2 ASCII (the version is read from $MeshFormat). Volume elements (types 4, 5, 6, 7) become
+/// MSH 4.1 or 2.2, ASCII or binary in either byte order (the version and file type are read from
+/// $MeshFormat), partitioned files (Gmsh -part) included. Volume elements (types 4, 5, 6, 7) become
 /// cells in the order of their element tags; lower-dimensional elements are skipped. Regions are the
 /// physical volumes in increasing tag order, named by $PhysicalNames ("region <tag>" when unnamed).
 Mesh read_msh(std::string_view text, const std::string& file);
 
-/// VTK XML UnstructuredGrid with ASCII data arrays; VTK cell types 10, 12, 13, 14. Regions from the cell
-/// data array `region` (all 0 without it), names from the field data `region_names` when present.
+/// VTK XML UnstructuredGrid: data arrays ASCII, inline base64 or appended (raw or base64), zlib-compressed
+/// or not, header type UInt32 or UInt64, either byte order. VTK cell types 10, 12, 13, 14; vertices, lines,
+/// triangles and quadrangles are skipped. Regions from the cell data `region` (all 0 without it; or else
+/// gmsh:physical, medit:ref, CellEntityIds), names from the field data `region_names` when present.
 Mesh read_vtu(std::string_view text, const std::string& file);
+
+/// VTK legacy .vtk, DATASET UNSTRUCTURED_GRID, ASCII or BINARY, VTK 5.1's OFFSETS/CONNECTIVITY layout or
+/// the older CELLS list. Cells and regions as read_vtu (cell data SCALARS or FIELD arrays).
+Mesh read_vtk(std::string_view text, const std::string& file);
+
+/// Medit .mesh (ASCII): Vertices, and Tetrahedra, Hexahedra, Prisms, Pyramids as cells whose reference
+/// is the region key ("region <ref>"); Edges, Triangles, Quadrilaterals and the other keywords skipped.
+Mesh read_medit(std::string_view text, const std::string& file);
 
 /// TetGen .node and .ele (4 or 10 nodes per tetrahedron; the first 4 are used). The first element
 /// attribute, when present, is the region (regions in increasing attribute order, named "region <a>").
@@ -98,8 +110,8 @@ std::vector<Edge_coupling> read_edges_csv(std::string_view text, const std::stri
 /// The whole file. Throws Io_error when it cannot be opened or read.
 std::string read_file(const std::filesystem::path& path);
 
-/// Reads a mesh by its extension: .msh, .vtu, .node or .ele (the other of the pair beside it). When a
-/// points.csv sits in the same directory, its exact coordinates replace the file's (E1040 when its rows
+/// Reads a mesh by its extension: .msh, .vtu, .vtk, .mesh, .node or .ele (the other of the pair beside it). When a
+/// points.csv sits in the same directory, its exact coordinates replace the file's (E1022 when its rows
 /// do not match the mesh's points).
 Mesh read_mesh_file(const std::filesystem::path& path);
 

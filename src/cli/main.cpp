@@ -132,7 +132,7 @@ void add_refine_and_mesh(CLI::App& app, Command_line& c) {
 }
 
 void add_check_and_solve(CLI::App& app, Command_line& c) {
-  c.check = app.add_subcommand("check", "judge any mesh (.msh, .vtu, .node/.ele) exactly: conformity, Delaunay, Theorem 4, Voronoi");
+  c.check = app.add_subcommand("check", "judge any mesh (.msh, .vtu, .vtk, .mesh, .node/.ele) exactly: conformity, Delaunay, Theorem 4, Voronoi");
   auto& check = c.check_options;
   c.check->add_option("MESH", check.mesh, "the mesh file; a points.csv beside it gives the exact coordinates")->required();
   c.check->add_option("--tolerance", check.tolerance,

@@ -75,13 +75,17 @@ Mesh read_mesh_file(const fs::path& path) {
     mesh = read_msh(read_file(path), path.string());
   } else if (extension == ".vtu") {
     mesh = read_vtu(read_file(path), path.string());
+  } else if (extension == ".vtk") {
+    mesh = read_vtk(read_file(path), path.string());
+  } else if (extension == ".mesh") {
+    mesh = read_medit(read_file(path), path.string());
   } else if (extension == ".node" || extension == ".ele") {
     const fs::path node = fs::path(path).replace_extension(".node"), ele = fs::path(path).replace_extension(".ele");
     const fs::path face = fs::path(path).replace_extension(".face");
     if (fs::exists(face)) mesh = read_tetgen(read_file(node), node.string(), read_file(ele), ele.string(), read_file(face), face.string());
     else mesh = read_tetgen(read_file(node), node.string(), read_file(ele), ele.string());
   } else {
-    detail::fail(path.string(), 1, "E1001", "unknown mesh format " + detail::quoted_token(extension) + "; metree reads .msh, .vtu, .node/.ele");
+    detail::fail(path.string(), 1, "E1001", "unknown mesh format " + detail::quoted_token(extension) + "; metree reads .msh, .vtu, .vtk, .mesh, .node/.ele");
   }
   const fs::path csv = directory_of(path) / "points.csv";
   if (fs::exists(csv)) {

@@ -2,6 +2,7 @@
 
 #include <mpfr.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,10 @@ namespace metree::io::detail {
 
 void fail(const std::string& file, int line, const char* code, const std::string& message) {
   throw Input_error(file + ":" + std::to_string(line) + ": error[" + code + "]: " + message);
+}
+
+void fail_at_offset(const std::string& file, std::size_t offset, const char* code, const std::string& message) {
+  throw Input_error(file + ":offset " + std::to_string(offset) + ": error[" + code + "]: " + message);
 }
 
 std::string quoted_token(std::string_view token) {
@@ -85,6 +90,17 @@ void Token_scanner::skip_blanks() {
       return;
     }
   }
+}
+
+std::size_t Token_scanner::start_of_next_line() {
+  const std::size_t end = text_.find('\n', position_);
+  return end == std::string_view::npos ? text_.size() : end + 1;
+}
+
+void Token_scanner::seek(std::size_t offset) {
+  if (offset > text_.size()) offset = text_.size();
+  if (offset > position_) line_ += static_cast<int>(std::count(text_.begin() + static_cast<std::ptrdiff_t>(position_), text_.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  position_ = offset;
 }
 
 bool Token_scanner::at_end() {

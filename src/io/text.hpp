@@ -14,6 +14,10 @@ namespace metree::io::detail {
 /// Throws Input_error `file:line: error[code]: message`.
 [[noreturn]] void fail(const std::string& file, int line, const char* code, const std::string& message);
 
+/// Throws Input_error `file:offset N: error[code]: message` (N counts bytes from 0): where a binary part of
+/// a file goes wrong, a line number would mean nothing.
+[[noreturn]] void fail_at_offset(const std::string& file, std::size_t offset, const char* code, const std::string& message);
+
 /// `token` quoted for a message: at most 40 characters, bytes outside printable ASCII as \xNN (a NUL
 /// would cut what() short).
 std::string quoted_token(std::string_view token);
@@ -40,6 +44,12 @@ class Token_scanner {
   void expect(std::string_view word);
   /// The line of the token returned last.
   int line() const { return token_line_; }
+  /// The byte just after the last token; where a binary block that follows the current line begins
+  /// (after its end of line).
+  std::size_t offset() const { return position_; }
+  std::size_t start_of_next_line();
+  /// Continues after a binary block ending at `offset` (counting the lines it held).
+  void seek(std::size_t offset);
   const std::string& file() const { return file_; }
   [[noreturn]] void fail(const char* code, const std::string& message) const { detail::fail(file_, token_line_, code, message); }
 
@@ -80,6 +90,10 @@ bool is_writable_name(std::string_view name);
 /// Throws Input_error when a region name of `mesh` is not writable (the writers call it).
 void require_writable_names(const Mesh& mesh);
 
+/// The cell data arrays that give regions, in the order the readers look for them: metree's own, then
+/// what meshio writes for Gmsh and Medit meshes, then VTK's and ParaView's.
+inline constexpr const char* region_array_names[] = {"region", "gmsh:physical", "medit:ref", "CellEntityIds"};
+
 /// Region keys of a file (physical tags, TetGen attributes, ...) become regions 0..k-1 in increasing
 /// key order, named by `name` or "region <key>".
 class Region_numbering {
@@ -87,6 +101,12 @@ class Region_numbering {
   void add(std::int64_t key, const std::string& name = {});
   /// Sets every cell's region from `keys` (one per cell) and returns the region names.
   std::vector<std::string> assign(std::vector<Cell>& cells, const std::vector<std::int64_t>& keys) const;
+  /// The same for keys without names: each key is a region "region <key>".
+  static std::vector<std::string> assign_unnamed(std::vector<Cell>& cells, const std::vector<std::int64_t>& keys) {
+    Region_numbering numbering;
+    for (std::int64_t key : keys) numbering.add(key);
+    return numbering.assign(cells, keys);
+  }
 
  private:
   std::map<std::int64_t, std::string> names_;

@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "metree/kernel/mesh.hpp"
 
@@ -33,5 +35,19 @@ constexpr std::optional<Cell_type> cell_type_of_vtk(long type) {
     if (vtk_cell_type(t) == type) return t;
   return std::nullopt;
 }
+
+/// The cells of a VTK unstructured grid, as both VTK formats give them: `ends[c]` is where cell c's
+/// vertices end in `connectivity` (VTK 9's offsets without the leading 0). The lines name the arrays in
+/// messages.
+struct Vtk_cells {
+  std::vector<std::int64_t> connectivity, ends, types;
+  int connectivity_line = 0, ends_line = 0, types_line = 0;
+};
+
+/// Appends the volume cells (VTK types 10, 12, 13, 14) to mesh.cells in Gmsh order, region 0, and
+/// returns for each the index of its cell in the file. Linear cells of dimension 0 to 2 (and quadratic
+/// edges, triangles and quadrangles) are skipped, as the MSH reader skips them; any other type is E1007,
+/// a vertex outside the mesh's points E1006, offsets that do not fit E1009.
+std::vector<std::size_t> append_vtk_cells(Mesh& mesh, const Vtk_cells& cells, const std::string& file);
 
 }  // namespace metree::io

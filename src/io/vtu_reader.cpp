@@ -1,11 +1,15 @@
-// VTK XML UnstructuredGrid reader, ASCII data arrays only (docs/formats.md, "Reading VTU"). A small XML
-// scanner is enough: VTK files are elements, attributes and whitespace-separated numbers.
+// VTK XML UnstructuredGrid reader (docs/formats.md, "Reading VTU"). A small XML scanner is enough: VTK
+// files are elements, attributes and data (vtu_arrays.hpp decodes it), and a raw <AppendedData> payload
+// that the scanner does not enter.
+#include <limits>
 #include <map>
 #include <optional>
 
+#include "binary.hpp"
 #include "metree/io.hpp"
 #include "text.hpp"
 #include "vtk_order.hpp"
+#include "vtu_arrays.hpp"
 
 namespace metree::io {
 namespace {
@@ -15,6 +19,7 @@ struct Xml_element {
   std::string path;  // names from the root, joined by '/'
   std::map<std::string, std::string, std::less<>> attributes;
   std::string_view content;  // the text up to the next tag
+  std::size_t content_offset = 0;  // where the content starts in the file
   int line = 0;
   int content_line = 0;
 };
@@ -49,12 +54,16 @@ class Xml_scanner {
         for (const auto& s : stack) element.path += s + "/";
         element.path += name;
         element.content_line = line_;
+        element.content_offset = position_;
         if (!closed) {  // a self-closing element has no content
           const std::size_t end = text_.find('<', position_);
           element.content = text_.substr(position_, (end == std::string_view::npos ? text_.size() : end) - position_);
           stack.push_back(name);
         }
         result.push_back(std::move(element));
+        // Raw appended data may hold any byte, '<' too: the reader cuts it out (its end is the last
+        // </AppendedData>), and nothing after it is XML that matters.
+        if (name == "AppendedData" && !closed) return result;
       }
     }
     if (!stack.empty()) fail(line_, "element <" + stack.back() + "> is not closed");
@@ -123,13 +132,13 @@ class Xml_scanner {
 
 class Vtu_reader {
  public:
-  Vtu_reader(std::string_view text, const std::string& file) : file_(file), elements_(Xml_scanner(text, file).elements()) {}
+  Vtu_reader(std::string_view text, const std::string& file) : text_(text), file_(file), elements_(Xml_scanner(text, file).elements()) {}
 
   Mesh read() {
     const Xml_element* root = find_path("VTKFile");
     if (!root || attribute(*root, "type") != "UnstructuredGrid")
       detail::fail(file_, root ? root->line : 1, "E1004", "not a VTK UnstructuredGrid file (<VTKFile type=\"UnstructuredGrid\">)");
-    if (root->attributes.count("compressor")) detail::fail(file_, root->line, "E1005", "compressed VTU is not supported (ASCII data arrays are)");
+    read_encoding(*root);
     int pieces = 0;
     const Xml_element* piece = nullptr;
     for (const auto& e : elements_)
@@ -141,62 +150,43 @@ class Vtu_reader {
     Mesh mesh;
     const std::string base = "VTKFile/UnstructuredGrid/Piece/";
     const Xml_element& points = array(base + "Points/DataArray", {});
-    auto scanner = values(points);
-    for (std::uint64_t i = 0; i < n; ++i) {
-      Rational_point p;
-      for (auto& x : p) x = scanner.number("a point coordinate");
-      mesh.points.push_back(p);
-    }
-    expect_end(scanner, points, "3 x NumberOfPoints coordinates");
+    const std::vector<Rational> coordinates = detail::exact_values(data_array(points), encoding_, 3 * n, file_);
+    mesh.points.resize(n);
+    for (std::uint64_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) mesh.points[i][k] = coordinates[3 * i + k];
 
-    const Xml_element& connectivity_array = array(base + "Cells/DataArray", "connectivity");
-    const std::vector<std::uint64_t> connectivity = integers(connectivity_array, std::nullopt);
-    for (std::uint64_t v : connectivity)
-      if (v >= n) detail::fail(file_, connectivity_array.line, "E1006", "the connectivity names point " + std::to_string(v) + " of " + std::to_string(n));
     const Xml_element& offsets_array = array(base + "Cells/DataArray", "offsets");
-    const std::vector<std::uint64_t> offsets = integers(offsets_array, m);
     const Xml_element& types_array = array(base + "Cells/DataArray", "types");
-    const std::vector<std::uint64_t> types = integers(types_array, m);
-    std::uint64_t begin = 0;
-    for (std::uint64_t c = 0; c < m; ++c) {
-      const auto type = cell_type_of_vtk(static_cast<long>(types[c]));
-      if (!type) detail::fail(file_, types_array.line, "E1007", "cell " + std::to_string(c) + " has VTK type " + std::to_string(types[c]) +
-                                                           "; metree reads 10 (tetrahedron), 12 (hexahedron), 13 (wedge), 14 (pyramid)");
-      if (offsets[c] < begin || offsets[c] - begin != vertex_count(*type) || offsets[c] > connectivity.size())
-        detail::fail(file_, offsets_array.line, "E1009", "cell " + std::to_string(c) + ": its offset " + std::to_string(offsets[c]) +
-                                                             " does not leave " + std::to_string(vertex_count(*type)) + " vertices for a " + to_string(*type));
-      Cell cell{*type, {}, 0};
-      const auto order = vtk_order(*type);
-      for (std::size_t i = 0; i < vertex_count(*type); ++i) cell.vertices.push_back(static_cast<std::uint32_t>(connectivity[begin + order[i]]));
-      mesh.cells.push_back(std::move(cell));
-      begin = offsets[c];
-    }
-    if (begin != connectivity.size())
-      detail::fail(file_, offsets_array.line, "E1009", "the connectivity holds " + std::to_string(connectivity.size()) + " entries, the offsets use " + std::to_string(begin));
+    const Xml_element& connectivity_array = array(base + "Cells/DataArray", "connectivity");
+    Vtk_cells cells{integers(connectivity_array, std::nullopt, max_index), integers(offsets_array, m, max_index), integers(types_array, m, 255),
+                    connectivity_array.line, offsets_array.line, types_array.line};
+    const std::vector<std::size_t> kept = append_vtk_cells(mesh, cells, file_);
     if (mesh.cells.empty()) detail::fail(file_, piece->line, "E1014", "the mesh has no cells");
-    read_regions(mesh, base);
+    read_regions(mesh, base, kept, m);
     return mesh;
   }
 
  private:
-  void read_regions(Mesh& mesh, const std::string& base) {
+  /// Regions from the cell data `region` (indices into `region_names` when the file has them), or else
+  /// from the cell data other tools write: gmsh:physical, medit:ref, CellEntityIds.
+  void read_regions(Mesh& mesh, const std::string& base, const std::vector<std::size_t>& kept, std::uint64_t file_cells) {
     std::vector<std::int64_t> keys(mesh.cells.size(), 0);
-    const Xml_element* regions = find_array(base + "CellData/DataArray", "region");
+    const Xml_element* regions = nullptr;
+    for (const char* name : detail::region_array_names)
+      if (!regions) regions = find_array(base + "CellData/DataArray", name);
     if (regions) {
-      auto scanner = values(*regions);
-      for (auto& key : keys) key = scanner.integer("a region");
-      expect_end(scanner, *regions, "NumberOfCells regions");
+      const std::vector<std::int64_t> all = detail::integer_values(data_array(*regions), encoding_, file_cells, std::numeric_limits<std::int64_t>::min(),
+                                                                   std::numeric_limits<std::int64_t>::max(), file_);
+      for (std::size_t c = 0; c < kept.size(); ++c) keys[c] = all[kept[c]];
     }
     const Xml_element* names = find_array("VTKFile/UnstructuredGrid/FieldData/DataArray", "region_names");
-    if (!names) {
-      detail::Region_numbering numbering;
-      for (std::int64_t key : keys) numbering.add(key);
-      mesh.region_names = numbering.assign(mesh.cells, keys);
+    if (!names || (regions && attribute(*regions, "Name") != "region")) {
+      mesh.region_names = detail::Region_numbering::assign_unnamed(mesh.cells, keys);
       return;
     }
     // Each name's bytes, then 0 (VTK's ASCII string arrays; metree writes them typed UInt8).
     std::string name;
-    for (std::uint64_t byte : integers(*names, std::nullopt, 255)) {
+    for (std::int64_t byte : integers(*names, std::nullopt, 255)) {
       if (byte != 0) {
         name += static_cast<char>(byte);
         continue;
@@ -209,7 +199,7 @@ class Vtu_reader {
     if (!name.empty()) detail::fail(file_, names->line, "E1012", "region_names does not end with a 0 byte");
     for (std::size_t c = 0; c < keys.size(); ++c) {
       if (keys[c] < 0 || static_cast<std::uint64_t>(keys[c]) >= mesh.region_names.size())
-        detail::fail(file_, regions->line, "E1006", "cell " + std::to_string(c) + " has region " + std::to_string(keys[c]) + " but region_names names " +
+        detail::fail(file_, regions ? regions->line : names->line, "E1006", "cell " + std::to_string(c) + " has region " + std::to_string(keys[c]) + " but region_names names " +
                                                         std::to_string(mesh.region_names.size()));
       mesh.cells[c].region = static_cast<std::uint32_t>(keys[c]);
     }
@@ -238,8 +228,8 @@ class Vtu_reader {
     for (const auto& e : elements_)
       if (e.path == path && (name.empty() || attribute(e, "Name") == name)) {
         const std::string format = attribute(e, "format");
-        if (!format.empty() && format != "ascii")
-          detail::fail(file_, e.line, "E1005", "data array in format " + detail::quoted_token(format) + " is not supported (ascii is)");
+        if (!format.empty() && format != "ascii" && format != "binary" && format != "appended")
+          detail::fail(file_, e.line, "E1005", "data array in format " + detail::quoted_token(format) + " (VTK writes ascii, binary and appended)");
         return &e;
       }
     return nullptr;
@@ -251,28 +241,60 @@ class Vtu_reader {
     return *e;
   }
 
-  detail::Token_scanner values(const Xml_element& e) const { return detail::Token_scanner(e.content, file_, false, e.content_line); }
-
-  void expect_end(detail::Token_scanner& scanner, const Xml_element& e, const char* what) const {
-    if (!scanner.at_end()) detail::fail(file_, e.line, "E1009", std::string("the data array holds more than ") + what);
-  }
-
-  /// All the array's unsigned integers up to `max`, exactly `count` of them when given.
-  std::vector<std::uint64_t> integers(const Xml_element& e, std::optional<std::uint64_t> count, std::uint64_t max = 0xffffffffu) const {
-    auto scanner = values(e);
-    std::vector<std::uint64_t> result;
-    while (!scanner.at_end()) {
-      if (count && result.size() == *count) detail::fail(file_, e.line, "E1009", "the data array holds more than " + std::to_string(*count) + " values");
-      const std::uint64_t value = scanner.unsigned_integer("an array value", max);
-      result.push_back(value);
+  detail::Vtu_array data_array(const Xml_element& e) const {
+    detail::Vtu_array a{attribute(e, "format"), attribute(e, "type"), e.content, std::nullopt, attribute(e, "Name"), e.line, e.content_line};
+    if (a.name.empty()) {  // Points/DataArray
+      a.name = e.path.substr(0, e.path.rfind('/'));
+      a.name = a.name.substr(a.name.rfind('/') + 1);
     }
-    if (count && result.size() != *count)
-      detail::fail(file_, e.line, "E1009", "the data array holds " + std::to_string(result.size()) + " values, expected " + std::to_string(*count));
-    return result;
+    if (a.format == "appended") {
+      std::uint64_t offset = 0;
+      if (!detail::parse_unsigned(attribute(e, "offset"), offset)) detail::fail(file_, e.line, "E1012", "appended data array " + a.name + " needs an offset");
+      a.offset = offset;
+    }
+    return a;
   }
 
+  /// All the array's integers in [0, max], exactly `count` of them when given.
+  std::vector<std::int64_t> integers(const Xml_element& e, std::optional<std::uint64_t> count, std::int64_t max) const {
+    return detail::integer_values(data_array(e), encoding_, count, 0, max, file_);
+  }
+
+  /// The <VTKFile> attributes that say how binary data is laid out, and the <AppendedData> payload.
+  void read_encoding(const Xml_element& root) {
+    const std::string order = attribute(root, "byte_order");
+    if (!order.empty() && order != "LittleEndian" && order != "BigEndian")
+      detail::fail(file_, root.line, "E1005", "byte_order " + detail::quoted_token(order) + " (LittleEndian or BigEndian)");
+    encoding_.swap = (order == "BigEndian") == detail::host_is_little_endian();
+    const std::string header = attribute(root, "header_type");
+    if (!header.empty() && header != "UInt32" && header != "UInt64")
+      detail::fail(file_, root.line, "E1005", "header_type " + detail::quoted_token(header) + " (UInt32 or UInt64)");
+    encoding_.header_width = header == "UInt64" ? 8 : 4;
+    const std::string compressor = attribute(root, "compressor");
+    if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
+      detail::fail(file_, root.line, "E1005", "compressor " + detail::quoted_token(compressor) + " is not supported (vtkZLibDataCompressor is)");
+    encoding_.zlib = !compressor.empty();
+    const Xml_element* appended = find_path("VTKFile/AppendedData");
+    if (!appended) return;
+    const std::string encoding = attribute(*appended, "encoding");
+    if (encoding != "raw" && encoding != "base64")
+      detail::fail(file_, appended->line, "E1005", "<AppendedData> encoding " + detail::quoted_token(encoding) + " (raw or base64)");
+    encoding_.appended_base64 = encoding == "base64";
+    encoding_.appended_line = appended->line;
+    const std::size_t underscore = text_.find('_', appended->content_offset);
+    const std::size_t end = text_.rfind("</AppendedData>");
+    if (underscore == std::string_view::npos || end == std::string_view::npos || end < underscore)
+      detail::fail(file_, appended->line, "E1011", "malformed XML: <AppendedData> needs '_' before its data and a closing </AppendedData>");
+    encoding_.appended = text_.substr(underscore + 1, end - underscore - 1);
+    encoding_.appended_offset = underscore + 1;
+  }
+
+  static constexpr std::int64_t max_index = 0xffffffffu;
+
+  std::string_view text_;
   std::string file_;
   std::vector<Xml_element> elements_;
+  detail::Vtu_encoding encoding_;
 };
 
 }  // namespace

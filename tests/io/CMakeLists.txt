@@ -1,5 +1,8 @@
 file(GLOB metree_io_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_properties.cpp)
 metree_stage_tests(io ${metree_io_test_sources})
+target_compile_definitions(metree_io_tests PRIVATE METREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(ZLIB REQUIRED)
+target_link_libraries(metree_io_tests PRIVATE ZLIB::ZLIB)  # binary_writers.hpp compresses
 
 # The real clients (docs/io.md, "Tests"): the sample mesh written by metree, read by meshio and gmsh.
 add_executable(metree_io_write_samples write_samples.cpp)
@@ -13,9 +16,30 @@ find_program(METREE_GMSH gmsh)
 add_test(NAME io.clients.gmsh COMMAND ${CMAKE_COMMAND} -DGMSH=${METREE_GMSH} -DDIR=${samples} -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_loads.cmake)
 set_tests_properties(io.clients.meshio io.clients.gmsh PROPERTIES LABELS io FIXTURES_REQUIRED io_samples)
 
+set(expect_status ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
+
+# Gmsh and meshio write the sample in every variant they have (binary, compressed, partitioned, legacy
+# VTK, Medit); metree check reads each as admissible. tests/io/formats_test.cpp compares the kept copies
+# (VTK's too) with the sample cell by cell.
+add_test(NAME io.clients.formats
+         COMMAND ${METREE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats_clients.py $<TARGET_FILE:metree_cli> ${samples}
+                 ${CMAKE_CURRENT_BINARY_DIR}/formats)
+set_tests_properties(io.clients.formats PROPERTIES LABELS "io;cli" FIXTURES_REQUIRED io_samples)
+
+# The catalogue of broken binary and compressed files (data/bad/make.py), named CODE-what: each refused
+# with exit status 3, its code and its place (file:line, or file:offset N inside binary data).
+file(GLOB broken_mesh_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/E*)
+foreach(file IN LISTS broken_mesh_files)
+  get_filename_component(name ${file} NAME)
+  string(SUBSTRING ${name} 0 5 code)
+  add_test(NAME io.bad.${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|${file}" -DEXPECT_STATUS=3
+                   "-DEXPECT_OUTPUT=/${name}:(offset [0-9]+|[0-9]+): error\\[${code}\\]: " -P ${expect_status})
+  set_tests_properties(io.bad.${name} PROPERTIES LABELS "io;cli")
+endforeach()
+
 # metree check on the sample (admissible, exit 0, also through points.csv and as .vtu) and on each
 # hand-made broken mesh (exit 1, the class named).
-set(expect_status ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
 foreach(file mesh-4.1.msh mesh-2.2.msh mesh.vtu)
   add_test(NAME io.check.sample.${file}
            COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|${samples}/${file}" -DEXPECT_STATUS=0

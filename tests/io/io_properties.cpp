@@ -2,6 +2,9 @@
 // IO-1  read_msh(write_msh(m, v)) == m for both versions, when the coordinates are dyadic (%.17g exact)
 // IO-2  read_vtu(write_vtu(m)) == m, under the same condition
 // IO-3  with points.csv beside the file, any rational coordinates come back exactly (read_mesh_file)
+// IO-4  binary MSH 4.1 and 2.2 in either byte order read back as the mesh (tests/io/binary_writers.hpp)
+// IO-5  VTU in every encoding (inline base64, appended raw or base64, zlib, UInt32 or UInt64 headers,
+//       either byte order) reads back as the mesh
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -9,6 +12,7 @@
 
 #include <filesystem>
 
+#include "binary_writers.hpp"
 #include "metree/io.hpp"
 
 namespace metree::io {
@@ -61,6 +65,26 @@ RC_GTEST_PROP(IoProperties, PointsCsvMakesAnyRationalExact, ()) {  // IO-3
   std::filesystem::remove_all(dir);
   RC_ASSERT(msh == mesh);
   RC_ASSERT(vtu == mesh);
+}
+
+RC_GTEST_PROP(IoProperties, BinaryMshRoundTrips, ()) {  // IO-4
+  const Mesh mesh = *random_mesh(true);
+  const bool v4 = *rc::gen::arbitrary<bool>(), big_endian = *rc::gen::arbitrary<bool>();
+  RC_TAG(v4 ? "4.1" : "2.2", big_endian ? "big-endian" : "little-endian");
+  RC_ASSERT(read_msh(testing::binary_msh(mesh, v4, big_endian), "a.msh") == mesh);
+}
+
+RC_GTEST_PROP(IoProperties, VtuEveryEncodingRoundTrips, ()) {  // IO-5
+  const Mesh mesh = *random_mesh(true);
+  testing::Vtu_encoding encoding;
+  encoding.appended = *rc::gen::arbitrary<bool>();
+  encoding.base64 = *rc::gen::arbitrary<bool>();
+  encoding.zlib = *rc::gen::arbitrary<bool>();
+  encoding.uint64_header = *rc::gen::arbitrary<bool>();
+  encoding.big_endian = *rc::gen::arbitrary<bool>();
+  encoding.block_size = *rc::gen::inRange<std::size_t>(1, 200);
+  RC_TAG(encoding.appended ? (encoding.base64 ? "appended base64" : "appended raw") : "inline", encoding.zlib ? "zlib" : "plain");
+  RC_ASSERT(read_vtu(testing::binary_vtu(mesh, encoding), "a.vtu") == mesh);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ const std::vector<Broken>& broken_files() {
   static const std::vector<Broken> files{
       {"msh_empty", "E1002", "m.msh:1", [] { return msh(""); }},
       {"msh_version_3", "E1005", "m.msh:2", [] { return msh("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n"); }},
-      {"msh_binary", "E1005", "m.msh:2", [] { return msh("$MeshFormat\n4.1 1 8\n$EndMeshFormat\n"); }},
+      {"msh_binary_byte_order", "E1005", "m.msh:offset 24", [] { return msh("$MeshFormat\n4.1 1 8\n$EndMeshFormat\n"); }},
       {"msh_bad_coordinate", "E1003", "m.msh:6", [] { return msh22("$Nodes\n1\n1 0 0,5 0\n$EndNodes\n", "0\n"); }},
       {"msh_truncated", "E1002", "m.msh:7", [] { return msh(msh_head + "$Nodes\n2\n1 0 0 0\n"); }},
       {"msh_unknown_node", "E1006", "m.msh:13", [] { return msh22(msh_nodes, "1\n1 4 2 1 1 1 2 3 9\n"); }},
@@ -50,13 +50,14 @@ const std::vector<Broken>& broken_files() {
       {"vtu_not_xml", "E1011", "v.vtu:1", [] { return read_vtu("<VTKFile type=\"UnstructuredGrid\"", "v.vtu"); }},
       {"vtu_unclosed", "E1011", "v.vtu:2", [] { return read_vtu("<VTKFile type=\"UnstructuredGrid\">\n", "v.vtu"); }},
       {"vtu_not_grid", "E1004", "v.vtu:1", [] { return read_vtu("<VTKFile type=\"PolyData\"></VTKFile>", "v.vtu"); }},
-      {"vtu_binary", "E1005", "v.vtu:3", [] {
+      // "000100010001" is base64 too: a header declaring far more bytes than follow.
+      {"vtu_binary_header_lies", "E1041", "v.vtu:3", [] {
          std::string t = vtu(tet_points, "0 1 2 3", "4", "10");
          return read_vtu(t.replace(t.find("format=\"ascii\""), 14, "format=\"binary\""), "v.vtu");
        }},
       {"vtu_bad_coordinate", "E1003", "v.vtu:3", [] { return read_vtu(vtu("0 0 nan 1 0 0 0 1 0 0 0 1", "0 1 2 3", "4", "10"), "v.vtu"); }},
       {"vtu_point_index", "E1006", "v.vtu:4", [] { return read_vtu(vtu(tet_points, "0 1 2 4", "4", "10"), "v.vtu"); }},
-      {"vtu_cell_type", "E1007", "v.vtu:6", [] { return read_vtu(vtu(tet_points, "0 1 2 3", "4", "9"), "v.vtu"); }},
+      {"vtu_cell_type", "E1007", "v.vtu:6", [] { return read_vtu(vtu(tet_points, "0 1 2 3", "4", "24"), "v.vtu"); }},
       {"vtu_offsets", "E1009", "v.vtu:5", [] { return read_vtu(vtu(tet_points, "0 1 2 3", "3", "10"), "v.vtu"); }},
       {"vtu_no_types", "E1012", "v.vtu:1", [] {
          std::string t = vtu(tet_points, "0 1 2 3", "4", "10");
