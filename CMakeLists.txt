@@ -15,6 +15,10 @@ option(METREE_BUILD_BENCH "Build the balance benchmark against p4est in bench/ (
 option(METREE_BUILD_CHECK_BENCH "Build the check benchmark against CGAL's Delaunay triangulation in bench/check/" OFF)
 option(METREE_PRECOMPILED_HEADERS "Precompile the kernel (CGAL, GMP) and test-framework headers: about half the build time" ON)
 
+# The stage libraries are static; position-independent code lets the Python module (python/) link them
+# into its shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 include(cmake/metree_options.cmake)
 
 # GMP rationals are the exact number type (include/metree/kernel/number.hpp); CGAL supplies the
@@ -25,11 +29,15 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 add_subdirectory(src)
 add_subdirectory(testing)  # shared by the tests and the fuzz harnesses' replays
+include(cmake/metree_python.cmake)  # METREE_BUILD_PYTHON: the Python module, a client like src/cli
 
 # Always: the fuzz corpus replays are tests in every build tree, the fuzz preset's included.
 enable_testing()
 if(METREE_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(METREE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(METREE_BUILD_PROOFS)
   add_subdirectory(proofs)

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "metree/balance.hpp"
@@ -242,6 +243,20 @@ struct Check_file_result {
 
 /// Reads the mesh and its box-data files, runs every checker and classifies what they found.
 Check_file_result check_mesh_file(const Check_file_options& options);
+/// The same on a mesh already in memory (the Python module's metree.check): everything of
+/// check_mesh_file but reading options.mesh; the box-data files are read as there.
+Check_file_result check_mesh_data(Mesh mesh, const Check_file_options& options);
+
+/// The findings of one region (none: of the whole mesh) by (round-off, kind), real ones first: the order
+/// in which `metree check` prints them, as text and as JSON.
+using Finding_groups = std::map<std::pair<bool, std::string>, std::vector<const check::Finding*>>;
+Finding_groups group_findings(const std::vector<check::Finding>& findings, std::optional<std::uint32_t> region);
+/// `metree check` lists this many findings of each group; the count says how many there are.
+inline constexpr std::size_t listed_findings_per_group = 20;
+
+/// `metree check --json`: the result as one JSON object (indented by 2, no final newline) whose "mesh" is
+/// `mesh_name`. The command line and the Python module's Report.to_json() print this text.
+std::string check_json(const std::string& mesh_name, const Check_file_result& result);
 
 // --- `metree solve` -------------------------------------------------------------------------------
 

@@ -1,8 +1,6 @@
 // `metree check MESH`: the exact checkers (docs/check.md) on any mesh file, reported per region.
 // A violation whose exact relative size is at most --tolerance is decimal round-off: listed apart, and
 // it does not make the mesh inadmissible (docs/cli.md, "metree check").
-#include <nlohmann/json.hpp>
-
 #include <iostream>
 #include <map>
 
@@ -19,7 +17,6 @@ using check::Finding;
 using check::Findings;
 
 constexpr int exit_not_admissible = 1;
-constexpr std::size_t listed_per_class = 20;
 
 std::string exact_text(const Rational& r) { return std::to_string(r.get_d()) + " (" + to_exact_string(r) + ")"; }
 
@@ -27,19 +24,12 @@ std::string region_label(const Mesh& mesh, std::optional<std::uint32_t> region) 
   return region ? "region '" + region_name(mesh, *region) + "'" : "the whole mesh";
 }
 
-/// The findings of one region (or of the whole mesh), grouped by kind, real ones first.
-std::map<std::pair<bool, std::string>, std::vector<const Finding*>> grouped(const std::vector<Finding>& all, std::optional<std::uint32_t> region) {
-  std::map<std::pair<bool, std::string>, std::vector<const Finding*>> groups;
-  for (const Finding& f : all)
-    if (f.region == region) groups[{f.round_off, f.kind}].push_back(&f);
-  return groups;
-}
-
 void print_groups(const std::vector<Finding>& all, std::optional<std::uint32_t> region) {
-  for (const auto& [key, items] : grouped(all, region)) {
+  constexpr std::size_t listed = pipeline::listed_findings_per_group;
+  for (const auto& [key, items] : pipeline::group_findings(all, region)) {
     std::cout << "  " << (key.first ? "round-off " : "") << key.second << ": " << items.size() << "\n";
-    for (std::size_t i = 0; i < items.size() && i < listed_per_class; ++i) std::cout << "    " << items[i]->text << "\n";
-    if (items.size() > listed_per_class) std::cout << "    ... and " << items.size() - listed_per_class << " more\n";
+    for (std::size_t i = 0; i < items.size() && i < listed; ++i) std::cout << "    " << items[i]->text << "\n";
+    if (items.size() > listed) std::cout << "    ... and " << items.size() - listed << " more\n";
   }
 }
 
@@ -72,64 +62,13 @@ void print_text(const std::string& file, const pipeline::Check_file_result& resu
     if (f.cells_without_circumsphere > 0)
       std::cout << "box data not compared with the mesh's own: " << f.cells_without_circumsphere << " cells have no circumsphere\n";
     for (std::uint32_t r = 0; r < f.regions.size(); ++r) print_region(mesh, f, r);
-    if (!grouped(f.items, std::nullopt).empty()) {
+    if (!pipeline::group_findings(f.items, std::nullopt).empty()) {
       std::cout << region_label(mesh, std::nullopt) << ":\n";
       print_groups(f.items, std::nullopt);
     }
   }
   std::cout << file << ": " << (f.admissible() ? "admissible" : "not admissible") << " (" << f.violations() << " violations, "
             << f.round_off() << " round-off)\n";
-}
-
-nlohmann::json region_json(const Mesh& mesh, const Findings& f, std::optional<std::uint32_t> region) {
-  using nlohmann::json;
-  json entry{{"name", region ? json(region_name(mesh, *region)) : json(nullptr)}};
-  if (region) {
-    const check::Region_summary& summary = f.regions[*region];
-    entry["cells"] = summary.cells;
-    entry["volume"] = summary.volume.get_d();
-    entry["volume_exact"] = to_exact_string(summary.volume);
-    if (summary.box_volume) entry["box_volume_exact"] = to_exact_string(*summary.box_volume);
-    // Relative: |supplied - own| / |own| of the worst entry; null when none differs.
-    auto largest = [](const std::optional<Rational>& d) { return d ? json(to_exact_string(*d)) : json(nullptr); };
-    if (f.box_data_compared) {
-      entry["largest_coupling_difference"] = largest(summary.largest_coupling_difference);
-      entry["largest_volume_difference"] = largest(summary.largest_volume_difference);
-    }
-  }
-  json classes = json::array();
-  for (const auto& [key, items] : grouped(f.items, region)) {
-    json listed = json::array();
-    for (std::size_t i = 0; i < items.size() && i < listed_per_class; ++i) {
-      json item{{"text", items[i]->text}};
-      if (items[i]->relative_size) item["relative_size"] = to_exact_string(*items[i]->relative_size);
-      listed.push_back(item);
-    }
-    classes.push_back({{"class", key.second}, {"round_off", key.first}, {"count", items.size()}, {"listed", listed}});
-  }
-  entry["classes"] = classes;
-  return entry;
-}
-
-void print_json(const std::string& file, const pipeline::Check_file_result& result) {
-  using nlohmann::json;
-  const Findings& f = result.findings;
-  json out{{"mesh", file},
-           {"points", result.mesh.points.size()},
-           {"cells", result.mesh.cells.size()},
-           {"boundary_faces", result.report.theorem_4.boundary_faces},
-           {"interface_faces", result.report.theorem_4.interface_faces},
-           {"tolerance", f.tolerance ? json(to_exact_string(*f.tolerance)) : json(nullptr)},
-           {"admissible", f.admissible()},
-           {"violations", f.violations()},
-           {"round_off", f.round_off()},
-           {"box_data_compared", f.box_data_compared},
-           {"cells_without_circumsphere", f.cells_without_circumsphere}};
-  json list = json::array();
-  for (std::uint32_t r = 0; r < f.regions.size(); ++r) list.push_back(region_json(result.mesh, f, r));
-  if (!grouped(f.items, std::nullopt).empty()) list.push_back(region_json(result.mesh, f, std::nullopt));
-  out["regions"] = list;
-  std::cout << out.dump(2) << "\n";
 }
 
 std::optional<Rational> parse_tolerance(const std::optional<std::string>& text) {
@@ -155,7 +94,7 @@ int run_check(const Check_options& options) {
   check_options.threads = options.threads;
   check_options.reference = options.reference;
   const pipeline::Check_file_result result = pipeline::check_mesh_file(check_options);
-  if (options.json) print_json(options.mesh, result);
+  if (options.json) std::cout << pipeline::check_json(options.mesh, result) << "\n";
   else print_text(options.mesh, result, options.quiet);
   return result.findings.admissible() ? 0 : exit_not_admissible;
 }
