@@ -35,3 +35,8 @@ foreach(stage kernel element geometry forest balance tessellate voronoi io check
     add_subdirectory(${stage})
   endif()
 endforeach()
+
+# The Python module's pytest files, when it is built (METREE_BUILD_PYTHON, docs/python.md).
+if(METREE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
