@@ -14,6 +14,8 @@ packages=(
   libssl-dev                                       # libcrypto's SHA-256 of the input (summary.json)
   libeigen3-dev                                    # the box-method solver (src/solve): sparse LDLT
   python3-meshio gmsh tetgen                       # real clients of the io tests (tests/io)
+  pybind11-dev python3-dev                         # the Python module (python/, docs/python.md)
+  python3-numpy python3-pytest                     # its arrays and its tests (tests/python)
 )
 
 missing=()

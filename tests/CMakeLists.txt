@@ -37,6 +37,6 @@ foreach(stage kernel element geometry forest balance tessellate voronoi io check
 endforeach()
 
 # The Python module's pytest files, when it is built (METREE_BUILD_PYTHON, docs/python.md).
-if(METREE_BUILD_PYTHON)
+if(METREE_WITH_PYTHON)
   add_subdirectory(python)
 endif()
