@@ -1,7 +1,7 @@
 # One library per pipeline stage, in pipeline order (docs/index.md):
 #
 #   kernel -> element -> geometry -> forest -> balance -> tessellate -> voronoi -> io -> check -> solve
-#   -> pipeline -> cli
+#   -> pipeline -> cli (and the Python module, python/: another client of the pipeline)
 #
 # Each stage links only the stages it uses, all of them before it; the checkers and the solver use only
 # the kernel. The rule is enforced by the include path: every stage's public headers

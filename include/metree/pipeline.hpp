@@ -86,6 +86,14 @@ struct Refinement_overrides {
   std::optional<Rational> max_asinh_difference;
 };
 
+/// The exact positive number of an option from its text ("0.5", "1/3"): the command line's and the
+/// Python module's --max-size, --min-size and --max-asinh-difference.
+/// \throws Input_error "OPTION: ..." saying what is wrong with the text, or "OPTION must be positive, not 'TEXT'".
+Rational parse_positive(std::string_view text, const std::string& option);
+/// One length for all three axes, or three (hx, hy, hz), each with parse_positive.
+/// \throws Input_error as parse_positive, and "OPTION takes one length or three (hx,hy,hz), not N".
+geometry::Axis_lengths parse_axis_lengths(const std::vector<std::string>& texts, const std::string& option);
+
 /// The limits of the forest: the deepest refinement per axis and the most points.
 struct Forest_limits {
   int max_depth = default_max_depth;

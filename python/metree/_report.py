@@ -67,27 +67,26 @@ class Region_summary:
     largest_volume_difference: Optional[str]
 
 
+# The report's plain values, as `metree check --json` names them.
+_SCALARS = ("mesh", "points", "cells", "boundary_faces", "interface_faces", "tolerance", "admissible", "violations",
+            "round_off", "box_data_compared", "cells_without_circumsphere")
+
+
 class Report:
     """The verdict of metree's exact checkers on a mesh (docs/check.md, docs/python.md).
 
     admissible is `metree check`'s verdict (exit status 0); the violations of each checker are in
     conformity, delaunay, theorem_4, voronoi and box_data (list-like, each with .count, .round_off
-    and .by_region()); to_json() is the text `metree check --json` prints.
+    and .by_region()); to_json() is the text `metree check --json` prints. Its plain values are those
+    of the JSON: mesh, points, cells, boundary_faces, interface_faces, tolerance (exact or None),
+    admissible, violations, round_off (counts), box_data_compared, cells_without_circumsphere; regions
+    is a list of Region_summary, findings every Finding.
     """
 
     def __init__(self, raw):
         self._json = raw["json"]
-        self.mesh = raw["mesh"]
-        self.points = raw["points"]
-        self.cells = raw["cells"]
-        self.boundary_faces = raw["boundary_faces"]
-        self.interface_faces = raw["interface_faces"]
-        self.tolerance = raw["tolerance"]
-        self.admissible = raw["admissible"]
-        self.violations = raw["violations"]
-        self.round_off = raw["round_off"]
-        self.box_data_compared = raw["box_data_compared"]
-        self.cells_without_circumsphere = raw["cells_without_circumsphere"]
+        for key in _SCALARS:
+            setattr(self, key, raw[key])
         #: The checkers' own counts of violations, before the tolerance tells round-off apart.
         self.checker_violations = dict(raw["checker_violations"])
         self.regions = [Region_summary(**r) for r in raw["regions"]]

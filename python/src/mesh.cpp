@@ -7,33 +7,10 @@
 
 #include "bindings.hpp"
 #include "metree/check/findings.hpp"
-#include "metree/kernel/decimal.hpp"
 #include "metree/kernel/errors.hpp"
 
 namespace metree::python {
 namespace {
-
-/// A positive exact length or number of an option, from its text ("0.5", "1/3").
-Rational positive(const std::string& text, const std::string& option) {
-  Rational value;
-  try {
-    value = parse_rational(text);
-  } catch (const Input_error& e) {
-    throw Input_error(option + ": " + e.what());
-  }
-  if (sgn(value) <= 0) throw Input_error(option + " must be positive, not '" + text + "'");
-  return value;
-}
-
-/// One length for all three axes, or three (hx, hy, hz).
-std::optional<geometry::Axis_lengths> lengths(const std::optional<std::vector<std::string>>& texts, const std::string& option) {
-  if (!texts) return std::nullopt;
-  if (texts->size() != 1 && texts->size() != 3)
-    throw Input_error(option + " takes one length or three (hx, hy, hz), not " + std::to_string(texts->size()));
-  geometry::Axis_lengths result;
-  for (std::size_t k = 0; k < 3; ++k) result[k] = positive((*texts)[texts->size() == 1 ? 0 : k], option);
-  return result;
-}
 
 class Meshed {
  public:
@@ -170,11 +147,11 @@ struct Mesh_arguments {
 pipeline::Pipeline_options pipeline_options(const Mesh_arguments& a) {
   pipeline::Pipeline_options options;
   if (a.max_grid_lines) options.grid.max_lines_per_axis = *a.max_grid_lines;
-  options.refinement.max_size = lengths(a.max_size, "max_size");
-  options.refinement.min_size = lengths(a.min_size, "min_size");
+  if (a.max_size) options.refinement.max_size = pipeline::parse_axis_lengths(*a.max_size, "max_size");
+  if (a.min_size) options.refinement.min_size = pipeline::parse_axis_lengths(*a.min_size, "min_size");
   options.refinement.max_depth = a.max_depth;
   options.refinement.max_points = a.max_points;
-  if (a.max_asinh_difference) options.refinement.max_asinh_difference = positive(*a.max_asinh_difference, "max_asinh_difference");
+  if (a.max_asinh_difference) options.refinement.max_asinh_difference = pipeline::parse_positive(*a.max_asinh_difference, "max_asinh_difference");
   options.isotropic = a.isotropic;
   const auto balance = pipeline::balance_variant_from_string(a.balance);
   if (!balance) throw Input_error("balance must be 'synchronous' or 'algorithm2', not '" + a.balance + "'");

@@ -6,41 +6,27 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "metree/kernel/decimal.hpp"
 #include "metree/kernel/errors.hpp"
 #include "usage_error.hpp"
 
 namespace metree::cli {
 namespace {
 
-Rational positive_rational(const std::string& text, const std::string& option) {
-  Rational value;
+/// The library's parsing of an option's exact value; what it refuses is a usage error here (exit 2).
+template <class Parse>
+auto usage_checked(Parse parse) {
   try {
-    value = parse_rational(text);
+    return parse();
   } catch (const Input_error& e) {
-    throw Usage_error(option + ": " + e.what());
+    throw Usage_error(e.what());
   }
-  if (sgn(value) <= 0) throw Usage_error(option + " must be positive, not '" + text + "'");
-  return value;
 }
 
 geometry::Axis_lengths parse_lengths(const std::string& text, const std::string& option) {
   std::vector<std::string> parts;
   std::stringstream in(text);
   for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
-  if (parts.size() != 1 && parts.size() != 3)
-    throw Usage_error(option + " takes one length or three (hx,hy,hz), not '" + text + "'");
-  geometry::Axis_lengths lengths;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const std::string& part = parts[parts.size() == 1 ? 0 : k];
-    try {
-      lengths[k] = parse_rational(part);
-    } catch (const Input_error& e) {
-      throw Usage_error(option + ": " + e.what());
-    }
-    if (sgn(*lengths[k]) <= 0) throw Usage_error(option + " lengths must be positive, not '" + text + "'");
-  }
-  return lengths;
+  return usage_checked([&] { return pipeline::parse_axis_lengths(parts, option); });
 }
 
 /// Progress on stderr: a line that the next one replaces while a stage runs, a line with the elapsed
@@ -69,7 +55,8 @@ pipeline::Pipeline_options to_pipeline_options(const Pipeline_command_options& o
   if (o.min_size) options.refinement.min_size = parse_lengths(*o.min_size, "--min-size");
   options.refinement.max_depth = o.max_depth;
   options.refinement.max_points = o.max_points;
-  if (o.max_asinh_difference) options.refinement.max_asinh_difference = positive_rational(*o.max_asinh_difference, "--max-asinh-difference");
+  if (o.max_asinh_difference) options.refinement.max_asinh_difference =
+        usage_checked([&] { return pipeline::parse_positive(*o.max_asinh_difference, "--max-asinh-difference"); });
   options.isotropic = o.isotropic;
   options.mesh.balance = o.balance;
   options.mesh.max_smoothing_loops = o.max_smoothing_loops;

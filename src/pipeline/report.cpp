@@ -1,4 +1,6 @@
-// The verdict of the checkers on the pipeline's own mesh, and the names of the typed options.
+// The verdict of the checkers on the pipeline's own mesh, the names of the typed options and the
+// parsing of their exact values.
+#include "metree/kernel/decimal.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/pipeline.hpp"
 
@@ -17,6 +19,25 @@ std::optional<Balance_variant> balance_variant_from_string(std::string_view name
   for (const Balance_variant v : {Balance_variant::synchronous, Balance_variant::algorithm_2})
     if (name == to_string(v)) return v;
   return std::nullopt;
+}
+
+Rational parse_positive(std::string_view text, const std::string& option) {
+  Rational value;
+  try {
+    value = parse_rational(text);
+  } catch (const Input_error& e) {
+    throw Input_error(option + ": " + e.what());
+  }
+  if (sgn(value) <= 0) throw Input_error(option + " must be positive, not '" + std::string(text) + "'");
+  return value;
+}
+
+geometry::Axis_lengths parse_axis_lengths(const std::vector<std::string>& texts, const std::string& option) {
+  if (texts.size() != 1 && texts.size() != 3)
+    throw Input_error(option + " takes one length or three (hx,hy,hz), not " + std::to_string(texts.size()));
+  geometry::Axis_lengths lengths;
+  for (std::size_t k = 0; k < 3; ++k) lengths[k] = parse_positive(texts[texts.size() == 1 ? 0 : k], option);
+  return lengths;
 }
 
 std::string verdict_text(const check::Check_report& report) {
