@@ -87,6 +87,16 @@ def _int_array(values, what):
     return numpy.ascontiguousarray(array, dtype=numpy.int64)
 
 
+def _string_array(values):
+    """A VTK String array as meshio reads it: its bytes, each string ended by a NUL."""
+    import numpy
+
+    values = numpy.asarray(values)
+    if values.dtype == numpy.uint8:
+        return [part.decode() for part in bytes(values).split(b"\0")[:-1]]
+    return [str(v) for v in values]
+
+
 def _meshio_regions(mesh, blocks):
     """Regions and their names the way metree's readers take them from the file meshio read: cell data
     "region" (a .vtu of metree's, names from field data "region_names"), else the Gmsh physical tags or
@@ -99,8 +109,7 @@ def _meshio_regions(mesh, blocks):
     else:
         return None, []
     if key == "region":
-        names = mesh.field_data.get("region_names", [])
-        return data, [str(n) for n in names]
+        return data, _string_array(mesh.field_data.get("region_names", []))
     import numpy
 
     tags = sorted(set(numpy.concatenate([numpy.asarray(d).ravel() for d in data]).tolist())) if data else []

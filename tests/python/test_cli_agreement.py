@@ -101,6 +101,15 @@ def test_check_of_meshio_mesh(format_id, mesh_variant, tmp_path):
         assert report.checker_violations == metree.check_file(path).checker_violations
 
 
+def test_check_of_metree_vtu_read_by_meshio(resistor_cli):
+    """metree's own mesh.vtu read by meshio: regions and their names (field data region_names) as the
+    VTU reader takes them, and dyadic coordinates, so the very JSON of `metree check`."""
+    path = resistor_cli / "mesh.vtu"
+    report = metree.check(meshio.read(path), name=str(path))
+    assert [r.name for r in report.regions] == ["bar_left", "bar_right"]
+    assert report.to_json() == metree.check_file(path).to_json()
+
+
 def test_options_agree(resistor_cli):
     """--tolerance, --edges, --volumes, --threads and --reference give the same JSON both ways."""
     mesh = resistor_cli / "mesh.msh"
