@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "metree/balance.hpp"
@@ -84,6 +85,14 @@ struct Refinement_overrides {
   std::optional<std::uint64_t> max_points;
   std::optional<Rational> max_asinh_difference;
 };
+
+/// The exact positive number of an option from its text ("0.5", "1/3"): the command line's and the
+/// Python module's --max-size, --min-size and --max-asinh-difference.
+/// \throws Input_error "OPTION: ..." saying what is wrong with the text, or "OPTION must be positive, not 'TEXT'".
+Rational parse_positive(std::string_view text, const std::string& option);
+/// One length for all three axes, or three (hx, hy, hz), each with parse_positive.
+/// \throws Input_error as parse_positive, and "OPTION takes one length or three (hx,hy,hz), not N".
+geometry::Axis_lengths parse_axis_lengths(const std::vector<std::string>& texts, const std::string& option);
 
 /// The limits of the forest: the deepest refinement per axis and the most points.
 struct Forest_limits {
@@ -242,6 +251,20 @@ struct Check_file_result {
 
 /// Reads the mesh and its box-data files, runs every checker and classifies what they found.
 Check_file_result check_mesh_file(const Check_file_options& options);
+/// The same on a mesh already in memory (the Python module's metree.check): everything of
+/// check_mesh_file but reading options.mesh; the box-data files are read as there.
+Check_file_result check_mesh_data(Mesh mesh, const Check_file_options& options);
+
+/// The findings of one region (none: of the whole mesh) by (round-off, kind), real ones first: the order
+/// in which `metree check` prints them, as text and as JSON.
+using Finding_groups = std::map<std::pair<bool, std::string>, std::vector<const check::Finding*>>;
+Finding_groups group_findings(const std::vector<check::Finding>& findings, std::optional<std::uint32_t> region);
+/// `metree check` lists this many findings of each group; the count says how many there are.
+inline constexpr std::size_t listed_findings_per_group = 20;
+
+/// `metree check --json`: the result as one JSON object (indented by 2, no final newline) whose "mesh" is
+/// `mesh_name`. The command line and the Python module's Report.to_json() print this text.
+std::string check_json(const std::string& mesh_name, const Check_file_result& result);
 
 // --- `metree solve` -------------------------------------------------------------------------------
 
