@@ -16,8 +16,10 @@ option(METREE_BUILD_CHECK_BENCH "Build the check benchmark against CGAL's Delaun
 option(METREE_PRECOMPILED_HEADERS "Precompile the kernel (CGAL, GMP) and test-framework headers: about half the build time" ON)
 
 # The stage libraries are static; position-independent code lets the Python module (python/) link them
-# into its shared object.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# into its shared object. -fPIC for every target alike, executables included: the precompiled headers
+# are shared between libraries and executables, and GCC refuses a header precompiled with -fPIC in a
+# -fPIE compile (CMAKE_POSITION_INDEPENDENT_CODE would give the two).
+add_compile_options(-fPIC)
 
 include(cmake/metree_options.cmake)
 

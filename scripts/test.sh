@@ -10,6 +10,8 @@ bash scripts/setup.sh
 preset=${METREE_PRESET:-ci}
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
+# The Python module into the python3 on PATH, as scripts/run-example.sh installs it (docs/python.md).
+cmake --install "build/$preset" --component python >/dev/null
 
 seconds=${METREE_FUZZ_SECONDS:-20}
 if [ "$seconds" != 0 ] && command -v clang++-14 >/dev/null; then

@@ -61,4 +61,27 @@ std::vector<std::size_t> append_vtk_cells(Mesh& mesh, const Vtk_cells& cells, co
   return kept;
 }
 
+void assign_named_regions(Mesh& mesh, const std::vector<std::int64_t>& keys, const std::vector<std::int64_t>& name_bytes, const std::string& file,
+                          int names_line, int keys_line) {
+  std::string name;
+  for (std::int64_t byte : name_bytes) {
+    if (byte < 0 || byte > 255) detail::fail(file, names_line, "E1012", "region_names holds " + std::to_string(byte) + ", not a byte");
+    if (byte != 0) {
+      name += static_cast<char>(byte);
+      continue;
+    }
+    if (!detail::is_writable_name(name))
+      detail::fail(file, names_line, "E1012", "region name " + detail::quoted_token(name) + " is empty or holds a '\"' or a control character");
+    mesh.region_names.push_back(name);
+    name.clear();
+  }
+  if (!name.empty()) detail::fail(file, names_line, "E1012", "region_names does not end with a 0 byte");
+  for (std::size_t c = 0; c < keys.size(); ++c) {
+    if (keys[c] < 0 || static_cast<std::uint64_t>(keys[c]) >= mesh.region_names.size())
+      detail::fail(file, keys_line, "E1006", "cell " + std::to_string(c) + " has region " + std::to_string(keys[c]) + " but region_names names " +
+                                                 std::to_string(mesh.region_names.size()));
+    mesh.cells[c].region = static_cast<std::uint32_t>(keys[c]);
+  }
+}
+
 }  // namespace metree::io

@@ -50,4 +50,9 @@ struct Vtk_cells {
 /// a vertex outside the mesh's points E1006, offsets that do not fit E1009.
 std::vector<std::size_t> append_vtk_cells(Mesh& mesh, const Vtk_cells& cells, const std::string& file);
 
+/// Regions by index into `name_bytes`, VTK's field data region_names (each name's bytes, then 0; metree
+/// writes them typed UInt8 or unsigned_char): E1012 for a bad name list, E1006 for an index past it.
+void assign_named_regions(Mesh& mesh, const std::vector<std::int64_t>& keys, const std::vector<std::int64_t>& name_bytes, const std::string& file,
+                          int names_line, int keys_line);
+
 }  // namespace metree::io

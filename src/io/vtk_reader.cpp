@@ -25,12 +25,12 @@ struct Legacy_type {
 };
 
 std::optional<Legacy_type> legacy_type(std::string_view name) {
-  if (name == "unsigned_char") return Legacy_type{1, true, false};
-  if (name == "char") return Legacy_type{1, true, true};
-  if (name == "unsigned_short") return Legacy_type{2, true, false};
-  if (name == "short") return Legacy_type{2, true, true};
-  if (name == "unsigned_int") return Legacy_type{4, true, false};
-  if (name == "int") return Legacy_type{4, true, true};
+  if (name == "unsigned_char" || name == "vtktypeuint8") return Legacy_type{1, true, false};
+  if (name == "char" || name == "signed_char" || name == "vtktypeint8") return Legacy_type{1, true, true};
+  if (name == "unsigned_short" || name == "vtktypeuint16") return Legacy_type{2, true, false};
+  if (name == "short" || name == "vtktypeint16") return Legacy_type{2, true, true};
+  if (name == "unsigned_int" || name == "vtktypeuint32") return Legacy_type{4, true, false};
+  if (name == "int" || name == "vtktypeint32") return Legacy_type{4, true, true};
   if (name == "unsigned_long" || name == "vtktypeuint64") return Legacy_type{8, true, false};
   if (name == "long" || name == "vtktypeint64" || name == "vtkIdType") return Legacy_type{8, true, true};
   if (name == "float") return Legacy_type{4, false, true};
@@ -53,7 +53,7 @@ class Vtk_reader {
       else if (keyword == "CELL_TYPES") file_cells = read_cell_types(), have_types = true;
       else if (keyword == "CELL_DATA") read_attributes(in_.unsigned_integer("the number of cells", max_count), true);
       else if (keyword == "POINT_DATA") read_attributes(in_.unsigned_integer("the number of points", max_count), false);
-      else if (keyword == "FIELD") read_field(false);
+      else if (keyword == "FIELD") dataset_field_ = true, read_field(false), dataset_field_ = false;
       else if (keyword == "METADATA") skip_metadata();
       else in_.fail("E1004", "expected POINTS, CELLS, CELL_TYPES, CELL_DATA, POINT_DATA or FIELD, found " + detail::quoted_token(keyword));
     }
@@ -69,7 +69,11 @@ class Vtk_reader {
         detail::fail(in_.file(), region_line_, "E1009", "the region array has " + std::to_string(region_keys_.size()) + " values for " + std::to_string(file_cells) + " cells");
       for (std::size_t c = 0; c < kept.size(); ++c) keys[c] = region_keys_[kept[c]];
     }
-    mesh_.region_names = detail::Region_numbering::assign_unnamed(mesh_.cells, keys);
+    // Names as in VTU: the dataset's field data region_names, with the cell data `region` (or none).
+    if (names_line_ != 0 && (region_keys_.empty() || region_rank_ == 0))
+      assign_named_regions(mesh_, keys, region_names_, in_.file(), names_line_, region_keys_.empty() ? names_line_ : region_line_);
+    else
+      mesh_.region_names = detail::Region_numbering::assign_unnamed(mesh_.cells, keys);
     return std::move(mesh_);
   }
 
@@ -94,7 +98,7 @@ class Vtk_reader {
   Legacy_type read_type() {
     const std::string_view name = in_.next("a data type");
     const auto type = legacy_type(name);
-    if (!type) in_.fail("E1046", "data type " + detail::quoted_token(name) + " is not read (char to unsigned_long, vtktypeint64, float, double are)");
+    if (!type) in_.fail("E1046", "data type " + detail::quoted_token(name) + " is not read (char to unsigned_long, vtktypeint8 to vtktypeuint64, float, double are)");
     return *type;
   }
 
@@ -196,6 +200,11 @@ class Vtk_reader {
   void read_array(std::string_view name, std::uint64_t components, std::uint64_t n, Legacy_type type, bool cell_data) {
     const int line = in_.line();
     if (components == 0 || components > 9) in_.fail("E1009", "array " + detail::quoted_token(name) + " has " + std::to_string(components) + " components (1 to 9 are read)");
+    if (dataset_field_ && name == "region_names" && components == 1 && type.integral) {
+      region_names_ = integers(n, type);
+      names_line_ = line;
+      return;
+    }
     const bool region = cell_data && components == 1 && type.integral && is_region_array(name);
     if (region) {
       region_keys_ = integers(n, type);
@@ -224,7 +233,7 @@ class Vtk_reader {
       const std::uint64_t tuples = in_.unsigned_integer("the number of tuples", max_count);
       const Legacy_type type = read_type();
       if (cell_data && tuples != expected_tuples) in_.fail("E1009", "cell array " + detail::quoted_token(name) + " has " + std::to_string(tuples) + " tuples, CELL_DATA " + std::to_string(expected_tuples));
-      read_array(better_region(name) ? name : std::string_view(), components, tuples, type, cell_data);
+      read_array(dataset_field_ || better_region(name) ? name : std::string_view(), components, tuples, type, cell_data);
       skip_array_metadata();
     }
   }
@@ -295,6 +304,9 @@ class Vtk_reader {
   Vtk_cells cells_;
   std::vector<std::int64_t> region_keys_;
   int region_line_ = 0;
+  std::vector<std::int64_t> region_names_;  // the dataset's field data region_names, bytes
+  int names_line_ = 0;
+  bool dataset_field_ = false;  // reading the dataset's FIELD, not point or cell data
   std::size_t region_rank_ = 0;
 };
 

@@ -184,25 +184,7 @@ class Vtu_reader {
       mesh.region_names = detail::Region_numbering::assign_unnamed(mesh.cells, keys);
       return;
     }
-    // Each name's bytes, then 0 (VTK's ASCII string arrays; metree writes them typed UInt8).
-    std::string name;
-    for (std::int64_t byte : integers(*names, std::nullopt, 255)) {
-      if (byte != 0) {
-        name += static_cast<char>(byte);
-        continue;
-      }
-      if (!detail::is_writable_name(name))
-        detail::fail(file_, names->line, "E1012", "region name " + detail::quoted_token(name) + " is empty or holds a '\"' or a control character");
-      mesh.region_names.push_back(name);
-      name.clear();
-    }
-    if (!name.empty()) detail::fail(file_, names->line, "E1012", "region_names does not end with a 0 byte");
-    for (std::size_t c = 0; c < keys.size(); ++c) {
-      if (keys[c] < 0 || static_cast<std::uint64_t>(keys[c]) >= mesh.region_names.size())
-        detail::fail(file_, regions ? regions->line : names->line, "E1006", "cell " + std::to_string(c) + " has region " + std::to_string(keys[c]) + " but region_names names " +
-                                                        std::to_string(mesh.region_names.size()));
-      mesh.cells[c].region = static_cast<std::uint32_t>(keys[c]);
-    }
+    assign_named_regions(mesh, keys, integers(*names, std::nullopt, 255), file_, names->line, regions ? regions->line : names->line);
   }
 
   const Xml_element* find_path(std::string_view path) const {

@@ -5,11 +5,13 @@ admissible, as the sample is. Exit status 1 with a message otherwise.
     python3 formats_clients.py METREE SAMPLES OUT
 """
 import os
+import shutil
 import subprocess
 import sys
 
 metree, samples, out = sys.argv[1:4]
 here = os.path.dirname(os.path.abspath(__file__))
+shutil.rmtree(out, ignore_errors=True)  # what an earlier run wrote must not count
 subprocess.run([sys.executable, os.path.join(here, "data", "formats", "make.py"), samples, out, "--tools", "gmsh,meshio"], check=True)
 expected = {name for name in os.listdir(os.path.join(here, "data", "formats")) if name.startswith(("gmsh", "meshio"))}
 written = set(os.listdir(out))

@@ -41,6 +41,7 @@ const std::map<std::string, Expected> files = {
     {"meshio-zlib.vtu", {true, false}},
     {"meshio-ascii.vtk", {true, false}},
     {"meshio-binary.vtk", {true, false}},
+    {"meshio.mesh", {true, false}},
     {"vtk-ascii.vtu", {true, true}},
     {"vtk-base64.vtu", {true, true}},
     {"vtk-base64-zlib-uint64.vtu", {true, true}},
@@ -51,10 +52,10 @@ const std::map<std::string, Expected> files = {
     {"vtk-appended-base64-zlib-uint64.vtu", {true, true}},
     {"vtk-appended-raw-big-endian.vtu", {true, true}},
     {"vtk-base64-zlib-big-endian-uint64.vtu", {true, true}},
-    {"vtk-5.1-ascii.vtk", {true, false}},
-    {"vtk-5.1-binary.vtk", {true, false}},
-    {"vtk-4.2-ascii.vtk", {true, false}},
-    {"vtk-4.2-binary.vtk", {true, false}},
+    {"vtk-5.1-ascii.vtk", {true, true}},
+    {"vtk-5.1-binary.vtk", {true, true}},
+    {"vtk-4.2-ascii.vtk", {true, true}},
+    {"vtk-4.2-binary.vtk", {true, true}},
 };
 
 /// The tools keep the points' order but not always the cells' (meshio groups them by type, Gmsh's MSH 2.2
@@ -93,18 +94,10 @@ TEST(Formats, EveryVariantReadsAsTheSample) {
   }
 }
 
-TEST(Formats, MeditFromMeshioWithoutPrisms) {
-  // meshio writes Medit prisms in VTK's order, which metree does not take (docs/formats.md): make.py
-  // leaves them out.
-  Mesh sample = testing::sample_mesh();
-  std::erase_if(sample.cells, [](const Cell& c) { return c.type == Cell_type::prism; });
-  expect_sample(read_mesh_file(formats / "meshio-no-prisms.mesh"), sample, {true, false});
-}
-
 TEST(Formats, EveryFileHereIsTested) {
   // A file added to the directory but not to the table would go unread.
   for (const auto& entry : fs::directory_iterator(formats))
-    if (entry.path().extension() != ".py" && entry.path().filename() != "meshio-no-prisms.mesh") {
+    if (entry.path().extension() != ".py") {
       EXPECT_TRUE(files.count(entry.path().filename().string())) << entry.path();
     }
 }

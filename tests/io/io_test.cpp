@@ -139,3 +139,38 @@ TEST(Io, SelfClosingRegionArrayHasNoValues) {
 
 }  // namespace
 }  // namespace metree::io
+
+namespace metree::io {
+namespace {
+
+// Legacy VTK as other writers vary it: the older CELLS list with a triangle (skipped), SCALARS with a
+// component count and a lookup table, a METADATA block, vtktypeint32 (meshio's int32 cell data).
+TEST(IoLegacyVtk, OlderLayoutScalarsAndMetadata) {
+  const std::string text =
+      "# vtk DataFile Version 4.2\nany title\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+      "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nMETADATA\nINFORMATION 0\n\n"
+      "CELLS 2 9\n3 0 1 2\n4 0 1 2 3\nCELL_TYPES 2\n5 10\n"
+      "CELL_DATA 2\nSCALARS quality double 1\nLOOKUP_TABLE default\n0.5 0.5\n"
+      "FIELD FieldData 1\ngmsh:physical 1 2 vtktypeint32\n7 9\n";
+  const Mesh mesh = read_vtk(text, "t.vtk");
+  ASSERT_EQ(mesh.cells.size(), 1u);
+  EXPECT_EQ(mesh.cells[0].type, Cell_type::tetrahedron);
+  EXPECT_EQ(mesh.cells[0].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+  EXPECT_EQ(mesh.region_names, std::vector<std::string>{"region 9"});  // the tetrahedron's gmsh:physical
+}
+
+// Medit as MMG and meshio vary it: comments, keywords repeated, triangles and corners skipped; regions by
+// reference, vertices numbered from 1.
+TEST(IoMedit, CommentsRepeatedKeywordsAndSkippedRecords) {
+  const std::string text =
+      "MeshVersionFormatted 2\n# a comment\nDimension 3\nVertices\n5\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n1 1 1 1\n"
+      "Triangles\n1\n1 2 3 4\nCorners\n1\n1\nTetrahedra\n1\n1 2 3 4 7\nTetrahedra\n1\n2 3 4 5 3\nEnd\n";
+  const Mesh mesh = read_medit(text, "t.mesh");
+  ASSERT_EQ(mesh.cells.size(), 2u);
+  EXPECT_EQ(mesh.cells[1].vertices, (std::vector<std::uint32_t>{1, 2, 3, 4}));
+  EXPECT_EQ(mesh.region_names, (std::vector<std::string>{"region 3", "region 7"}));
+  EXPECT_EQ(mesh.cells[0].region, 1u);
+}
+
+}  // namespace
+}  // namespace metree::io

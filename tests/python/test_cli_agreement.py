@@ -1,8 +1,9 @@
 """metree.check_file and `metree check` agree on every file: the same JSON, the same verdict, or the same
 error. The meshes are examples/resistor.toml's (mixed cells, two regions) as it is, with one interior
 point moved (not Delaunay) and with one tetrahedron turned inside out (not conforming), each written by
-meshio in every format meshio writes that metree may read. READABLE_FORMATS are those metree reads today:
-there the unbroken mesh must be admissible; elsewhere both must refuse the file with one error code."""
+meshio in every format meshio writes that metree may read. READABLE_FORMATS are those metree reads: there
+the unbroken mesh must be admissible and each broken one not; elsewhere both must refuse the file with one
+error code."""
 
 import copy
 from fractions import Fraction
@@ -12,7 +13,7 @@ import numpy as np
 import pytest
 
 import metree
-from conftest import cli_check, error_code
+from conftest import SOURCE, cli_check, error_code
 
 # id: (file name, to_meshio's regions, meshio.write's keywords)
 FORMATS = {
@@ -28,7 +29,8 @@ FORMATS = {
     "vtk-binary": ("m.vtk", "region", {"binary": True}),
     "medit": ("m.mesh", "medit", {}),
 }
-READABLE_FORMATS = ["msh22-ascii", "msh41-ascii", "vtu-ascii"]
+# All but LZMA-compressed VTU, which metree refuses (E1005, docs/formats.md).
+READABLE_FORMATS = [f for f in FORMATS if f != "vtu-lzma"]
 
 
 def interior_point(mesh):
@@ -153,3 +155,25 @@ def test_errors_agree(tmp_path):
     with pytest.raises(metree.InputError) as raised:
         metree.check_file(tmp_path / "m.stl")
     assert str(raised.value) == err.strip() and error_code(err) == "E1001"
+
+
+KEPT = sorted((SOURCE / "tests" / "io" / "data" / "formats").glob("*.*[!y]")) + sorted((SOURCE / "tests" / "io" / "data" / "bad").glob("E*"))
+
+
+@pytest.mark.parametrize("path", KEPT, ids=lambda p: p.name)
+def test_kept_files_agree(path):
+    """Every variant kept in tests/io/data/formats/ (the sample written by Gmsh, meshio and VTK) and every
+    broken file of tests/io/data/bad/: the same JSON both ways (admissible), or the same error, whose code
+    is the one the broken file is named after."""
+    status, cli_json, out, err = cli_check(path)
+    if path.parent.name == "bad":
+        assert status == 3, out
+        with pytest.raises(metree.InputError) as raised:
+            metree.check_file(path)
+        assert str(raised.value) == err.strip()
+        assert error_code(err) == path.name[:5]
+        return
+    assert status == 0, err
+    report = metree.check_file(path)
+    assert report.admissible and cli_json["admissible"]
+    assert report.to_json() == out.rstrip("\n")

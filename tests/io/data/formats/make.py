@@ -67,11 +67,8 @@ if "meshio" in tools:
     meshio.write(out("meshio-zlib.vtu"), regions)  # meshio's default: base64, zlib
     meshio.write(out("meshio-ascii.vtk"), regions, binary=False)
     meshio.write(out("meshio-binary.vtk"), regions, binary=True)
-    # Medit keeps Gmsh's prism order (as Gmsh writes it); meshio writes VTK's, so only cells without
-    # prisms are portable between the two: meshio's .mesh holds the sample without its prisms.
-    no_prisms = meshio.Mesh(mesh.points, [c for c in cells if c[0] != "wedge"],
-                            cell_data={"medit:ref": [p for c, p in zip(cells, physical) if c[0] != "wedge"]})
-    meshio.write(out("meshio-no-prisms.mesh"), no_prisms)
+    # meshio's own wedge order is Gmsh's (it converts only for VTK), and so is its Medit output.
+    meshio.write(out("meshio.mesh"), meshio.Mesh(mesh.points, cells, cell_data={"medit:ref": physical}))
 
 if "vtk" in tools:
     import vtk
