@@ -39,6 +39,10 @@ void add_device_options(CLI::App& command, metree::cli::Device_options& options)
   command.add_option("--max-grid-lines", options.grid.max_lines_per_axis,
                      "the most tensor-grid lines per axis before the closure is declared not to terminate")
       ->capture_default_str();
+  command.add_option("--max-grid-passes", options.grid.max_passes,
+                     "the most passes of the tensor-grid closure before it is declared not to terminate")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 }
 
 /// The refinement and smoothing options shared by every command that runs the pipeline (docs/cli.md).

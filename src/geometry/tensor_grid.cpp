@@ -91,6 +91,17 @@ Tensor_grid close_tensor_grid(const std::vector<Grid_face>& faces, const Tensor_
   // A cascade alternates between the faces that feed it: name those of the last few passes.
   constexpr std::size_t passes_named = 4;
   std::vector<std::set<std::string>> recent_sources;
+  // The Figure 12 loop, refused by either limit with the faces that feed it.
+  auto loop_error = [&](const std::string& what, const char* option) {
+    std::set<std::string> named;
+    for (const auto& r : recent_sources) named.insert(r.begin(), r.end());
+    std::string sources;
+    for (const auto& name : named) sources += (sources.empty() ? "" : ", ") + name;
+    return Limit_error("the tensor grid " + what + " after " + std::to_string(grid.passes) +
+                       " passes of crossing insertion: slanted faces keep creating new grid planes for each "
+                       "other (Figure 12 of the paper); still adding lines: " + sources +
+                       ". Change the geometry so that these faces meet the grid at common points, or raise " + option);
+  };
   for (;;) {
     ++grid.passes;
     const Pass_result pass = find_crossings(faces, lines);
@@ -100,20 +111,11 @@ Tensor_grid close_tensor_grid(const std::vector<Grid_face>& faces, const Tensor_
     for (std::size_t k = 0; k < 3; ++k) {
       changed = changed || !pass.added[k].empty();
       lines[k].insert(pass.added[k].begin(), pass.added[k].end());
-      if (lines[k].size() > options.max_lines_per_axis) {
-        std::set<std::string> named;
-        for (const auto& r : recent_sources) named.insert(r.begin(), r.end());
-        std::string sources;
-        for (const auto& name : named) sources += (sources.empty() ? "" : ", ") + name;
-        throw Limit_error("the tensor grid needs more than " + std::to_string(options.max_lines_per_axis) +
-                          " lines along " + axis_names[k] + " after " + std::to_string(grid.passes) +
-                          " passes of crossing insertion: slanted faces keep creating new grid planes for each "
-                          "other (Figure 12 of the paper); still adding lines: " + sources +
-                          ". Change the geometry so that these faces meet the grid at common points, or raise "
-                          "--max-grid-lines");
-      }
+      if (lines[k].size() > options.max_lines_per_axis)
+        throw loop_error("needs more than " + std::to_string(options.max_lines_per_axis) + " lines along " + axis_names[k], "--max-grid-lines");
     }
     if (!changed) break;
+    if (grid.passes >= options.max_passes) throw loop_error("is still growing", "--max-grid-passes");
   }
   for (std::size_t k = 0; k < 3; ++k) grid.lines[k].assign(lines[k].begin(), lines[k].end());
   return grid;

@@ -19,6 +19,20 @@ add_test(NAME cli.limit.smoothing_loops
                  "-DARGS=refine|${PROJECT_SOURCE_DIR}/examples/mct.toml|--max-smoothing-loops|2"
                  -DEXPECT_STATUS=4 "-DEXPECT_OUTPUT=max_loops = 2" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
 set_tests_properties(cli.limit.smoothing_loops PROPERTIES LABELS cli)
+# The Figure 12 loop: refused by the closure's pass limit (exit 4, both feeding regions named), and with
+# the pass limit raised past the line limit, by the line limit as before.
+set(cascade ${PROJECT_SOURCE_DIR}/tests/data/limits/figure-12-cascade.toml)
+foreach(case IN ITEMS "passes|fit|${cascade}|still growing after 64 passes.*slope_one.*slope_two.*--max-grid-passes"
+                      "lines|fit|${cascade}|--max-grid-lines|60|--max-grid-passes|100000|needs more than 60 lines along [xyz].*--max-grid-lines")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name)
+  list(POP_BACK fields expect)
+  string(REPLACE ";" "|" arguments "${fields}")
+  add_test(NAME cli.limit.grid_closure_${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DEXPECT_STATUS=4
+                   "-DEXPECT_OUTPUT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
+  set_tests_properties(cli.limit.grid_closure_${name} PROPERTIES LABELS cli)
+endforeach()
 
 # metree refine: its options, its limits (exit 4, the limit named) and its machine-readable summary.
 set(mosfet ${PROJECT_SOURCE_DIR}/examples/mosfet.toml)

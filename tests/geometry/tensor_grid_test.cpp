@@ -65,7 +65,7 @@ TEST(Tensor_grid, FigureTwelveLoopEndsAtTheLimitNamingTheFaces) {
   d.regions = {extrusion_region("slope_one", 1, 0, 1, {{0, 0}, {1, 0}, {1, 1}}),
                extrusion_region("slope_two", 1, 2, 3, {{0, 0}, {1, 0}, {1, 2}})};
   try {
-    close_tensor_grid(boundary_faces(d), Tensor_grid_options{40});
+    close_tensor_grid(boundary_faces(d), Tensor_grid_options{40, 100000});  // the line limit first
     FAIL() << "the Figure 12 loop terminated";
   } catch (const Limit_error& e) {
     const std::string m = e.what();
@@ -74,6 +74,29 @@ TEST(Tensor_grid, FigureTwelveLoopEndsAtTheLimitNamingTheFaces) {
     EXPECT_NE(m.find("region 'slope_two'"), std::string::npos) << m;
     EXPECT_NE(m.find("--max-grid-lines"), std::string::npos) << m;
   }
+}
+
+TEST(Tensor_grid, FigureTwelveLoopEndsAtThePassLimitWithTheDefaults) {
+  // With the default limits the pass limit comes first: 64 passes add about 64 lines, far from 2048.
+  Device d;
+  d.regions = {extrusion_region("slope_one", 1, 0, 1, {{0, 0}, {1, 0}, {1, 1}}),
+               extrusion_region("slope_two", 1, 2, 3, {{0, 0}, {1, 0}, {1, 2}})};
+  try {
+    close_tensor_grid(boundary_faces(d));
+    FAIL() << "the Figure 12 loop terminated";
+  } catch (const Limit_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("is still growing after 64 passes"), std::string::npos) << m;
+    EXPECT_NE(m.find("region 'slope_one'"), std::string::npos) << m;
+    EXPECT_NE(m.find("region 'slope_two'"), std::string::npos) << m;
+    EXPECT_NE(m.find("--max-grid-passes"), std::string::npos) << m;
+  }
+  // A closure that settles in two passes is not refused by a limit of two.
+  Device settles;
+  settles.regions = {extrusion_region("wedge", 1, 0, 1, {{0, 0}, {2, 0}, {2, 1}})};
+  Tensor_grid_options two;
+  two.max_passes = 2;
+  EXPECT_LE(close_tensor_grid(boundary_faces(settles), two).passes, 2);
 }
 
 TEST(Tensor_grid, RefusesFacesThatNoMacroElementCanFit) {

@@ -30,6 +30,10 @@ struct Grid_face {
 struct Tensor_grid_options {
   /// The most grid lines allowed along one axis before the closure is declared not to terminate.
   std::size_t max_lines_per_axis = 2048;
+  /// The most passes of crossing insertion. A closure that settles does so in few passes (every device
+  /// in examples/ and tests/data/good/ in 1 or 2); the Figure 12 loop adds about one line per pass and
+  /// would otherwise run up to max_lines_per_axis passes, each slower than the last.
+  int max_passes = 64;
 };
 
 struct Tensor_grid {
@@ -44,8 +48,9 @@ std::vector<Grid_face> boundary_faces(const Device& device);
 
 /// The closed tensor grid of a set of faces.
 /// \throws Input_error for a face whose normal has three non-zero components (it cannot be fitted),
-///         Limit_error when an axis would need more than options.max_lines_per_axis lines; the message
-///         names the faces whose crossings were still adding lines.
+///         Limit_error when an axis would need more than options.max_lines_per_axis lines, or when
+///         options.max_passes passes still add lines; the message names the faces whose crossings were
+///         still adding lines.
 Tensor_grid close_tensor_grid(const std::vector<Grid_face>& faces, const Tensor_grid_options& options = {});
 
 /// Whether every crossing of a face with a grid line, and of a face edge with a grid plane, is a grid
