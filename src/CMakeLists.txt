@@ -1,6 +1,6 @@
 # One library per pipeline stage, in pipeline order (docs/index.md):
 #
-#   kernel -> element -> geometry -> forest -> balance -> tessellate -> voronoi -> io -> check -> solve
+#   kernel -> element -> geometry -> generate -> forest -> balance -> tessellate -> voronoi -> io -> check -> solve
 #   -> pipeline -> cli (and the Python module, python/: another client of the pipeline)
 #
 # Each stage links only the stages it uses, all of them before it; the checkers and the solver use only
@@ -42,7 +42,7 @@ function(metree_stage_library stage)
   set_property(GLOBAL APPEND PROPERTY METREE_LIBRARY_TARGETS metree_${stage})
 endfunction()
 
-foreach(stage kernel element geometry forest balance tessellate voronoi io check solve pipeline)
+foreach(stage kernel element geometry generate forest balance tessellate voronoi io check solve pipeline)
   add_subdirectory(${stage})
 endforeach()
 
@@ -64,4 +64,4 @@ target_link_libraries(metree INTERFACE metree_pipeline)
 file(GLOB metree_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(metree_cli ${metree_cli_sources})
 set_target_properties(metree_cli PROPERTIES OUTPUT_NAME metree RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(metree_cli PRIVATE metree_pipeline metree_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(metree_cli PRIVATE metree_pipeline metree_generate metree_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

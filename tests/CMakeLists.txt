@@ -30,7 +30,7 @@ endfunction()
 
 set(METREE_RC_PARAMS "max_success=300" CACHE STRING "RapidCheck parameters for the property tests")
 
-foreach(stage kernel element geometry forest balance tessellate voronoi io check solve pipeline cli)
+foreach(stage kernel element geometry generate forest balance tessellate voronoi io check solve pipeline cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -64,7 +64,18 @@ struct Solve_command_options {
   std::size_t max_unknowns = solve::Solve_options{}.max_unknowns;
 };
 
+/// `metree generate`: what its options set (docs/cli.md, docs/generate.md).
+struct Generate_command_options {
+  std::uint64_t seed = 0;
+  int regions = 3;
+  std::optional<std::string> features;  // comma-separated; default every feature
+  std::string format = "toml";          // toml, poly or geo
+  std::optional<std::string> output;    // -o FILE, written atomically; default stdout
+};
+
 int run_fit(const Device_options& device, int max_depth);
+/// \throws Usage_error for an unknown or empty feature list.
+int run_generate(const Generate_command_options& options);
 int run_refine(const Pipeline_command_options& options);
 /// Writes the mesh directory; a mesh that fails the checkers is an Internal_error and nothing is written.
 int run_mesh(const Pipeline_command_options& options, const Mesh_options& mesh_options);

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "metree/element.hpp"
+#include "metree/generate.hpp"
 #include "metree/geometry/cut_patterns.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/version.hpp"
@@ -99,6 +100,8 @@ struct Command_line {
   CLI::App* solve = nullptr;
   metree::cli::Pipeline_command_options solve_pipeline;
   metree::cli::Solve_command_options solve_options;
+  CLI::App* generate = nullptr;
+  metree::cli::Generate_command_options generate_options;
 };
 
 void add_explain_and_fit(CLI::App& app, Command_line& c) {
@@ -159,6 +162,20 @@ void add_check_and_solve(CLI::App& app, Command_line& c) {
   c.solve->add_flag("--quiet,-q", c.solve_pipeline.quiet, "no progress on the terminal");
 }
 
+void add_generate(CLI::App& app, Command_line& c) {
+  c.generate = app.add_subcommand("generate", "write a random valid device of a seed as TOML, TetGen .poly or Gmsh .geo (docs/generate.md)");
+  auto& g = c.generate_options;
+  c.generate->add_option("--seed", g.seed, "the seed: the same seed gives the same device everywhere")->required();
+  c.generate->add_option("--regions", g.regions, "the number of regions")
+      ->capture_default_str()
+      ->check(CLI::Range(1, metree::generate::max_generated_regions));
+  c.generate->add_option("--features", g.features, "comma-separated subset of boxes,extrusions,slanted,pyramids (default all)");
+  c.generate->add_option("--format", g.format, "toml, poly (TetGen) or geo (Gmsh)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"toml", "poly", "geo"}));
+  c.generate->add_option("-o,--output", g.output, "write the device to FILE (atomically) instead of stdout");
+}
+
 int run_command(const Command_line& c) {
   using namespace metree::cli;
   if (*c.explain) {
@@ -170,6 +187,7 @@ int run_command(const Command_line& c) {
   if (*c.mesh) return run_mesh(c.mesh_pipeline, c.mesh_options);
   if (*c.check) return run_check(c.check_options);
   if (*c.solve) return run_solve(c.solve_pipeline, c.solve_options);
+  if (*c.generate) return run_generate(c.generate_options);
   return exit_usage;
 }
 
@@ -183,6 +201,7 @@ int main(int argc, char** argv) {
   add_explain_and_fit(app, command_line);
   add_refine_and_mesh(app, command_line);
   add_check_and_solve(app, command_line);
+  add_generate(app, command_line);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

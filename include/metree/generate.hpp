@@ -1,0 +1,69 @@
+#pragma once
+// Random valid devices from a seed, for fuzzing other mesh generators (docs/generate.md), and the same
+// device written as metree's TOML, a TetGen .poly and a Gmsh .geo.
+//
+// A generated device is a row of slots along x, all with the same y and z extent, so that two
+// neighbouring slots meet in one whole rectangle. Each slot holds one piece of one feature: a box, a
+// block cut by a vertical diagonal plane into two triangular prisms (extrusions), a block cut by a
+// slanted plane into a trapezoid and a triangle extruded along y (slanted), or a box with a pyramid on
+// its top face (pyramids); or one region of such a piece, or nothing (a gap). Every region is convex and
+// every face shared by two regions is a face of both, with the same corners: the facets conform.
+// Coordinates are multiples of 1/4. Determinism: the only source of randomness is splitmix64 on the
+// seed, used through integer arithmetic alone.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "metree/geometry/device.hpp"
+
+namespace metree::generate {
+
+enum class Feature { boxes, extrusions, slanted, pyramids };
+
+/// Every feature, in the order of the enum: the default of Generate_options::features.
+inline const std::vector<Feature> all_features{Feature::boxes, Feature::extrusions, Feature::slanted, Feature::pyramids};
+
+/// The most regions a generated device has (validation takes at most geometry::max_device_regions).
+inline constexpr int max_generated_regions = 200;
+
+struct Generate_options {
+  std::uint64_t seed = 0;
+  int regions = 3;  // 1 .. max_generated_regions
+  std::vector<Feature> features = all_features;  // not empty; repetitions do not matter
+};
+
+/// "boxes", "extrusions", "slanted", "pyramids".
+std::string to_string(Feature feature);
+/// The feature of that name. \throws Input_error naming the text and the four names.
+Feature parse_feature(std::string_view name);
+
+/// A device of exactly options.regions regions named r0, r1, ..., that passes geometry::validate_device
+/// and geometry::fit_device; the same for the same options on every platform.
+/// \throws Input_error when regions is out of range or features is empty.
+geometry::Device generate_device(const Generate_options& options);
+
+/// The command line that makes this device: "metree generate --seed N --regions K --features ...".
+std::string command_line(const Generate_options& options);
+
+/// The device as metree's TOML (docs/geometry.md); `comment` (one line) is written as its first line.
+std::string write_device_toml(const geometry::Device& device, std::string_view comment);
+
+/// The device as a TetGen .poly: every region face once (facet marker 1 on the boundary, 2 between two
+/// regions), one region point per region with attribute index + 1. Faces shared by two regions must have
+/// the same corners in both and every region must be convex (the region point is its vertex centroid,
+/// rounded to 1/1000), as in generated devices.
+/// \throws std::logic_error when a coordinate is no finite decimal or a rounded region point is not
+///         strictly inside its region.
+std::string write_device_poly(const geometry::Device& device, std::string_view comment);
+
+/// The device as a Gmsh .geo for the built-in kernel: Point, Line, Curve Loop, Plane Surface (each shared
+/// face once), one Surface Loop and Volume per region and Physical Volume("NAME", index + 1).
+/// The same preconditions as write_device_poly.
+std::string write_device_geo(const geometry::Device& device, std::string_view comment);
+
+/// The exact text of a rational with a finite decimal expansion ("3.25", "-0.5", "2").
+/// \throws std::logic_error for another rational (1/3).
+std::string exact_decimal(const Rational& value);
+
+}  // namespace metree::generate

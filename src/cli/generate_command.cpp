@@ -1,0 +1,41 @@
+// `metree generate --seed N`: a random valid device in metree's TOML, TetGen .poly or Gmsh .geo
+// (docs/generate.md).
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "metree/generate.hpp"
+#include "usage_error.hpp"
+
+namespace metree::cli {
+
+int run_generate(const Generate_command_options& o) {
+  generate::Generate_options options;
+  options.seed = o.seed;
+  options.regions = o.regions;
+  if (o.features) {
+    options.features.clear();
+    std::stringstream in(*o.features);
+    for (std::string name; std::getline(in, name, ',');) {
+      if (name.empty()) continue;
+      try {
+        options.features.push_back(generate::parse_feature(name));
+      } catch (const Input_error& e) {
+        throw Usage_error(std::string("--features: ") + e.what());
+      }
+    }
+    if (options.features.empty()) throw Usage_error("--features: at least one feature is needed (boxes, extrusions, slanted, pyramids)");
+  }
+  const geometry::Device device = generate::generate_device(options);
+  const std::string comment = generate::command_line(options) + " --format " + o.format;
+  const std::string text = o.format == "poly"  ? generate::write_device_poly(device, comment)
+                           : o.format == "geo" ? generate::write_device_geo(device, comment)
+                                               : generate::write_device_toml(device, comment);
+  if (o.output)
+    io::write_file_atomically(*o.output, text);
+  else
+    std::cout << text;
+  return 0;
+}
+
+}  // namespace metree::cli

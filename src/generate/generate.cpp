@@ -1,0 +1,167 @@
+// generate_device: a row of slots along x, each holding one piece of a feature (metree/generate.hpp).
+#include <algorithm>
+#include <sstream>
+#include <utility>
+
+#include "metree/generate.hpp"
+#include "metree/kernel/errors.hpp"
+
+namespace metree::generate {
+namespace {
+
+using geometry::Box_shape;
+using geometry::Extrusion_shape;
+using geometry::Polyhedron_shape;
+using geometry::Region_shape;
+
+/// splitmix64 (Steele, Lea, Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014):
+/// the same sequence everywhere, unlike the standard library's distributions.
+class Splitmix64 {
+ public:
+  explicit Splitmix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  /// 0 .. n - 1 (the modulo's bias is irrelevant here, its determinism is not).
+  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+  bool chance(int in, int of) { return below(of) < in; }
+
+ private:
+  std::uint64_t state_;
+};
+
+const char* const materials[] = {"Silicon", "Oxide", "Nitride", "Polysilicon", "Aluminum"};
+
+/// n / 4 in lowest terms (gmpxx's two-argument constructor does not reduce).
+Rational quarters(int n) {
+  Rational q(n, 4);
+  q.canonicalize();
+  return q;
+}
+
+/// The slot [x0, x1] x [0, y] x [0, z] and the common pyramid height.
+struct Slot {
+  Rational x0, x1, y, z, height;
+  Rational x_mid() const { return Rational((x0 + x1) / 2); }
+};
+
+Region_shape box(const Rational_point& lo, const Rational_point& hi) { return Box_shape{lo, hi}; }
+
+Region_shape extrusion(int axis, const Rational& from, const Rational& to, std::vector<std::array<Rational, 2>> polygon) {
+  return Extrusion_shape{axis, from, to, std::move(polygon)};
+}
+
+/// The two triangular prisms of the slot cut by the vertical plane through two opposite vertical edges;
+/// `other_diagonal` picks the diagonal. The prism first in the list holds the slot's face x = x0 whole,
+/// the second its face x = x1.
+std::vector<Region_shape> diagonal_prisms(const Slot& s, bool other_diagonal) {
+  if (!other_diagonal)
+    return {extrusion(2, 0, s.z, {{s.x0, 0}, {s.x1, s.y}, {s.x0, s.y}}), extrusion(2, 0, s.z, {{s.x0, 0}, {s.x1, 0}, {s.x1, s.y}})};
+  return {extrusion(2, 0, s.z, {{s.x0, 0}, {s.x1, 0}, {s.x0, s.y}}), extrusion(2, 0, s.z, {{s.x1, 0}, {s.x1, s.y}, {s.x0, s.y}})};
+}
+
+/// A trench wall: the slot cut by the plane through its edge (x1, z1) (mirrored: flip_x, flip_z) and the
+/// line x = x_mid of the opposite face, a trapezoid and a triangle extruded along y ((x, z) polygons).
+std::vector<Region_shape> slanted_pieces(const Slot& s, bool flip_x, bool flip_z) {
+  auto point = [&](const Rational& x, const Rational& z) {
+    return std::array<Rational, 2>{flip_x ? Rational(s.x0 + s.x1 - x) : x, flip_z ? Rational(s.z - z) : z};
+  };
+  const Rational m = s.x_mid();
+  return {extrusion(1, 0, s.y, {point(s.x0, 0), point(m, 0), point(s.x1, s.z), point(s.x0, s.z)}),
+          extrusion(1, 0, s.y, {point(m, 0), point(s.x1, 0), point(s.x1, s.z)})};
+}
+
+/// The pyramid on the rectangle [x0, x1] x [0, y] at height `base`, its apex over the centre.
+Region_shape pyramid(const Slot& s, const Rational& base) {
+  Polyhedron_shape p;
+  p.vertices = {{s.x0, 0, base}, {s.x1, 0, base}, {s.x1, s.y, base}, {s.x0, s.y, base},
+                {s.x_mid(), Rational(s.y / 2), Rational(base + s.height)}};
+  p.faces = {{0, 3, 2, 1}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  return p;
+}
+
+/// One slot's regions: a piece of `feature` with at most `room` regions (at least one), or none.
+std::vector<Region_shape> piece(Splitmix64& random, Feature feature, const Slot& s, int room) {
+  const bool whole = room >= 2 && random.chance(3, 4);
+  switch (feature) {
+    case Feature::boxes:
+      return {box({s.x0, 0, 0}, {s.x1, s.y, s.z})};
+    case Feature::extrusions: {
+      auto prisms = diagonal_prisms(s, random.chance(1, 2));
+      if (!whole) prisms.erase(prisms.begin() + random.below(2));
+      return prisms;
+    }
+    case Feature::slanted: {
+      const bool flip_x = random.chance(1, 2);
+      auto pieces = slanted_pieces(s, flip_x, random.chance(1, 2));
+      if (!whole) pieces.erase(pieces.begin() + random.below(2));
+      return pieces;
+    }
+    case Feature::pyramids:
+      // A lone pyramid floats over an empty slot at the slots' top, where every pyramid's base is.
+      if (!whole) return {pyramid(s, s.z)};
+      return {box({s.x0, 0, 0}, {s.x1, s.y, s.z}), pyramid(s, s.z)};
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string to_string(Feature feature) {
+  switch (feature) {
+    case Feature::boxes: return "boxes";
+    case Feature::extrusions: return "extrusions";
+    case Feature::slanted: return "slanted";
+    case Feature::pyramids: return "pyramids";
+  }
+  return "?";
+}
+
+Feature parse_feature(std::string_view name) {
+  for (const Feature f : all_features)
+    if (to_string(f) == name) return f;
+  throw Input_error("unknown feature '" + std::string(name) + "' (boxes, extrusions, slanted, pyramids)");
+}
+
+std::string command_line(const Generate_options& options) {
+  std::ostringstream out;
+  out << "metree generate --seed " << options.seed << " --regions " << options.regions << " --features ";
+  for (std::size_t i = 0; i < options.features.size(); ++i) out << (i ? "," : "") << to_string(options.features[i]);
+  return out.str();
+}
+
+geometry::Device generate_device(const Generate_options& options) {
+  if (options.regions < 1 || options.regions > max_generated_regions)
+    throw Input_error("the number of regions must be 1 to " + std::to_string(max_generated_regions) + ", not " +
+                      std::to_string(options.regions));
+  std::vector<Feature> features = options.features;
+  std::sort(features.begin(), features.end());
+  features.erase(std::unique(features.begin(), features.end()), features.end());
+  if (features.empty()) throw Input_error("at least one feature is needed (boxes, extrusions, slanted, pyramids)");
+
+  Splitmix64 random(options.seed);
+  Slot slot;
+  slot.y = quarters(4 + 2 * random.below(3));       // 1, 3/2 or 2
+  slot.z = quarters(2 + 2 * random.below(3));       // 1/2, 1 or 3/2
+  slot.height = quarters(1 + random.below(4));      // 1/4 .. 1, the same for every pyramid
+  geometry::Device device;
+  device.name = "generated_" + std::to_string(options.seed);
+  Rational x = 0;
+  while (device.regions.size() < static_cast<std::size_t>(options.regions)) {
+    slot.x0 = x;
+    slot.x1 = x + quarters(2 + 2 * random.below(4));  // widths 1/2 .. 2
+    x = slot.x1;
+    if (random.chance(1, 10)) continue;  // a gap
+    const int room = options.regions - static_cast<int>(device.regions.size());
+    for (auto& shape : piece(random, features[static_cast<std::size_t>(random.below(static_cast<int>(features.size())))], slot, room)) {
+      const std::size_t index = device.regions.size();
+      device.regions.push_back({"r" + std::to_string(index), materials[random.below(5)], std::move(shape), {}});
+    }
+  }
+  return device;
+}
+
+}  // namespace metree::generate

@@ -1,0 +1,31 @@
+# GEN-4: `metree generate --seed SEED --format geo`, meshed by `gmsh -3`; the mesh must have one physical
+# volume per region (r0, r1, ...) and `metree check` must read it (exit 0: admissible, 1: not; both are
+# Gmsh's result, a read error is not).
+file(MAKE_DIRECTORY ${WORK})
+set(regions 4)
+execute_process(COMMAND ${METREE} generate --seed ${SEED} --regions ${regions} --format geo -o ${WORK}/device.geo
+                RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "metree generate failed (${status}): ${err}")
+endif()
+execute_process(COMMAND ${GMSH} -3 ${WORK}/device.geo -o ${WORK}/device.msh -format msh41
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR "${out}${err}" MATCHES "Error")
+  message(FATAL_ERROR "gmsh -3 failed (${status}):\n${out}\n${err}")
+endif()
+file(READ ${WORK}/device.msh msh)
+string(REGEX MATCH "\\$PhysicalNames\n[0-9]+" names "${msh}")
+string(REGEX REPLACE ".*\n" "" count "${names}")
+if(NOT count EQUAL regions)
+  message(FATAL_ERROR "the mesh has ${count} physical names, expected ${regions}")
+endif()
+foreach(r RANGE 0 3)
+  if(NOT msh MATCHES "3 ${r} \"r${r}\"|3 [0-9]+ \"r${r}\"")
+    message(FATAL_ERROR "no physical volume \"r${r}\" in the mesh")
+  endif()
+endforeach()
+execute_process(COMMAND ${METREE} check ${WORK}/device.msh --quiet RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT (status EQUAL 0 OR status EQUAL 1))
+  message(FATAL_ERROR "metree check could not judge Gmsh's mesh (${status}):\n${out}\n${err}")
+endif()
+message(STATUS "seed ${SEED}: metree check exit ${status}: ${out}")
