@@ -2,12 +2,16 @@
 //   GEN-1  every generated device has the regions asked for, passes validate_device and fits;
 //   GEN-2  the same options give byte-identical TOML, .poly and .geo; different seeds differ;
 //   GEN-3  the TOML and the .poly read back through metree's readers give the same regions, exactly
-//          the same volume each.
+//          the same volume each;
+//   GEN-5  the .poly and the .geo write every face once: no two facets (Plane Surfaces) with the same
+//          corners, and the regions' faces count the boundary facets once and the interfaces twice
+//          (metree's .poly reader forgives a repeated facet, TetGen need not).
 // GEN-4 (Gmsh meshes the .geo) is a ctest of its own (gmsh_test.cmake).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <set>
+#include <sstream>
 
 #include "metree/generate.hpp"
 #include "metree/geometry/device_reader.hpp"
@@ -19,6 +23,9 @@ namespace metree::generate {
 namespace {
 
 using geometry::Device;
+
+// RapidCheck prints a failing case's options as the command line that makes it.
+void showValue(const Generate_options& options, std::ostream& out) { out << command_line(options); }
 
 /// Options of any seed, 1 to 10 regions and a non-empty subset of the features (a bit mask).
 rc::Gen<Generate_options> arbitrary_options() {
@@ -81,13 +88,33 @@ TEST(Generate, DifferentSeedsGiveDifferentDevices) {
   EXPECT_GE(texts.size(), 45u);
 }
 
-// The sequence is splitmix64's on every platform: seed 1 always gives this device.
-TEST(Generate, SeedOneIsPinned) {
-  const std::string toml = write_device_toml(generate_device({1, 3, all_features}), "metree generate --seed 1");
-  EXPECT_EQ(toml, geometry::read_device_toml(toml, "seed1.toml").regions.size() == 3 ? toml : std::string());
-  const Device device = generate_device({1, 3, all_features});
-  EXPECT_EQ(command_line({1, 3, all_features}), "metree generate --seed 1 --regions 3 --features boxes,extrusions,slanted,pyramids");
-  EXPECT_EQ(device.name, "generated_1");
+// The sequence is splitmix64's and nothing else on every platform: seed 5 always gives this device.
+TEST(Generate, SeedFiveIsPinned) {
+  const char* const expected = R"(# pinned
+name = "generated_5"
+
+[[region]]
+name = "r0"
+material = "Silicon"
+box = { min = [0, 0, 0], max = [1, 2, 1] }
+
+[[region]]
+name = "r1"
+material = "Polysilicon"
+box = { min = [1, 0, 0], max = [1.5, 2, 1] }
+
+[[region]]
+name = "r2"
+material = "Nitride"
+polyhedron = { vertices = [[1, 0, 1], [1.5, 0, 1], [1.5, 2, 1], [1, 2, 1], [1.25, 1, 2]], faces = [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]] }
+
+[[region]]
+name = "r3"
+material = "Oxide"
+polyhedron = { vertices = [[1.5, 0, 1], [3.5, 0, 1], [3.5, 2, 1], [1.5, 2, 1], [2.5, 1, 2]], faces = [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]] }
+)";
+  EXPECT_EQ(write_device_toml(generate_device({5, 4, all_features}), "pinned"), expected);
+  EXPECT_EQ(command_line({5, 4, all_features}), "metree generate --seed 5 --regions 4 --features boxes,extrusions,slanted,pyramids");
 }
 
 // GEN-3
@@ -115,6 +142,56 @@ RC_GTEST_PROP(Generate, TomlAndPolyDescribeTheSameRegions, ()) {
     RC_ASSERT(attribute >= 1u && attribute <= expected.size());
     RC_ASSERT(poly_volumes[r] == expected[attribute - 1]);
   }
+}
+
+/// The facets of a .poly text: their sorted corners and their marker.
+std::vector<std::pair<std::vector<int>, int>> poly_facets(const std::string& poly) {
+  std::stringstream lines(poly);
+  std::vector<std::vector<long>> records;
+  for (std::string line; std::getline(lines, line);) {
+    std::stringstream fields(line.substr(0, line.find('#')));
+    std::vector<long> record;
+    for (long x; fields >> x;) record.push_back(x);
+    if (!record.empty()) records.push_back(record);
+  }
+  std::size_t at = static_cast<std::size_t>(records[0][0]) + 1;  // past the nodes (integer fields only here)
+  const long count = records[at++][0];
+  std::vector<std::pair<std::vector<int>, int>> facets;
+  for (long f = 0; f < count; ++f, at += 2) {
+    std::vector<int> corners(records[at + 1].begin() + 1, records[at + 1].end());
+    std::sort(corners.begin(), corners.end());
+    facets.emplace_back(corners, static_cast<int>(records[at][2]));
+  }
+  return facets;
+}
+
+// GEN-5
+RC_GTEST_PROP(Generate, EveryFaceIsWrittenOnce, ()) {
+  const Generate_options options = *arbitrary_options();
+  const Device device = generate_device(options);
+  std::size_t region_faces = 0;
+  for (const auto& region : device.regions) region_faces += geometry::boundary(region.shape).faces.size();
+  const auto facets = poly_facets(write_device_poly(device, "c"));
+  std::set<std::vector<int>> distinct;
+  std::size_t boundary = 0, interface = 0;
+  for (const auto& [corners, marker] : facets) {
+    distinct.insert(corners);
+    RC_ASSERT(marker == 1 || marker == 2);
+    ++(marker == 1 ? boundary : interface);
+  }
+  RC_ASSERT(distinct.size() == facets.size());
+  RC_ASSERT(boundary + 2 * interface == region_faces);
+  RC_CLASSIFY(interface > 0, "interfaces");
+
+  const std::string geo = write_device_geo(device, "c");
+  std::size_t surfaces = 0, loop_entries = 0;
+  std::stringstream lines(geo);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("Plane Surface(", 0) == 0) ++surfaces;
+    if (line.rfind("Surface Loop(", 0) == 0) loop_entries += static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  }
+  RC_ASSERT(surfaces == facets.size());
+  RC_ASSERT(loop_entries == region_faces);
 }
 
 TEST(Generate, ExactDecimals) {
