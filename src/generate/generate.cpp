@@ -1,5 +1,6 @@
 // generate_device: a row of slots along x, each holding one piece of a feature (metree/generate.hpp).
 #include <algorithm>
+#include <array>
 #include <sstream>
 #include <utility>
 
@@ -108,6 +109,40 @@ std::vector<Region_shape> piece(Splitmix64& random, Feature feature, const Slot&
   return {};
 }
 
+/// The shape with its axis i made axis permutation[i], then moved by `offset`. An odd permutation
+/// reverses orientation, so a polyhedron's face cycles are reversed to point outward again.
+Region_shape transformed(const Region_shape& shape, const std::array<int, 3>& permutation, const Rational_point& offset) {
+  auto move = [&](const Rational_point& p) {
+    Rational_point q;
+    for (int a = 0; a < 3; ++a) q[static_cast<std::size_t>(permutation[a])] = p[a];
+    for (int a = 0; a < 3; ++a) q[a] += offset[a];
+    return q;
+  };
+  if (const auto* b = std::get_if<Box_shape>(&shape)) return Box_shape{move(b->min), move(b->max)};
+  if (const auto* e = std::get_if<Extrusion_shape>(&shape)) {
+    const int axis = permutation[static_cast<std::size_t>(e->axis)];
+    const int u = e->axis == 0 ? 1 : 0, w = e->axis == 2 ? 1 : 2;  // the polygon's two axes
+    const int new_u = permutation[static_cast<std::size_t>(u)], new_w = permutation[static_cast<std::size_t>(w)];
+    Extrusion_shape m{axis, Rational(e->from + offset[axis]), Rational(e->to + offset[axis]), {}};
+    for (const auto& p : e->polygon) {
+      std::array<Rational, 2> q{Rational(p[0] + offset[new_u]), Rational(p[1] + offset[new_w])};
+      if (new_u > new_w) std::swap(q[0], q[1]);
+      m.polygon.push_back(q);
+    }
+    return m;
+  }
+  const auto& p = std::get<Polyhedron_shape>(shape);
+  Polyhedron_shape m;
+  for (const auto& v : p.vertices) m.vertices.push_back(move(v));
+  const int inversions = (permutation[0] > permutation[1]) + (permutation[0] > permutation[2]) + (permutation[1] > permutation[2]);
+  const bool odd = inversions % 2 == 1;
+  for (auto face : p.faces) {
+    if (odd) std::reverse(face.begin(), face.end());
+    m.faces.push_back(face);
+  }
+  return m;
+}
+
 }  // namespace
 
 std::string to_string(Feature feature) {
@@ -161,6 +196,13 @@ geometry::Device generate_device(const Generate_options& options) {
       device.regions.push_back({"r" + std::to_string(index), materials[random.below(5)], std::move(shape), {}});
     }
   }
+  // The row along any axis, the pyramids pointing along any axis, anywhere: one of the six axis
+  // permutations and a translation by multiples of 1/4 in [-2, 2].
+  std::array<int, 3> permutation{0, 1, 2};
+  for (int turns = random.below(6); turns > 0; --turns)
+    std::next_permutation(permutation.begin(), permutation.end());
+  const Rational_point offset{quarters(random.below(17) - 8), quarters(random.below(17) - 8), quarters(random.below(17) - 8)};
+  for (auto& region : device.regions) region.shape = transformed(region.shape, permutation, offset);
   return device;
 }
 

@@ -20,12 +20,16 @@
 #include "metree/geometry/validation.hpp"
 
 namespace metree::generate {
+
+// RapidCheck prints a failing case's options as the command line that makes it (found by ADL, so
+// outside the anonymous namespace).
+void showValue(const Generate_options& options, std::ostream& out);
+void showValue(const Generate_options& options, std::ostream& out) { out << command_line(options); }
+
 namespace {
 
 using geometry::Device;
 
-// RapidCheck prints a failing case's options as the command line that makes it.
-void showValue(const Generate_options& options, std::ostream& out) { out << command_line(options); }
 
 /// Options of any seed, 1 to 10 regions and a non-empty subset of the features (a bit mask).
 rc::Gen<Generate_options> arbitrary_options() {
@@ -88,7 +92,8 @@ TEST(Generate, DifferentSeedsGiveDifferentDevices) {
   EXPECT_GE(texts.size(), 45u);
 }
 
-// The sequence is splitmix64's and nothing else on every platform: seed 5 always gives this device.
+// The sequence is splitmix64's and nothing else on every platform: seed 5 always gives this device (the
+// row along y, the pyramids pointing along +x, moved by (-3/4, 0, 5/4)).
 TEST(Generate, SeedFiveIsPinned) {
   const char* const expected = R"(# pinned
 name = "generated_5"
@@ -96,22 +101,22 @@ name = "generated_5"
 [[region]]
 name = "r0"
 material = "Silicon"
-box = { min = [0, 0, 0], max = [1, 2, 1] }
+box = { min = [-1.75, 0, 1.25], max = [-0.75, 1, 3.25] }
 
 [[region]]
 name = "r1"
 material = "Polysilicon"
-box = { min = [1, 0, 0], max = [1.5, 2, 1] }
+box = { min = [-1.75, 1, 1.25], max = [-0.75, 1.5, 3.25] }
 
 [[region]]
 name = "r2"
 material = "Nitride"
-polyhedron = { vertices = [[1, 0, 1], [1.5, 0, 1], [1.5, 2, 1], [1, 2, 1], [1.25, 1, 2]], faces = [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]] }
+polyhedron = { vertices = [[-0.75, 1, 1.25], [-0.75, 1.5, 1.25], [-0.75, 1.5, 3.25], [-0.75, 1, 3.25], [0.25, 1.25, 2.25]], faces = [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]] }
 
 [[region]]
 name = "r3"
 material = "Oxide"
-polyhedron = { vertices = [[1.5, 0, 1], [3.5, 0, 1], [3.5, 2, 1], [1.5, 2, 1], [2.5, 1, 2]], faces = [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]] }
+polyhedron = { vertices = [[-0.75, 1.5, 1.25], [-0.75, 3.5, 1.25], [-0.75, 3.5, 3.25], [-0.75, 1.5, 3.25], [0.25, 2.5, 2.25]], faces = [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]] }
 )";
   EXPECT_EQ(write_device_toml(generate_device({5, 4, all_features}), "pinned"), expected);
   EXPECT_EQ(command_line({5, 4, all_features}), "metree generate --seed 5 --regions 4 --features boxes,extrusions,slanted,pyramids");
@@ -211,21 +216,28 @@ TEST(Generate, BadOptionsAreRefused) {
   EXPECT_EQ(parse_feature("slanted"), Feature::slanted);
 }
 
-// Every feature alone gives exactly its shapes: boxes only boxes, extrusions and slanted only
-// extrusions (along z and y), pyramids boxes and polyhedra.
+// Every feature alone gives exactly its shapes: boxes only boxes, extrusions only triangles extruded
+// along one axis, slanted only triangles and trapezoids extruded along one axis, pyramids boxes and
+// polyhedra (five vertices each).
 TEST(Generate, FeaturesGiveTheirShapes) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     for (const Feature f : all_features) {
       const Device device = generate_device({seed, 6, {f}});
+      std::set<int> axes;
       for (const auto& region : device.regions) {
         const auto* e = std::get_if<geometry::Extrusion_shape>(&region.shape);
+        if (e) axes.insert(e->axis);
         switch (f) {
           case Feature::boxes: EXPECT_TRUE(std::holds_alternative<geometry::Box_shape>(region.shape)); break;
-          case Feature::extrusions: ASSERT_NE(e, nullptr); EXPECT_EQ(e->axis, 2); break;
-          case Feature::slanted: ASSERT_NE(e, nullptr); EXPECT_EQ(e->axis, 1); break;
-          case Feature::pyramids: EXPECT_EQ(e, nullptr); break;
+          case Feature::extrusions: ASSERT_NE(e, nullptr); EXPECT_EQ(e->polygon.size(), 3u); break;
+          case Feature::slanted: ASSERT_NE(e, nullptr); EXPECT_TRUE(e->polygon.size() == 3u || e->polygon.size() == 4u); break;
+          case Feature::pyramids:
+            if (const auto* p = std::get_if<geometry::Polyhedron_shape>(&region.shape)) EXPECT_EQ(p->vertices.size(), 5u);
+            else EXPECT_TRUE(std::holds_alternative<geometry::Box_shape>(region.shape));
+            break;
         }
       }
+      EXPECT_LE(axes.size(), 1u) << "seed " << seed << " " << to_string(f);
     }
   }
 }
