@@ -8,17 +8,19 @@ gtest_discover_tests(metree_generate_tests
   PROPERTIES LABELS "generate" ENVIRONMENT "RC_PARAMS=max_success=80"
   DISCOVERY_TIMEOUT 60)
 
-# GEN-4: Gmsh meshes the .geo of a few seeds (gmsh -3), with one physical volume per region, and
-# metree check reads the mesh it writes (admissible or not: that is Gmsh's business).
-find_program(METREE_GMSH gmsh)
-if(METREE_GMSH)
-  foreach(seed IN ITEMS 1 2 3)
-    add_test(NAME generate.gmsh.seed_${seed}
-             COMMAND ${CMAKE_COMMAND} -DMETREE=$<TARGET_FILE:metree_cli> -DGMSH=${METREE_GMSH} -DSEED=${seed}
-                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_${seed} -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_test.cmake)
-    set_tests_properties(generate.gmsh.seed_${seed} PROPERTIES LABELS generate TIMEOUT 60)
-  endforeach()
-endif()
+# GEN-4: Gmsh meshes the .geo and TetGen the .poly of a few seeds, with one region per generated
+# region, and metree check reads their meshes (admissible or not: that is their business).
+foreach(tool IN ITEMS gmsh tetgen)
+  find_program(METREE_${tool} ${tool})
+  if(METREE_${tool})
+    foreach(seed IN ITEMS 1 2 3)
+      add_test(NAME generate.${tool}.seed_${seed}
+               COMMAND ${CMAKE_COMMAND} -DMETREE=$<TARGET_FILE:metree_cli> -DTOOL=${tool} -DPROGRAM=${METREE_${tool}}
+                       -DSEED=${seed} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${tool}_${seed} -P ${CMAKE_CURRENT_SOURCE_DIR}/foreign_test.cmake)
+      set_tests_properties(generate.${tool}.seed_${seed} PROPERTIES LABELS generate TIMEOUT 60)
+    endforeach()
+  endif()
+endforeach()
 
 # The command line: the three formats to stdout and -o, and its usage errors (exit 2).
 add_test(NAME generate.cli.toml_fits

@@ -1,0 +1,32 @@
+# GEN-4: the device of seed SEED meshed by another generator (TOOL: gmsh or tetgen, the program at
+# PROGRAM): `gmsh -3` on the .geo, `tetgen -pA` on the .poly. The program must succeed, and `metree
+# check` must read its mesh with one region per generated region; its verdict (exit 0: admissible, 1:
+# not) is the other program's business, a read error (exit 3) is not.
+file(MAKE_DIRECTORY ${WORK})
+set(regions 4)
+if(TOOL STREQUAL "gmsh")
+  set(format geo)
+  set(command ${PROGRAM} -3 ${WORK}/device.geo -o ${WORK}/device.msh -format msh41)
+  set(mesh ${WORK}/device.msh)
+else()
+  set(format poly)
+  set(command ${PROGRAM} -pAQ ${WORK}/device.poly)
+  set(mesh ${WORK}/device.1.ele)
+endif()
+execute_process(COMMAND ${METREE} generate --seed ${SEED} --regions ${regions} --format ${format} -o ${WORK}/device.${format}
+                RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "metree generate failed (${status}): ${err}")
+endif()
+execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR "${out}${err}" MATCHES "Error")
+  message(FATAL_ERROR "${TOOL} failed (${status}):\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${METREE} check ${mesh} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT (status EQUAL 0 OR status EQUAL 1))
+  message(FATAL_ERROR "metree check could not judge the ${TOOL} mesh (${status}):\n${out}\n${err}")
+endif()
+if(NOT out MATCHES ", ${regions} regions, ")
+  message(FATAL_ERROR "the ${TOOL} mesh does not have ${regions} regions:\n${out}")
+endif()
+message(STATUS "seed ${SEED}: metree check exit ${status}")
