@@ -8,7 +8,8 @@
 // slanted plane into a trapezoid and a triangle extruded along y (slanted), or a box with a pyramid on
 // its top face (pyramids); or one region of such a piece, or nothing (a gap). Every region is convex and
 // every face shared by two regions is a face of both, with the same corners: the facets conform.
-// Coordinates are multiples of 1/4. Determinism: the only source of randomness is splitmix64 on the
+// Last the device is turned by a permutation of the axes and moved by a translation. Coordinates are
+// multiples of 1/4. Determinism: the only source of randomness is splitmix64 on the
 // seed, used through integer arithmetic alone.
 #include <cstdint>
 #include <string>

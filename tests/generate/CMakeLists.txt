@@ -1,5 +1,6 @@
 # metree generate (docs/generate.md): GEN-1 valid and fit, GEN-2 deterministic, GEN-3 the TOML and the
-# .poly describe the same regions. The test links the generate stage alone (not metree_testing), so that
+# .poly describe the same regions, GEN-5 every face written once (generate_test.cpp), GEN-4 Gmsh and
+# TetGen mesh the .geo and .poly (foreign_test.cmake). The test executable links the generate stage alone (not metree_testing), so that
 # it builds as soon as the geometry stage has.
 add_executable(metree_generate_tests generate_test.cpp)
 target_link_libraries(metree_generate_tests PRIVATE metree_generate metree_warnings GTest::gtest_main rapidcheck rapidcheck_gtest)

@@ -6,7 +6,7 @@
 //   GEN-5  the .poly and the .geo write every face once: no two facets (Plane Surfaces) with the same
 //          corners, and the regions' faces count the boundary facets once and the interfaces twice
 //          (metree's .poly reader forgives a repeated facet, TetGen need not).
-// GEN-4 (Gmsh meshes the .geo) is a ctest of its own (gmsh_test.cmake).
+// GEN-4 (Gmsh meshes the .geo, TetGen the .poly) is a ctest of its own (foreign_test.cmake).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
