@@ -66,7 +66,7 @@ struct Solve_command_options {
 
 /// `metree generate`: what its options set (docs/cli.md, docs/generate.md).
 struct Generate_command_options {
-  std::uint64_t seed = 0;
+  std::string seed;  // a decimal integer from 0 to 2^64 - 1
   int regions = 3;
   std::optional<std::string> features;  // comma-separated; default every feature
   std::string format = "toml";          // toml, poly or geo
@@ -74,7 +74,7 @@ struct Generate_command_options {
 };
 
 int run_fit(const Device_options& device, int max_depth);
-/// \throws Usage_error for an unknown or empty feature list.
+/// \throws Usage_error for a seed that is no integer from 0 to 2^64 - 1, an unknown or empty feature list.
 int run_generate(const Generate_command_options& options);
 int run_refine(const Pipeline_command_options& options);
 /// Writes the mesh directory; a mesh that fails the checkers is an Internal_error and nothing is written.

@@ -1,5 +1,6 @@
 // `metree generate --seed N`: a random valid device in metree's TOML, TetGen .poly or Gmsh .geo
 // (docs/generate.md).
+#include <charconv>
 #include <iostream>
 #include <sstream>
 
@@ -9,9 +10,23 @@
 
 namespace metree::cli {
 
+namespace {
+
+/// The seed's decimal digits as a 64-bit integer: no sign, no other character, no wrap-around.
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || text[0] == '-' || error != std::errc{} || at != end)
+    throw Usage_error("--seed: '" + text + "' is no integer from 0 to 18446744073709551615");
+  return seed;
+}
+
+}  // namespace
+
 int run_generate(const Generate_command_options& o) {
   generate::Generate_options options;
-  options.seed = o.seed;
+  options.seed = parse_seed(o.seed);
   options.regions = o.regions;
   if (o.features) {
     options.features.clear();

@@ -165,7 +165,7 @@ void add_check_and_solve(CLI::App& app, Command_line& c) {
 void add_generate(CLI::App& app, Command_line& c) {
   c.generate = app.add_subcommand("generate", "write a random valid device of a seed as TOML, TetGen .poly or Gmsh .geo (docs/generate.md)");
   auto& g = c.generate_options;
-  c.generate->add_option("--seed", g.seed, "the seed: the same seed gives the same device everywhere")->required();
+  c.generate->add_option("--seed", g.seed, "the seed, 0 to 2^64 - 1: the same seed gives the same device everywhere")->required();
   c.generate->add_option("--regions", g.regions, "the number of regions")
       ->capture_default_str()
       ->check(CLI::Range(1, metree::generate::max_generated_regions));

@@ -32,6 +32,9 @@ foreach(case IN ITEMS "bad_feature|--seed|1|--features|boxes,cones|unknown featu
                       "no_feature|--seed|1|--features|,|at least one feature"
                       "zero_regions|--seed|1|--regions|0|--regions"
                       "bad_format|--seed|1|--format|stl|--format"
+                      "negative_seed|--seed|-1|--seed: '-1' is no integer"
+                      "huge_seed|--seed|18446744073709551616|is no integer from 0 to 18446744073709551615"
+                      "bad_seed|--seed|12a|--seed: '12a'"
                       "no_seed|--regions|2|--seed")
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
