@@ -14,7 +14,7 @@ gtest_discover_tests(metree_generate_tests
 foreach(tool IN ITEMS gmsh tetgen)
   find_program(METREE_${tool} ${tool})
   if(METREE_${tool})
-    foreach(seed IN ITEMS 1 2 3)
+    foreach(seed IN ITEMS 9 11 20)  # each with a box, a triangle, a trapezoid and a pyramid
       add_test(NAME generate.${tool}.seed_${seed}
                COMMAND ${CMAKE_COMMAND} -DMETREE=$<TARGET_FILE:metree_cli> -DTOOL=${tool} -DPROGRAM=${METREE_${tool}}
                        -DSEED=${seed} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${tool}_${seed} -P ${CMAKE_CURRENT_SOURCE_DIR}/foreign_test.cmake)

@@ -1,7 +1,8 @@
 # GEN-4: the device of seed SEED meshed by another generator (TOOL: gmsh or tetgen, the program at
 # PROGRAM): `gmsh -3` on the .geo, `tetgen -pA` on the .poly. The program must succeed, and `metree
-# check` must read its mesh with one region per generated region; its verdict (exit 0: admissible, 1:
-# not) is the other program's business, a read error (exit 3) is not.
+# check` must read its mesh with one region per generated region, each of the volume (to 6 decimals,
+# Gmsh's coordinates being doubles) of the same region in metree's own mesh of the TOML form; its
+# verdict (exit 0: admissible, 1: not) is the other program's business, a read error (exit 3) is not.
 file(MAKE_DIRECTORY ${WORK})
 set(regions 4)
 if(TOOL STREQUAL "gmsh")
@@ -29,4 +30,17 @@ endif()
 if(NOT out MATCHES ", ${regions} regions, ")
   message(FATAL_ERROR "the ${TOOL} mesh does not have ${regions} regions:\n${out}")
 endif()
-message(STATUS "seed ${SEED}: metree check exit ${status}")
+string(REGEX MATCHALL "volume [0-9.]+" volumes "${out}")
+set(verdict ${status})
+
+execute_process(COMMAND ${METREE} generate --seed ${SEED} --regions ${regions} -o ${WORK}/device.toml RESULT_VARIABLE status)
+execute_process(COMMAND ${METREE} mesh ${WORK}/device.toml -o ${WORK}/device.metree --quiet RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "metree mesh of the TOML form failed (${status}): ${err}")
+endif()
+execute_process(COMMAND ${METREE} check ${WORK}/device.metree/mesh.msh OUTPUT_VARIABLE reference)
+string(REGEX MATCHALL "volume [0-9.]+" expected "${reference}")
+if(NOT volumes STREQUAL expected)
+  message(FATAL_ERROR "region volumes of the ${TOOL} mesh: ${volumes}\nof metree's mesh of the TOML: ${expected}")
+endif()
+message(STATUS "seed ${SEED}: ${volumes}; metree check exit ${verdict}")
