@@ -1,6 +1,7 @@
 // generate_device: a row of slots along x, each holding one piece of a feature (metree/generate.hpp).
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <sstream>
 #include <utility>
 
@@ -193,7 +194,7 @@ geometry::Device generate_device(const Generate_options& options) {
     const int room = options.regions - static_cast<int>(device.regions.size());
     for (auto& shape : piece(random, features[static_cast<std::size_t>(random.below(static_cast<int>(features.size())))], slot, room)) {
       const std::size_t index = device.regions.size();
-      device.regions.push_back({"r" + std::to_string(index), materials[random.below(5)], std::move(shape), {}});
+      device.regions.push_back({"r" + std::to_string(index), materials[random.below(static_cast<int>(std::size(materials)))], std::move(shape), {}});
     }
   }
   // The row along any axis, the pyramids pointing along any axis, anywhere: one of the six axis
