@@ -6,7 +6,7 @@
 # and UBSan; the libraries (every stage's and metree_testing) are then compiled with coverage
 # instrumentation (-fsanitize=fuzzer-no-link) and the same sanitizers, so libFuzzer is guided by the
 # library's branches, not just the harness's.
-set(metree_fuzz_stages element kernel geometry forest balance tessellate voronoi check io solve)
+set(metree_fuzz_stages element kernel geometry generate forest balance tessellate voronoi check io solve)
 
 if(METREE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -59,7 +59,7 @@ set_property(GLOBAL APPEND PROPERTY METREE_LIBRARY_TARGETS metree_library_pch)
 # Everything at once, for the tests, the fuzz harnesses, the proofs and the benchmarks.
 add_library(metree INTERFACE)
 add_library(metree::metree ALIAS metree)
-target_link_libraries(metree INTERFACE metree_pipeline)
+target_link_libraries(metree INTERFACE metree_pipeline metree_generate)
 
 file(GLOB metree_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(metree_cli ${metree_cli_sources})
