@@ -1,4 +1,4 @@
-// TetGen .node/.ele reader (docs/formats.md, "Reading TetGen"). TetGen 1.6 writes its tetrahedra
+// TetGen .node/.ele reader (docs/formats.md, "Reading TetGen"). TetGen 1.5 writes its tetrahedra
 // positively oriented in Gmsh's sense (the fourth corner on the left-hand side of the first three, as
 // tests/io checks on its output), so the corners are taken as they are.
 #include "metree/io.hpp"

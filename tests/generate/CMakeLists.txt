@@ -46,3 +46,28 @@ foreach(case IN ITEMS "bad_feature|--seed|1|--features|boxes,cones|unknown featu
                    -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=${expect}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
   set_tests_properties(generate.usage.${name} PROPERTIES LABELS generate)
 endforeach()
+
+# The differential campaign (scripts/fuzz-generator.sh, docs/generate.md "Campaign") on 5 seeds per tool,
+# so that it keeps working; the campaigns themselves run outside CI.
+foreach(case IN ITEMS "tetgen|-pqA" "gmsh|-3")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 tool)
+  list(GET fields 1 switches)
+  add_test(NAME generate.campaign.${tool}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz-generator.sh ${tool} 5 ${switches} --metree $<TARGET_FILE:metree_cli>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/campaign-${tool})
+  set_tests_properties(generate.campaign.${tool} PROPERTIES LABELS generate TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "fuzz_generator: ${tool} ${switches}: [0-9]+ [a-z ]+(, [0-9]+ [a-z ]+)*; report in"
+                       FAIL_REGULAR_EXPRESSION "Traceback|failed \\(a metree bug\\)")
+endforeach()
+
+# A finding of the campaign, kept (tests/data/foreign/, docs/generate.md): TetGen 1.5 -pqAD2 on seed 37
+# (4 regions). TetGen's own check (-CC) says "The mesh is Delaunay"; two of its tetrahedra hold a vertex
+# inside their circumspheres (relative size 0.05, far above round-off), which an independent check with
+# Python's exact fractions confirms. metree's verdict is pinned.
+set(foreign ${PROJECT_SOURCE_DIR}/tests/data/foreign)
+add_test(NAME generate.foreign.tetgen_pqAD2_seed37
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|${foreign}/tetgen-pqAD2-seed37/d.1.ele" -DEXPECT_STATUS=1
+                 "-DEXPECT_OUTPUT=delaunay: point inside circumsphere: 2\n.*tetrahedron 7 \\(region 4\\): point inside circumsphere: point 20 .*relative size 0.0501185"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
+set_tests_properties(generate.foreign.tetgen_pqAD2_seed37 PROPERTIES LABELS generate)
