@@ -12,6 +12,7 @@
 // multiples of 1/4. Determinism: the only source of randomness is splitmix64 on the
 // seed, used through integer arithmetic alone.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,5 +67,15 @@ std::string write_device_geo(const geometry::Device& device, std::string_view co
 /// The exact text of a rational with a finite decimal expansion ("3.25", "-0.5", "2").
 /// \throws std::logic_error for another rational (1/3).
 std::string exact_decimal(const Rational& value);
+
+// --- Shrinking (metree shrink) -------------------------------------------------------------------------
+
+/// The smallest device found, by delta debugging over its regions (Zeller's ddmin: drop halves, then
+/// quarters, ..., then single regions, keeping every drop after which `still_fails` holds), for which
+/// `still_fails` holds. Only devices that pass geometry::validate_device are offered to it; the regions
+/// keep their order and everything else of the device stays. `tries` counts the calls of `still_fails`.
+/// \pre still_fails(device)
+geometry::Device shrink_device(const geometry::Device& device, const std::function<bool(const geometry::Device&)>& still_fails,
+                               int* tries = nullptr);
 
 }  // namespace metree::generate

@@ -73,7 +73,18 @@ struct Generate_command_options {
   std::optional<std::string> output;    // -o FILE, written atomically; default stdout
 };
 
+/// `metree shrink FILE --until COMMAND`: what its options set (docs/cli.md, docs/generate.md).
+struct Shrink_command_options {
+  std::string file;                   // the device, .toml
+  std::string until;                  // a shell command; {} is the candidate's path (appended without it)
+  std::string format = "toml";        // what COMMAND is given and the result is written as: toml, poly, geo
+  std::optional<std::string> output;  // -o FILE; default FILE's stem + ".shrunk." + format
+  bool quiet = false;
+};
+
 int run_fit(const Device_options& device, int max_depth);
+/// \throws Input_error (exit 3) when COMMAND does not fail on FILE itself.
+int run_shrink(const Shrink_command_options& options);
 /// \throws Usage_error for a seed that is no integer from 0 to 2^64 - 1, an unknown or empty feature list.
 int run_generate(const Generate_command_options& options);
 int run_refine(const Pipeline_command_options& options);

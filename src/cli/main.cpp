@@ -106,6 +106,8 @@ struct Command_line {
   metree::cli::Solve_command_options solve_options;
   CLI::App* generate = nullptr;
   metree::cli::Generate_command_options generate_options;
+  CLI::App* shrink = nullptr;
+  metree::cli::Shrink_command_options shrink_options;
 };
 
 void add_explain_and_fit(CLI::App& app, Command_line& c) {
@@ -178,6 +180,15 @@ void add_generate(CLI::App& app, Command_line& c) {
       ->capture_default_str()
       ->check(CLI::IsMember({"toml", "poly", "geo"}));
   c.generate->add_option("-o,--output", g.output, "write the device to FILE (atomically) instead of stdout");
+  c.shrink = app.add_subcommand("shrink", "the smallest valid device of FILE's regions on which COMMAND still fails (docs/generate.md)");
+  auto& s = c.shrink_options;
+  c.shrink->add_option("FILE", s.file, "the device (.toml) on which COMMAND fails")->required();
+  c.shrink->add_option("--until", s.until, "a shell command that fails (exit status not 0) on a bad device; {} is replaced by its path")->required();
+  c.shrink->add_option("--format", s.format, "what COMMAND is given, and the result written as: toml, poly (TetGen) or geo (Gmsh)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"toml", "poly", "geo"}));
+  c.shrink->add_option("-o,--output", s.output, "where to write the smallest failing device (default FILE.shrunk.FORMAT)");
+  c.shrink->add_flag("--quiet,-q", s.quiet, "no progress on the terminal");
 }
 
 int run_command(const Command_line& c) {
@@ -192,6 +203,7 @@ int run_command(const Command_line& c) {
   if (*c.check) return run_check(c.check_options);
   if (*c.solve) return run_solve(c.solve_pipeline, c.solve_options);
   if (*c.generate) return run_generate(c.generate_options);
+  if (*c.shrink) return run_shrink(c.shrink_options);
   return exit_usage;
 }
 

@@ -61,13 +61,30 @@ foreach(case IN ITEMS "tetgen|-pqA" "gmsh|-3")
                        FAIL_REGULAR_EXPRESSION "Traceback|failed \\(a metree bug\\)")
 endforeach()
 
-# A finding of the campaign, kept (tests/data/foreign/, docs/generate.md): TetGen 1.5 -pqAD2 on seed 37
-# (4 regions). TetGen's own check (-CC) says "The mesh is Delaunay"; two of its tetrahedra hold a vertex
-# inside their circumspheres (relative size 0.05, far above round-off), which an independent check with
-# Python's exact fractions confirms. metree's verdict is pinned.
-set(foreign ${PROJECT_SOURCE_DIR}/tests/data/foreign)
+# A finding of the campaign, shrunk and kept (tests/data/foreign/, docs/generate.md): TetGen 1.5 -pqAD2 on
+# seed 37 (4 regions), shrunk by metree shrink to 3 (still_fails.sh). TetGen's own check (-CC) says "The
+# mesh is Delaunay"; two of its tetrahedra hold a vertex inside their circumspheres (relative size 0.05,
+# far above round-off), which an independent check with Python's exact fractions confirms. metree's
+# verdict is pinned, and shrinking again gives the same device.
+set(finding ${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-pqAD2-seed37)
 add_test(NAME generate.foreign.tetgen_pqAD2_seed37
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|${foreign}/tetgen-pqAD2-seed37/d.1.ele" -DEXPECT_STATUS=1
-                 "-DEXPECT_OUTPUT=delaunay: point inside circumsphere: 2\n.*tetrahedron 7 \\(region 4\\): point inside circumsphere: point 20 .*relative size 0.0501185"
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|--tolerance|1e-9|${finding}/shrunk.1.ele" -DEXPECT_STATUS=1
+                 "-DEXPECT_OUTPUT=\n  delaunay: point inside circumsphere: 2\n    tetrahedron 1 \\(region 3\\): point inside circumsphere: point 16 .*relative size 0.0501185"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
 set_tests_properties(generate.foreign.tetgen_pqAD2_seed37 PROPERTIES LABELS generate)
+find_program(METREE_TETGEN_FOR_SHRINK tetgen)
+if(METREE_TETGEN_FOR_SHRINK)
+  add_test(NAME generate.foreign.tetgen_pqAD2_seed37_shrinks_again
+           COMMAND ${CMAKE_COMMAND} -E env METREE=$<TARGET_FILE:metree_cli>
+                   $<TARGET_FILE:metree_cli> shrink ${finding}/device.toml --format poly --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/seed37.shrunk.poly
+                   --until "${finding}/still_fails.sh {}")
+  set_tests_properties(generate.foreign.tetgen_pqAD2_seed37_shrinks_again PROPERTIES LABELS generate
+                       PASS_REGULAR_EXPRESSION "shrink: 4 regions -> 3 \\(10 runs of the command\\)")
+endif()
+
+# metree shrink on a predicate of its own: the device fails while it holds region r2 (grep finds it), so
+# the 6 regions shrink to r2 alone; a command that does not fail on the input is refused (exit 3).
+add_test(NAME generate.shrink.keeps_what_fails
+         COMMAND ${CMAKE_COMMAND} -DMETREE=$<TARGET_FILE:metree_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shrink
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/shrink_test.cmake)
+set_tests_properties(generate.shrink.keeps_what_fails PROPERTIES LABELS generate TIMEOUT 60)

@@ -242,5 +242,29 @@ TEST(Generate, FeaturesGiveTheirShapes) {
   }
 }
 
+// SHRINK-1: with a monotone predicate ("the device holds every region of S"), delta debugging ends at S
+// itself: every subset of a generated device's regions is valid, and ddmin's result is 1-minimal.
+RC_GTEST_PROP(Shrink, EndsAtTheRegionsThePredicateNeeds, ()) {
+  Generate_options options;
+  options.seed = *rc::gen::arbitrary<std::uint64_t>();
+  options.regions = *rc::gen::inRange(2, 9);
+  const geometry::Device device = generate_device(options);
+  std::set<std::string> needed;
+  const auto count = *rc::gen::inRange(1, 3);
+  for (int i = 0; i < count; ++i) needed.insert(device.regions[*rc::gen::inRange<std::size_t>(0, device.regions.size())].name);
+  auto holds_needed = [&](const geometry::Device& d) {
+    std::size_t found = 0;
+    for (const auto& r : d.regions) found += needed.count(r.name);
+    return found == needed.size();
+  };
+  int tries = 0;
+  const geometry::Device smallest = shrink_device(device, holds_needed, &tries);
+  std::set<std::string> names;
+  for (const auto& r : smallest.regions) names.insert(r.name);
+  RC_ASSERT(names == needed);
+  RC_ASSERT(tries > 0);
+  RC_ASSERT(smallest.name == device.name);
+}
+
 }  // namespace
 }  // namespace metree::generate
