@@ -64,6 +64,9 @@ std::string write_device_poly(const geometry::Device& device, std::string_view c
 /// The same preconditions as write_device_poly.
 std::string write_device_geo(const geometry::Device& device, std::string_view comment);
 
+/// The device as `format`: "toml" (write_device_toml), "poly" (write_device_poly) or "geo"
+/// (write_device_geo), with their preconditions. \throws std::invalid_argument for another format.
+std::string write_device(const geometry::Device& device, std::string_view format, std::string_view comment);
 /// The exact text of a rational with a finite decimal expansion ("3.25", "-0.5", "2").
 /// \throws std::logic_error for another rational (1/3).
 std::string exact_decimal(const Rational& value);

@@ -43,9 +43,7 @@ int run_generate(const Generate_command_options& o) {
   }
   const geometry::Device device = generate::generate_device(options);
   const std::string comment = generate::command_line(options) + " --format " + o.format;
-  const std::string text = o.format == "poly"  ? generate::write_device_poly(device, comment)
-                           : o.format == "geo" ? generate::write_device_geo(device, comment)
-                                               : generate::write_device_toml(device, comment);
+  const std::string text = generate::write_device(device, o.format, comment);
   if (o.output)
     io::write_file_atomically(*o.output, text);
   else

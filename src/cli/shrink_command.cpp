@@ -19,12 +19,10 @@ namespace fs = std::filesystem;
 /// The device as `format` (toml, poly, geo).
 std::string device_text(const geometry::Device& device, const std::string& format, const std::string& comment) {
   try {
-    if (format == "poly") return generate::write_device_poly(device, comment);
-    if (format == "geo") return generate::write_device_geo(device, comment);
+    return generate::write_device(device, format, comment);
   } catch (const std::logic_error& e) {
     throw Input_error("cannot write the device as ." + format + " (" + e.what() + "): its regions must be convex and meet in whole faces");
   }
-  return generate::write_device_toml(device, comment);
 }
 
 /// COMMAND with every {} replaced by `path` (or `path` appended when it has none), run by /bin/sh.

@@ -113,6 +113,13 @@ Complex boundary_complex(const Device& device) {
 
 }  // namespace
 
+std::string write_device(const Device& device, std::string_view format, std::string_view comment) {
+  if (format == "toml") return write_device_toml(device, comment);
+  if (format == "poly") return write_device_poly(device, comment);
+  if (format == "geo") return write_device_geo(device, comment);
+  throw std::invalid_argument("write_device: unknown format '" + std::string(format) + "'");
+}
+
 std::string exact_decimal(const Rational& value) {
   const Rational magnitude = abs(value);
   const mpz_class integer = magnitude.get_num() / magnitude.get_den();

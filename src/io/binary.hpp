@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -38,6 +39,21 @@ class Byte_cursor {
   /// An unsigned value `width` bytes wide (4 or 8: MSH's size_t, VTK's header types).
   std::uint64_t read_unsigned(std::size_t width, const char* what) {
     return width == 4 ? read<std::uint32_t>(what) : read<std::uint64_t>(what);
+  }
+
+  /// A signed or unsigned integer `width` bytes wide (1, 2, 4 or 8); nullopt for an unsigned 8-byte
+  /// value beyond the range of int64 (the caller says what that breaks).
+  std::optional<std::int64_t> read_integer(std::size_t width, bool is_signed, const char* what) {
+    switch (width) {
+      case 1: return is_signed ? std::int64_t{read<std::int8_t>(what)} : std::int64_t{read<std::uint8_t>(what)};
+      case 2: return is_signed ? std::int64_t{read<std::int16_t>(what)} : std::int64_t{read<std::uint16_t>(what)};
+      case 4: return is_signed ? std::int64_t{read<std::int32_t>(what)} : std::int64_t{read<std::uint32_t>(what)};
+      default: {
+        const std::uint64_t v = read<std::uint64_t>(what);
+        if (!is_signed && v > static_cast<std::uint64_t>(INT64_MAX)) return std::nullopt;
+        return static_cast<std::int64_t>(v);
+      }
+    }
   }
 
   /// `n` raw bytes.

@@ -332,6 +332,18 @@ class Msh_reader {
       in.fail("E1009", "$Elements declares " + std::to_string(declared) + " elements but its blocks hold " + std::to_string(read));
   }
 
+  /// An MSH 2.2 element's tags: the physical tag is its region, or the elementary one without it.
+  template <class Values>
+  static std::int64_t region_key_of_tags(Values& in, std::uint64_t tags) {
+    std::int64_t physical = 0, elementary = 0;
+    for (std::uint64_t t = 0; t < tags; ++t) {
+      const std::int64_t value = in.integer("an element tag value");
+      if (t == 0) physical = value;
+      if (t == 1) elementary = value;
+    }
+    return physical != 0 ? physical : elementary;
+  }
+
   /// MSH 2.2 binary elements: the count in ASCII, then blocks of a header (type, count, number of tags)
   /// and per element an int tag, the tags and the nodes, all int.
   void read_elements_2_binary(std::uint64_t declared) {
@@ -346,13 +358,7 @@ class Msh_reader {
                                  std::to_string(declared - read) + " elements left to read");
       for (std::int64_t e = 0; e < n; ++e, ++read) {
         const std::uint64_t tag = static_cast<std::uint32_t>(cursor.read<std::int32_t>("an element tag"));
-        std::int64_t physical = 0, elementary = 0;
-        for (std::int64_t t = 0; t < tags; ++t) {
-          const std::int64_t value = cursor.read<std::int32_t>("an element tag value");
-          if (t == 0) physical = value;
-          if (t == 1) elementary = value;
-        }
-        read_element(values, tag, type, physical != 0 ? physical : elementary, in_.line());
+        read_element(values, tag, type, region_key_of_tags(values, static_cast<std::uint64_t>(tags)), in_.line());
       }
     }
     finish(cursor);
@@ -365,13 +371,7 @@ class Msh_reader {
       const int line = in_.line();
       const std::int64_t type = in_.integer("the element type");
       const std::uint64_t tags = in_.unsigned_integer("the number of tags", 64);
-      std::int64_t physical = 0, elementary = 0;
-      for (std::uint64_t t = 0; t < tags; ++t) {
-        const std::int64_t value = in_.integer("an element tag value");
-        if (t == 0) physical = value;
-        if (t == 1) elementary = value;
-      }
-      read_element(values, tag, type, physical != 0 ? physical : elementary, line);
+      read_element(values, tag, type, region_key_of_tags(values, tags), line);
     }
   }
 

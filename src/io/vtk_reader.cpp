@@ -129,18 +129,10 @@ class Vtk_reader {
         });
   }
 
-  std::int64_t binary_integer(detail::Byte_cursor& c, Legacy_type type) {
-    switch (type.width) {
-      case 1: return type.is_signed ? std::int64_t{c.read<std::int8_t>("an integer")} : std::int64_t{c.read<std::uint8_t>("an integer")};
-      case 2: return type.is_signed ? std::int64_t{c.read<std::int16_t>("an integer")} : std::int64_t{c.read<std::uint16_t>("an integer")};
-      case 4: return type.is_signed ? std::int64_t{c.read<std::int32_t>("an integer")} : std::int64_t{c.read<std::uint32_t>("an integer")};
-      default: {
-        const std::uint64_t v = c.read<std::uint64_t>("an integer");
-        if (!type.is_signed && v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-          c.fail("E1009", "the integer " + std::to_string(v) + " is beyond 2^63");
-        return static_cast<std::int64_t>(v);
-      }
-    }
+  static std::int64_t binary_integer(detail::Byte_cursor& c, Legacy_type type) {
+    const std::optional<std::int64_t> v = c.read_integer(type.width, type.is_signed, "an integer");
+    if (!v) c.fail("E1009", "an unsigned integer beyond 2^63");
+    return *v;
   }
 
   std::vector<std::int64_t> integers(std::uint64_t n, Legacy_type type) {

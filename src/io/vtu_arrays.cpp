@@ -118,21 +118,29 @@ std::size_t value_count(const std::string& bytes, Vtk_scalar type, std::optional
   return bytes.size() / size;
 }
 
-template <class T>
-T value_at(Byte_cursor& cursor) {
-  return cursor.read<T>("a value");
+bool is_ascii(const Vtu_array& array) { return array.format == "ascii" || array.format.empty(); }
+
+/// The tokens of an ASCII array, each taken by `read(scanner)`; at most `count` of them.
+template <class Read>
+void for_each_ascii_value(const Vtu_array& array, std::optional<std::uint64_t> count, const std::string& file, Read read) {
+  Token_scanner scanner(array.content, file, false, array.content_line);
+  for (std::uint64_t n = 0; !scanner.at_end(); ++n) {
+    if (count && n == *count) fail(file, array.line, "E1009", "data array " + array.name + " holds more than " + std::to_string(*count) + " values");
+    read(scanner);
+  }
+}
+
+void expect_count(std::size_t held, std::optional<std::uint64_t> count, const Vtu_array& array, const std::string& file) {
+  if (count && held != *count)
+    fail(file, array.line, "E1009", "data array " + array.name + " holds " + std::to_string(held) + " values, expected " + std::to_string(*count));
 }
 
 }  // namespace
 
 std::vector<Rational> exact_values(const Vtu_array& array, const Vtu_encoding& encoding, std::optional<std::uint64_t> count, const std::string& file) {
   std::vector<Rational> values;
-  if (array.format == "ascii" || array.format.empty()) {
-    Token_scanner scanner(array.content, file, false, array.content_line);
-    while (!scanner.at_end()) {
-      if (count && values.size() == *count) fail(file, array.line, "E1009", "data array " + array.name + " holds more than " + std::to_string(*count) + " values");
-      values.push_back(scanner.number("a value"));
-    }
+  if (is_ascii(array)) {
+    for_each_ascii_value(array, count, file, [&](Token_scanner& scanner) { values.push_back(scanner.number("a value")); });
   } else {
     const Vtk_scalar type = binary_type(array, file);
     if (is_integral(type)) {
@@ -152,8 +160,7 @@ std::vector<Rational> exact_values(const Vtu_array& array, const Vtu_encoding& e
       values.emplace_back(value);
     }
   }
-  if (count && values.size() != *count)
-    fail(file, array.line, "E1009", "data array " + array.name + " holds " + std::to_string(values.size()) + " values, expected " + std::to_string(*count));
+  expect_count(values.size(), count, array, file);
   return values;
 }
 
@@ -166,12 +173,8 @@ std::vector<std::int64_t> integer_values(const Vtu_array& array, const Vtu_encod
                                           ", outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     values.push_back(v);
   };
-  if (array.format == "ascii" || array.format.empty()) {
-    Token_scanner scanner(array.content, file, false, array.content_line);
-    while (!scanner.at_end()) {
-      if (count && values.size() == *count) fail(file, array.line, "E1009", "data array " + array.name + " holds more than " + std::to_string(*count) + " values");
-      check(scanner.integer("an integer"), true);
-    }
+  if (is_ascii(array)) {
+    for_each_ascii_value(array, count, file, [&](Token_scanner& scanner) { check(scanner.integer("an integer"), true); });
   } else {
     const Vtk_scalar type = binary_type(array, file);
     if (!is_integral(type)) fail(file, array.line, "E1046", "data array " + array.name + " must hold integers, its type is " + array.type_name);
@@ -179,24 +182,13 @@ std::vector<std::int64_t> integer_values(const Vtu_array& array, const Vtu_encod
     const std::size_t n = value_count(bytes, type, count, array, file);
     Byte_cursor cursor(bytes, file, encoding.swap);
     values.reserve(n);
+    const bool is_signed = type == Vtk_scalar::int8 || type == Vtk_scalar::int16 || type == Vtk_scalar::int32 || type == Vtk_scalar::int64;
     for (std::size_t i = 0; i < n; ++i) {
-      switch (type) {
-        case Vtk_scalar::int8: check(value_at<std::int8_t>(cursor), true); break;
-        case Vtk_scalar::uint8: check(value_at<std::uint8_t>(cursor), true); break;
-        case Vtk_scalar::int16: check(value_at<std::int16_t>(cursor), true); break;
-        case Vtk_scalar::uint16: check(value_at<std::uint16_t>(cursor), true); break;
-        case Vtk_scalar::int32: check(value_at<std::int32_t>(cursor), true); break;
-        case Vtk_scalar::uint32: check(value_at<std::uint32_t>(cursor), true); break;
-        case Vtk_scalar::int64: check(value_at<std::int64_t>(cursor), true); break;
-        default: {
-          const std::uint64_t v = value_at<std::uint64_t>(cursor);
-          check(static_cast<std::int64_t>(v), v <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
-        }
-      }
+      const std::optional<std::int64_t> v = cursor.read_integer(size_of(type), is_signed, "a value");
+      check(v.value_or(0), v.has_value());
     }
   }
-  if (count && values.size() != *count)
-    fail(file, array.line, "E1009", "data array " + array.name + " holds " + std::to_string(values.size()) + " values, expected " + std::to_string(*count));
+  expect_count(values.size(), count, array, file);
   return values;
 }
 
