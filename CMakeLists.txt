@@ -18,8 +18,10 @@ option(METREE_PRECOMPILED_HEADERS "Precompile the kernel (CGAL, GMP) and test-fr
 # The stage libraries are static; position-independent code lets the Python module (python/) link them
 # into its shared object. -fPIC for every target alike, executables included: the precompiled headers
 # are shared between libraries and executables, and GCC refuses a header precompiled with -fPIC in a
-# -fPIE compile (CMAKE_POSITION_INDEPENDENT_CODE would give the two).
-add_compile_options(-fPIC)
+# -fPIE compile (CMAKE_POSITION_INDEPENDENT_CODE would give the two). -fno-semantic-interposition keeps
+# calls between our own functions direct and inlinable, as in an executable: -fPIC alone made
+# `metree refine examples/mct.toml` 28 % slower (docs/performance.md, "Position-independent code").
+add_compile_options(-fPIC -fno-semantic-interposition)
 
 include(cmake/metree_options.cmake)
 
