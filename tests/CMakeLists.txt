@@ -35,6 +35,8 @@ foreach(stage kernel element geometry generate forest balance tessellate voronoi
     add_subdirectory(${stage})
   endif()
 endforeach()
+# Not a stage: faults injected into the command line as a whole.
+add_subdirectory(fault)
 
 # The Python module's pytest files, when it is built (METREE_BUILD_PYTHON, docs/python.md).
 if(METREE_WITH_PYTHON)

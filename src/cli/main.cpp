@@ -1,10 +1,15 @@
 // The metree command line. Exit statuses (docs/cli.md): 0 success, 1 `check` found the mesh not
 // admissible, 2 usage error, 3 invalid input, 4 a limit was reached, 5 an I/O error, 6 an internal error.
 #include <CLI/CLI.hpp>
+#include <gmp.h>
+
+#include <csignal>
+#include <cstdlib>
 
 #include <exception>
 #include <map>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -17,6 +22,29 @@
 #include "usage_error.hpp"
 
 namespace {
+
+// GMP aborts when an allocation fails; these throw std::bad_alloc instead, so that running out of
+// memory is a limit like any other (exit 4). GMP's state after the throw is undefined, which is harmless
+// here: the command stops, and its outputs are written only after all work is done.
+void* gmp_allocate(std::size_t size) {
+  void* memory = std::malloc(size);
+  if (memory == nullptr) throw std::bad_alloc();
+  return memory;
+}
+void* gmp_reallocate(void* old, std::size_t /*old_size*/, std::size_t size) {
+  void* memory = std::realloc(old, size);
+  if (memory == nullptr) throw std::bad_alloc();
+  return memory;
+}
+void gmp_free(void* memory, std::size_t /*size*/) { std::free(memory); }
+
+/// Failures of the machine become exceptions with a message rather than the end of the process: GMP's
+/// allocations throw, and a file-size limit (ulimit -f) makes write fail with EFBIG instead of raising
+/// SIGXFSZ, which would kill the process half way through a temporary file.
+void report_resource_failures_as_errors() {
+  mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
 
 constexpr int exit_usage = 2;
 constexpr int exit_invalid_input = 3;
@@ -180,6 +208,8 @@ void add_generate(CLI::App& app, Command_line& c) {
       ->capture_default_str()
       ->check(CLI::IsMember({"toml", "poly", "geo"}));
   c.generate->add_option("-o,--output", g.output, "write the device to FILE (atomically) instead of stdout");
+  c.generate->add_option("--invalid", g.invalid,
+                         "put one fault of CLASS into the device, which metree then refuses: overlap, open, non-planar, flipped-face, repeated-vertex");
   c.shrink = app.add_subcommand("shrink", "the smallest valid device of FILE's regions on which COMMAND still fails (docs/generate.md)");
   auto& s = c.shrink_options;
   c.shrink->add_option("FILE", s.file, "the device (.toml) on which COMMAND fails")->required();
@@ -210,6 +240,7 @@ int run_command(const Command_line& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  report_resource_failures_as_errors();
   CLI::App app{"metree: exact mixed element tree meshes for the box method"};
   app.set_version_flag("--version,-V", std::string("metree ") + metree::version_string);
   app.require_subcommand(1);
@@ -239,6 +270,9 @@ int main(int argc, char** argv) {
     return exit_io;
   } catch (const metree::Limit_error& e) {
     std::cerr << "metree: limit reached: " << e.what() << "\n";
+    return exit_limit;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "metree: limit reached: out of memory (an allocation failed; lower the point count or raise the memory limit, ulimit -v)\n";
     return exit_limit;
   } catch (const std::exception& e) {
     std::cerr << "metree: internal error: " << e.what() << "\n";

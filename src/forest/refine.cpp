@@ -49,6 +49,7 @@ Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, Axis_set
 }
 
 Refine_statistics refine_forest(Forest& forest, const Refinement_criteria& criteria, const Refine_options& options) {
+  forecast_size_refinement(forest, criteria, options);
   Refine_statistics statistics;
   Criteria_cache cache;
   std::vector<Node_index> generation = forest.leaves();

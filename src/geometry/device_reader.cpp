@@ -5,6 +5,9 @@
 #include "toml_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -358,11 +361,14 @@ void detail::throw_sorted(std::vector<Diagnostic> diagnostics) {
 
 std::string read_text_file(const std::string& path) {
   const Source_location where{path, 0, 0};
+  // A directory opens as a stream that reads as empty; it would be reported as a device without a name.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw Device_error({{where, "E0110", "cannot read '" + path + "': it is a directory"}});
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Device_error({{where, "E0110", "cannot open '" + path + "'"}});
+  if (!in) throw Device_error({{where, "E0110", "cannot open '" + path + "': " + std::strerror(errno)}});
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw Device_error({{where, "E0110", "cannot read '" + path + "'"}});
+  if (in.bad()) throw Device_error({{where, "E0110", "cannot read '" + path + "': " + std::strerror(errno)}});
   return buffer.str();
 }
 

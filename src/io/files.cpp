@@ -1,12 +1,14 @@
 // Reading mesh files by extension, and atomic writes (docs/io.md, "Files"): a temporary name in the
 // target's directory, renamed into place, so that no reader ever sees a part of a file or directory.
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -48,6 +50,42 @@ void write_new_file(const fs::path& path, std::string_view contents) {
     throw;
   }
   if (::close(fd) != 0) fail_io("close", path);
+}
+
+/// The prefix of every temporary twin of `path`: ".NAME.metree-"; the creating process' id follows, so
+/// that a later run can tell a twin left by a killed process from one being written now.
+std::string temporary_prefix(const fs::path& path) { return "." + path.filename().string() + ".metree-"; }
+
+/// A temporary twin of `path` for mkstemp or mkdtemp: ".NAME.metree-PID-XXXXXX" in `path`'s directory.
+std::string temporary_template(const fs::path& path) {
+  return (directory_of(path) / (temporary_prefix(path) + std::to_string(::getpid()) + "-XXXXXX")).string();
+}
+
+/// The process id in a twin's name, or 0 when the name is not one of ours.
+pid_t creator_of(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return 0;
+  const std::size_t dash = name.find('-', prefix.size());
+  if (dash == std::string::npos || dash == prefix.size() || name.size() != dash + 7) return 0;
+  pid_t pid = 0;
+  for (std::size_t i = prefix.size(); i < dash; ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(name[i])) || pid > 99'999'999) return 0;
+    pid = pid * 10 + (name[i] - '0');
+  }
+  return pid;
+}
+
+/// Removes the twins of `path` whose creating process no longer exists (killed while writing, or
+/// killed while removing the old directory after the swap). A live process' twin is left alone.
+void remove_abandoned_temporaries(const fs::path& path) {
+  const std::string prefix = temporary_prefix(path);
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_of(path), error)) {
+    const pid_t pid = creator_of(entry.path().filename().string(), prefix);
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove_all(entry.path(), ignored);
+    }
+  }
 }
 
 bool is_plain_file_name(const std::string& name) {
@@ -99,7 +137,8 @@ Mesh read_mesh_file(const fs::path& path) {
 }
 
 void write_file_atomically(const fs::path& path, std::string_view contents) {
-  std::string temporary = (directory_of(path) / ("." + path.filename().string() + ".XXXXXX")).string();
+  remove_abandoned_temporaries(path);
+  std::string temporary = temporary_template(path);
   const int fd = ::mkstemp(temporary.data());
   if (fd < 0) fail_io("create a temporary file for", path);
   bool is_open = true;
@@ -119,9 +158,8 @@ void write_file_atomically(const fs::path& path, std::string_view contents) {
 void write_directory_atomically(const fs::path& dir, const std::map<std::string, std::string>& files) {
   for (const auto& [name, contents] : files)
     if (!is_plain_file_name(name)) throw Internal_error("write_directory_atomically: '" + name + "' is not a plain file name");
-  const fs::path parent = directory_of(dir);
-  const std::string stem = "." + dir.filename().string();
-  std::string temporary = (parent / (stem + ".XXXXXX")).string();
+  remove_abandoned_temporaries(dir);
+  std::string temporary = temporary_template(dir);
   if (::mkdtemp(temporary.data()) == nullptr) fail_io("create a temporary directory for", dir);
   std::error_code ignored;
   try {

@@ -318,11 +318,21 @@ TEST(Refinement, IsotropicSplitsAcrossAllAxes) {
   EXPECT_EQ(isotropic.counts().leaves, 64u);
 }
 
+/// Limits that only a [[refinement.box]] over the unit cube asks for: the size forecast reads the global
+/// limits alone, so these reach the refinement loop's own limits.
+Refinement_input box_limits(Axis_lengths max_size) {
+  Refinement_input input;
+  geometry::Refinement_box box;
+  box.min = Rational_point{0, 0, 0};
+  box.max = Rational_point{1, 1, 1};
+  box.limits.max_size = std::move(max_size);
+  input.boxes.push_back(std::move(box));
+  return input;
+}
+
 TEST(Refinement, LimitsAreErrorsThatNameTheLimit) {
   const auto c = unit_case(Element_type::brick, 0);
-  Refinement_input input;
-  input.limits.max_size = {make_rational(1, 1024), std::nullopt, std::nullopt};
-  const Refinement_criteria criteria(c.device, c.grid, input, Doping_field(), {});
+  const Refinement_criteria criteria(c.device, c.grid, box_limits({make_rational(1, 1024), std::nullopt, std::nullopt}), Doping_field(), {});
   Forest forest = forest_of(c);
   try {
     refine_forest(forest, criteria, {false, 5, 1'000'000, {}});
@@ -330,8 +340,8 @@ TEST(Refinement, LimitsAreErrorsThatNameTheLimit) {
   } catch (const Limit_error& e) {
     EXPECT_NE(std::string(e.what()).find("max_depth 5 reached"), std::string::npos) << e.what();
   }
-  input.limits.max_size = {make_rational(1, 8), make_rational(1, 8), make_rational(1, 8)};
-  const Refinement_criteria finer(c.device, c.grid, input, Doping_field(), {});
+  const Refinement_criteria finer(c.device, c.grid, box_limits({make_rational(1, 8), make_rational(1, 8), make_rational(1, 8)}),
+                                  Doping_field(), {});
   Forest other = forest_of(c);
   try {
     refine_forest(other, finer, {false, 20, 100, {}});
@@ -339,6 +349,55 @@ TEST(Refinement, LimitsAreErrorsThatNameTheLimit) {
   } catch (const Limit_error& e) {
     EXPECT_NE(std::string(e.what()).find("max_points 100 reached"), std::string::npos) << e.what();
   }
+}
+
+// The size forecast: the global max_size's limits refused before the first split, exactly at the bound.
+TEST(Refinement, SizeForecastRefusesBeforeTheFirstSplit) {
+  const auto c = unit_case(Element_type::brick, 0);
+  Refinement_input input;
+  input.limits.max_size = {make_rational(1, 1024), std::nullopt, std::nullopt};  // 10 halvings along x
+  const Refinement_criteria criteria(c.device, c.grid, input, Doping_field(), {});
+  Forest forest = forest_of(c);
+  try {
+    refine_forest(forest, criteria, {false, 9, 1'000'000, {}});
+    FAIL();
+  } catch (const Limit_error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_depth 9 is too small for max_size 1/1024 along x"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(forest.counts().leaves, 1u);  // refused before any split
+  Forest deep_enough = forest_of(c);
+  refine_forest(deep_enough, criteria, {false, 10, 1'000'000, {}});
+  EXPECT_EQ(deep_enough.counts().leaves, 1024u);
+}
+
+TEST(Refinement, SizeForecastCountsTheCornersOfTheUniformLevel) {
+  const auto c = unit_case(Element_type::brick, 0);
+  Refinement_input input;
+  input.limits.max_size = {make_rational(1, 8), std::nullopt, std::nullopt};  // 8 x 1 x 1 bricks: 9 * 2 * 2 corners
+  const Refinement_criteria criteria(c.device, c.grid, input, Doping_field(), {});
+  Forest exact = forest_of(c);
+  refine_forest(exact, criteria, {false, 20, 36, {}});
+  EXPECT_EQ(exact.point_count(), 36u);
+  Forest one_short = forest_of(c);
+  try {
+    refine_forest(one_short, criteria, {false, 20, 35, {}});
+    FAIL();
+  } catch (const Limit_error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_points 35 is too small for max_size"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at least 36 points"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(one_short.counts().leaves, 1u);
+}
+
+TEST(Refinement, SizeForecastStopsWhereMinSizeStops) {
+  const auto c = unit_case(Element_type::brick, 0);
+  Refinement_input input;
+  input.limits.max_size = {make_rational(1, 1024), std::nullopt, std::nullopt};
+  input.limits.min_size = {make_rational(1, 8), std::nullopt, std::nullopt};  // halves of 1/8 at the least: 3 halvings
+  const Refinement_criteria criteria(c.device, c.grid, input, Doping_field(), {});
+  Forest forest = forest_of(c);
+  refine_forest(forest, criteria, {false, 3, 1'000'000, {}});
+  EXPECT_EQ(forest.counts().leaves, 8u);
 }
 
 TEST(Refinement, InterfaceRefinesAcrossItsNormalNearIt) {

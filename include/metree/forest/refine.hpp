@@ -46,6 +46,12 @@ struct Refine_statistics {
 element::Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, element::Axis_set requested, const geometry::Size_limits& limits,
                         bool isotropic, bool& blocked);
 
+/// Refuses at once (Limit_error) what the global max_size alone would make refine_forest refuse later:
+/// on a brick macro-element, whose axes split independently, the halvings that max_size needs (with
+/// min_size's stop) beyond max_depth, or the corners of that uniform level beyond max_points. Every
+/// corner of the uniform level is a corner of a leaf, so the count is a lower bound of the points.
+void forecast_size_refinement(const Forest& forest, const Refinement_criteria& criteria, const Refine_options& options = {});
+
 /// Refines the forest until no leaf asks for a split. Leaves are processed in generations, each in
 /// depth-first order, so the work is deterministic; the final forest does not depend on that order.
 /// \throws Limit_error as described above (the forest is then partly refined).

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -45,7 +46,12 @@ std::vector<Result> parallel_chunks(std::size_t n, unsigned threads, const Body&
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
+  // A thread that cannot be started (no memory for its stack) only means fewer workers: the chunks and
+  // so the results are the same.
+  try {
+    for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+  }
   work();
   for (std::thread& thread : pool) thread.join();
   if (failure) std::rethrow_exception(failure);
