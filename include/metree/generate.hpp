@@ -71,6 +71,29 @@ std::string write_device(const geometry::Device& device, std::string_view format
 /// \throws std::logic_error for another rational (1/3).
 std::string exact_decimal(const Rational& value);
 
+// --- Invalid devices (metree generate --invalid) ------------------------------------------------------
+
+/// The classes of bad input that metree refuses and `--invalid` makes: a region that overlaps another
+/// in a volume (E0501), a polyhedron with a face missing (E0406), a face whose corners are not in one
+/// plane (E0404), a face turned inward (E0409), a face that uses a vertex twice (E0403).
+enum class Invalid_class { overlap, open, non_planar, flipped_face, repeated_vertex };
+
+inline const std::vector<Invalid_class> all_invalid_classes{Invalid_class::overlap, Invalid_class::open, Invalid_class::non_planar,
+                                                            Invalid_class::flipped_face, Invalid_class::repeated_vertex};
+
+/// "overlap", "open", "non-planar", "flipped-face", "repeated-vertex".
+std::string to_string(Invalid_class c);
+/// The class of that name. \throws Input_error naming the text and the five names.
+Invalid_class parse_invalid_class(std::string_view name);
+/// The error code validate_device gives for the class ("E0501", ...).
+std::string expected_code(Invalid_class c);
+
+/// The device with one fault of class `c` in one region (chosen by `seed`), which is rewritten as a
+/// polyhedron; for an overlap, a copy of that region moved by half its x extent is added. The result
+/// fails geometry::validate_device with expected_code(c) among its diagnostics. Coordinates stay
+/// multiples of 1/4.
+geometry::Device make_invalid(geometry::Device device, Invalid_class c, std::uint64_t seed);
+
 // --- Shrinking (metree shrink) -------------------------------------------------------------------------
 
 /// The smallest device found, by delta debugging over its regions (Zeller's ddmin: drop halves, then

@@ -71,6 +71,7 @@ struct Generate_command_options {
   std::optional<std::string> features;  // comma-separated; default every feature
   std::string format = "toml";          // toml, poly or geo
   std::optional<std::string> output;    // -o FILE, written atomically; default stdout
+  std::optional<std::string> invalid;   // --invalid CLASS: one fault of that class (docs/generate.md)
 };
 
 /// `metree shrink FILE --until COMMAND`: what its options set (docs/cli.md, docs/generate.md).

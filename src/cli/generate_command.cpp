@@ -3,6 +3,7 @@
 #include <charconv>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "metree/generate.hpp"
@@ -41,9 +42,29 @@ int run_generate(const Generate_command_options& o) {
     }
     if (options.features.empty()) throw Usage_error("--features: at least one feature is needed (boxes, extrusions, slanted, pyramids)");
   }
-  const geometry::Device device = generate::generate_device(options);
-  const std::string comment = generate::command_line(options) + " --format " + o.format;
-  const std::string text = generate::write_device(device, o.format, comment);
+  geometry::Device device = generate::generate_device(options);
+  std::string comment = generate::command_line(options) + " --format " + o.format;
+  if (o.invalid) {
+    try {
+      const generate::Invalid_class fault = generate::parse_invalid_class(*o.invalid);
+      // A .poly facet or a .geo surface has no outside: a turned face is no fault there.
+      if (fault == generate::Invalid_class::flipped_face && o.format != "toml")
+        throw Usage_error("--invalid flipped-face: faces have no orientation in --format " + o.format + "; --format toml has");
+      device = generate::make_invalid(std::move(device), fault, options.seed);
+      comment += " --invalid " + *o.invalid;
+      if (o.format == "toml") comment += " (metree refuses it: " + generate::expected_code(fault) + ")";
+    } catch (const Input_error& e) {
+      throw Usage_error(std::string("--invalid: ") + e.what());
+    }
+  }
+  std::string text;
+  try {
+    text = generate::write_device(device, o.format, comment);
+  } catch (const std::logic_error& e) {
+    if (!o.invalid) throw;
+    throw Usage_error("--invalid " + *o.invalid + ": the faulty device cannot be written as " + o.format + " (" + e.what() +
+                      "); --format toml can");
+  }
   if (o.output)
     io::write_file_atomically(*o.output, text);
   else

@@ -35,7 +35,9 @@ foreach(case IN ITEMS "bad_feature|--seed|1|--features|boxes,cones|unknown featu
                       "negative_seed|--seed|-1|--seed: '-1' is no integer"
                       "huge_seed|--seed|18446744073709551616|is no integer from 0 to 18446744073709551615"
                       "bad_seed|--seed|12a|--seed: '12a'"
-                      "no_seed|--regions|2|--seed")
+                      "no_seed|--regions|2|--seed"
+                      "invalid_class|--seed|1|--invalid|cracked|unknown invalid class 'cracked'"
+                      "invalid_flipped_poly|--seed|1|--invalid|flipped-face|--format|poly|no orientation in --format poly")
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
   list(POP_BACK fields expect)
@@ -45,6 +47,19 @@ foreach(case IN ITEMS "bad_feature|--seed|1|--features|boxes,cones|unknown featu
            COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=${args}"
                    -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=${expect}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
   set_tests_properties(generate.usage.${name} PROPERTIES LABELS generate)
+endforeach()
+
+# --invalid: each class written as TOML is refused by metree fit with its code (exit 3); an unknown class
+# and a turned face in a format without orientation are usage errors (generate.usage.* above).
+foreach(case IN ITEMS "overlap|E0501" "open|E0406" "non-planar|E0404" "flipped-face|E0409" "repeated-vertex|E0403")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 class)
+  list(GET fields 1 code)
+  add_test(NAME generate.invalid.${class}
+           COMMAND bash -c "\"$1\" generate --seed 11 --regions 4 --invalid ${class} -o \"$2\" && exec \"$1\" fit \"$2\""
+                   invalid $<TARGET_FILE:metree_cli> ${CMAKE_CURRENT_BINARY_DIR}/invalid-${class}.toml)
+  set_tests_properties(generate.invalid.${class} PROPERTIES LABELS generate
+                       PASS_REGULAR_EXPRESSION "invalid-${class}.toml:[0-9]+:[0-9]+: error\\[${code}\\]")
 endforeach()
 
 # The differential campaign (scripts/fuzz-generator.sh, docs/generate.md "Campaign") on 5 seeds per tool,

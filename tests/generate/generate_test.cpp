@@ -6,10 +6,13 @@
 //   GEN-5  the .poly and the .geo write every face once: no two facets (Plane Surfaces) with the same
 //          corners, and the regions' faces count the boundary facets once and the interfaces twice
 //          (metree's .poly reader forgives a repeated facet, TetGen need not).
+//   GEN-6  an --invalid device of each class fails validate_device with that class' code, also when its
+//          TOML is read back (the fault survives the writer), and nothing else of the device changes.
 // GEN-4 (Gmsh meshes the .geo, TetGen the .poly) is a ctest of its own (foreign_test.cmake).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -71,6 +74,49 @@ RC_GTEST_PROP(Generate, DevicesAreValidAndFit, ()) {
   std::vector<Rational> filled(device.regions.size());
   for (const auto& m : grid.elements) filled[m.region] += geometry::physical_volume(m.element, grid.frame);
   RC_ASSERT(filled == volumes(device));
+}
+
+/// The region as TOML: equal texts, equal regions (the shapes have no operator==).
+std::string region_text(const geometry::Region& region) {
+  Device alone;
+  alone.name = "d";
+  alone.regions = {region};
+  return write_device_toml(alone, "");
+}
+
+bool has_code(const std::vector<geometry::Diagnostic>& diagnostics, const std::string& code) {
+  return std::any_of(diagnostics.begin(), diagnostics.end(), [&](const geometry::Diagnostic& d) { return d.code == code; });
+}
+
+// GEN-6
+RC_GTEST_PROP(Generate, InvalidDevicesAreRefusedWithTheirClassCode, ()) {
+  const Generate_options options = *arbitrary_options();
+  const Invalid_class fault = *rc::gen::elementOf(all_invalid_classes);
+  const Device valid = generate_device(options);
+  const Device invalid = make_invalid(valid, fault, options.seed);
+  RC_TAG(to_string(fault));
+  const auto diagnostics = geometry::validate_device(invalid);
+  for (const auto& d : diagnostics) RC_LOG() << geometry::to_string(d) << "\n";
+  RC_ASSERT(has_code(diagnostics, expected_code(fault)));
+  // One region changed (or one added for an overlap); the others are the valid device's.
+  const std::size_t added = fault == Invalid_class::overlap ? 1 : 0;
+  RC_ASSERT(invalid.regions.size() == valid.regions.size() + added);
+  std::size_t changed = 0;
+  for (std::size_t r = 0; r < valid.regions.size(); ++r) changed += region_text(invalid.regions[r]) != region_text(valid.regions[r]) ? 1 : 0;
+  RC_ASSERT(changed == 1 - added);
+  // Through the TOML and metree's reader: refused with the same code.
+  try {
+    geometry::read_device_toml(write_device_toml(invalid, "invalid"), "invalid.toml");
+    RC_FAIL("the TOML of an invalid device was accepted");
+  } catch (const geometry::Device_error& e) {
+    RC_ASSERT(has_code(e.diagnostics(), expected_code(fault)));
+  }
+}
+
+TEST(Generate, InvalidClassNamesRoundTrip) {
+  for (const Invalid_class c : all_invalid_classes) EXPECT_EQ(parse_invalid_class(to_string(c)), c);
+  EXPECT_THROW(parse_invalid_class("overlapping"), Input_error);
+  EXPECT_EQ(expected_code(Invalid_class::open), "E0406");
 }
 
 // GEN-2
