@@ -618,6 +618,9 @@ def main(argv=None) -> int:
         return 0
     if not check_sources_clean():
         sys.exit("src/check has uncommitted changes: a mutant run needs the committed sources")
+    # Both signals restore the source: SIGINT explicitly too, since a shell starts background jobs with
+    # SIGINT ignored and Python then installs no handler of its own.
+    signal.signal(signal.SIGINT, raise_keyboard_interrupt)
     signal.signal(signal.SIGTERM, raise_keyboard_interrupt)
     restorer = Restorer()
     equivalents = read_equivalents(args.equivalent)
