@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Mutation testing of the checkers (issue 21, docs/testing.md "Mutation score of the checker").
+"""Mutation testing of the checkers (docs/testing.md "Mutation score of the checker").
 
 Makes systematic mutants of src/check/ (the fast checkers, the reference checkers in src/check/reference/
 and the exact helpers in src/check/exact.cpp), one textual change each, rebuilds only the targets that
