@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A fuzz campaign (docs/fuzzing.md): every harness for its share of HOURS, two at a time on two cores;
 # the new inputs that add coverage are merged (-merge=1) into the committed corpus fuzz/corpus/<stage>/,
-# and docs/fuzzing.md gets the figures: CPU time, executions, corpus before and after, findings, and the
+# and docs/fuzzing.md gets the figures (between its campaign markers): CPU time, executions, corpus before and after, findings, and the
 # line and branch coverage of the harness' stage reached by its corpus.
 #
 #   fuzz/campaign.sh HOURS [--no-docs]
@@ -80,7 +80,12 @@ for stage in "${stages[@]}"; do coverage_one "$stage"; done
 
 python3 "$source_dir/fuzz/campaign_report.py" "$work" "$hours" "$seconds" "$jobs" "${stages[@]}" >"$work/report.md"
 cat "$work/report.md"
-[ $write_docs = yes ] && cp "$work/report.md" "$source_dir/docs/fuzzing.md" && echo "campaign: wrote docs/fuzzing.md"
+if [ $write_docs = yes ]; then
+  # The figures go between the campaign markers; the rest of docs/fuzzing.md (the findings and their
+  # fixes) is written by hand.
+  python3 "$source_dir/scripts/replace_marked.py" "$source_dir/docs/fuzzing.md" campaign "$work/report.md"
+  echo "campaign: wrote the figures into docs/fuzzing.md"
+fi
 if grep -q "^FINDINGS" "$work/report.md"; then
   echo "campaign: FINDINGS, kept in $work"
   exit 1

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""docs/fuzzing.md from a campaign's work directory (fuzz/campaign.sh writes it; not meant to be run alone).
+"""The figures of a campaign from its work directory, for docs/fuzzing.md (fuzz/campaign.sh puts them
+between the file's campaign markers; not meant to be run alone).
 
     campaign_report.py WORK HOURS SECONDS JOBS STAGE..."""
 import datetime
@@ -10,20 +11,6 @@ import platform
 import re
 import sys
 
-INTRO = """# Fuzzing campaigns
-
-`fuzz/campaign.sh HOURS` runs each libFuzzer harness (fuzz/README.md) for HOURS x JOBS / 11 hours, two
-at a time on two cores, with AddressSanitizer and UBSan, starting from the committed corpus
-`fuzz/corpus/<stage>/`. The inputs that add coverage are then merged into that corpus (`-merge=1`; the
-hand-written seeds stay), so the next campaign and every CI replay (`fuzz.<stage>.replay`) start from
-there. Coverage is clang's source-based coverage (`llvm-cov-14`) of the stage's own files (`src/<stage>/`,
-`include/metree/<stage>*`) reached by replaying the merged corpus through the harness in the `coverage`
-build; it is the coverage of that stage by its own harness, not by the test suite (docs/testing.md). Only
-the files the harness links have coverage data: "stage .cpp linked" says how many of the stage's source
-files that is (a static library links only what is called).
-
-This file is written by the script; rerun it rather than editing the figures.
-"""
 
 
 def read(path, default=""):
@@ -67,8 +54,7 @@ def row(work, stage):
 
 def main():
     work, hours, seconds, jobs, stages = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
-    print(INTRO)
-    print(f"## The last campaign\n\n`fuzz/campaign.sh {hours}` on {datetime.date.today()}: {seconds} s of wall time per harness, "
+    print(f"`fuzz/campaign.sh {hours}` on {datetime.date.today()}: {seconds} s of wall time per harness, "
           f"{jobs} at a time, on {platform.machine()} with {os.cpu_count()} cores shared with other work (CPU time below "
           "is the harness' own).\n")
     print("| harness | CPU s | executions | exec/s | corpus before | corpus after | findings | slow units | stage .cpp linked | stage lines | stage branches |")

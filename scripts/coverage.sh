@@ -28,14 +28,7 @@ table=$(python3 "$source_dir/scripts/coverage_report.py" --profdata "$profiles/a
 echo "$table"
 
 if [ $write_docs = yes ]; then
-  python3 - "$source_dir/docs/testing.md" "$table" <<'PY'
-import sys
-path, table = sys.argv[1], sys.argv[2]
-text = open(path).read()
-begin, end = "<!-- coverage:begin -->", "<!-- coverage:end -->"
-head, rest = text.split(begin)
-_, tail = rest.split(end)
-open(path, "w").write(f"{head}{begin}\n{table}\n{end}{tail}")
-PY
+  echo "$table" >"$profiles/table.md"
+  python3 "$source_dir/scripts/replace_marked.py" "$source_dir/docs/testing.md" coverage "$profiles/table.md"
   echo "wrote the table into docs/testing.md"
 fi

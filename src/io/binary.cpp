@@ -75,9 +75,14 @@ std::string Base64_reader::rest() {
 }
 
 std::string inflate_zlib(std::string_view compressed, std::size_t size, const std::string& file, int line, const std::string& where) {
-  std::string out(size, '\0');
+  // The room is allocated before inflating, so a size the compressed bytes cannot give is refused first:
+  // a few bytes of a file must not ask for gigabytes.
+  if (size > zlib_max_ratio * compressed.size() + 64)
+    fail(file, line, "E1044", "bad zlib data in " + where + ": its header declares " + std::to_string(size) + " bytes inflated from " +
+                                  std::to_string(compressed.size()) + ", more than zlib can give");
   if (compressed.size() > std::numeric_limits<uLong>::max() || size > std::numeric_limits<uLongf>::max())
     fail(file, line, "E1044", where + " is too large for zlib");
+  std::string out(size, '\0');
   uLongf length = static_cast<uLongf>(size);
   // An empty block (size 0) still holds a zlib stream; uncompress wants a non-null buffer.
   unsigned char empty = 0;

@@ -122,8 +122,12 @@ class Base64_reader {
   std::size_t pending_begin_ = 0;
 };
 
+/// zlib inflates at most 1032 bytes from one: a header declaring more than that is lying.
+inline constexpr std::uint64_t zlib_max_ratio = 1032;
+
 /// Inflates one zlib stream into exactly `size` bytes; E1044 when the stream is bad or yields another
-/// number of bytes. `where` names the block in messages.
+/// number of bytes, or when `size` is more than zlib_max_ratio times the compressed bytes (checked before
+/// the room is allocated). `where` names the block in messages.
 std::string inflate_zlib(std::string_view compressed, std::size_t size, const std::string& file, int line, const std::string& where);
 
 }  // namespace metree::io::detail

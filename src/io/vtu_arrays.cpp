@@ -32,9 +32,6 @@ bool is_integral(Vtk_scalar type) { return type != Vtk_scalar::float32 && type !
 
 namespace {
 
-/// zlib inflates at most 1032 bytes from one: a header declaring more than that is lying.
-constexpr std::uint64_t zlib_max_ratio = 1032;
-
 using Take = std::function<std::string(std::size_t, const char*)>;
 
 std::uint64_t header_field(const Take& take, const Vtu_encoding& encoding, const std::string& file, const char* what) {

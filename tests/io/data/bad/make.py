@@ -103,6 +103,8 @@ first_block = zpoints + 4 * (3 + blocks)
 corrupt = bytes(b ^ 0xFF for b in zraw[first_block + 4:first_block + 12])
 write("E1044-vtu-appended-zlib-corrupt.vtu", zraw[:first_block + 4] + corrupt + zraw[first_block + 12:])
 write("E1042-vtu-appended-zlib-block-size.vtu", zraw[:zpoints + 4] + struct.pack("<I", 1 << 30) + zraw[zpoints + 8:])
+# Kept as the io fuzzer found it (not written here): E1044-vtu-appended-zlib-block-beyond-its-data.vtu,
+# 3.4 KB whose block of 4 GB inflated from no bytes once allocated those 4 GB before inflating.
 
 
 # --- VTU, inline base64 --------------------------------------------------------------------------------
