@@ -3,8 +3,12 @@
 #
 #   fuzz/run.sh BUILD_DIR [SECONDS]       (SECONDS per harness, default 30; METREE_FUZZ_JOBS at a time, default 2)
 #
-# BUILD_DIR is a tree configured with -DMETREE_BUILD_FUZZERS=ON (clang), e.g. build/fuzz-clang. The
-# committed corpus fuzz/corpus/<stage>/ is copied, so it never grows; new inputs and crash artifacts
+# BUILD_DIR is a tree configured with -DMETREE_BUILD_FUZZERS=ON (clang), e.g. build/fuzz-clang. At most
+# METREE_FUZZ_SEEDS (default 40) files of the committed corpus fuzz/corpus/<stage>/ are copied, an even
+# spread of its sorted names: libFuzzer runs every seed before it fuzzes, and the pipeline harnesses run
+# 2 to 10 inputs a second under the sanitizers, so a campaign's corpus of hundreds (fuzz/campaign.sh)
+# would use up a short run. The replays (fuzz.<stage>.replay) run every seed. The copy never grows the
+# committed corpus; new inputs and crash artifacts
 # stay in a temporary directory, which is kept and printed when something is found and removed
 # otherwise. Exit status: 0 when no harness found anything, 1 on a finding (crash, failed oracle,
 # timeout, out-of-memory, or a fuzzer that did not stop in time), 2 on a usage error.
@@ -29,6 +33,17 @@ declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [generate]=10 [f
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_stacktrace=1}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:quarantine_size_mb=32:malloc_context_size=2}
 
+# An even spread of at most $max_seeds files of the corpus $1, copied into $2.
+max_seeds=${METREE_FUZZ_SEEDS:-40}
+case $max_seeds in '' | *[!0-9]* | 0) usage ;; esac
+copy_seeds() {
+  local files=() f
+  for f in "$1"/*; do [ -f "$f" ] && files+=("$f"); done
+  [ ${#files[@]} -gt 0 ] || return 1
+  local step=$(((${#files[@]} + max_seeds - 1) / max_seeds)) i
+  for ((i = 0; i < ${#files[@]}; i += step)); do cp "${files[$i]}" "$2/" || return 1; done
+}
+
 # One harness: its report goes to $work/<stage>/report, "finding" to $work/<stage>/found.
 run_one() {
   local stage=$1 binary=$build_dir/fuzz/${1}_fuzzer
@@ -40,7 +55,7 @@ run_one() {
     touch "$work/$stage/found"
     return
   fi
-  if ! cp "$source_dir/corpus/$stage/"* "$corpus/" 2>/dev/null || [ -z "$(ls -A "$corpus")" ]; then
+  if ! copy_seeds "$source_dir/corpus/$stage" "$corpus" || [ -z "$(ls -A "$corpus")" ]; then
     echo "error: seed corpus $source_dir/corpus/$stage is empty or missing"
     touch "$work/$stage/found"
     return
