@@ -87,6 +87,15 @@ add_test(NAME generate.foreign.tetgen_pqAD2_seed37
                  "-DEXPECT_OUTPUT=\n  delaunay: point inside circumsphere: 2\n    tetrahedron 1 \\(region 3\\): point inside circumsphere: point 16 .*relative size 0.0501185"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
 set_tests_properties(generate.foreign.tetgen_pqAD2_seed37 PROPERTIES LABELS generate)
+# A finding of --invalid against TetGen 1.5.0 (docs/generate.md, "Invalid devices against TetGen"):
+# `tetgen -pA` aborts on this overlap ("terminate called after throwing an instance of 'int'", exit
+# 134); metree refuses it with a message and exit 3.
+add_test(NAME generate.foreign.tetgen_invalid_overlap_seed1
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
+                 "-DARGS=fit|${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-invalid-overlap-seed1/device.poly" -DEXPECT_STATUS=3
+                 "-DEXPECT_OUTPUT=device.poly:[0-9]+: error\\[E0712\\]: an enclosed part of the PLC has neither a region point"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
+set_tests_properties(generate.foreign.tetgen_invalid_overlap_seed1 PROPERTIES LABELS generate)
 find_program(METREE_TETGEN_FOR_SHRINK tetgen)
 if(METREE_TETGEN_FOR_SHRINK)
   add_test(NAME generate.foreign.tetgen_pqAD2_seed37_shrinks_again
