@@ -22,8 +22,7 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 fuzz_build=$source_dir/build/fuzz
 coverage_build=$source_dir/build/coverage
 jobs=${METREE_FUZZ_JOBS:-2}
-stages=(element kernel geometry generate forest balance tessellate voronoi check io solve)
-declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [generate]=10 [forest]=128 [balance]=128 [tessellate]=64 [voronoi]=64 [check]=256 [io]=16384 [solve]=512)
+source "$source_dir/fuzz/harnesses.sh"
 seconds=$(python3 -c "print(max(1, int($hours * 3600 * $jobs / ${#stages[@]})))")
 work=$(mktemp -d "${TMPDIR:-/tmp}/metree-campaign.XXXXXX") || exit 1
 echo "campaign: ${#stages[@]} harnesses, $seconds s each, $jobs at a time; work in $work"

@@ -24,9 +24,7 @@ case $seconds in '' | *[!0-9]*) usage ;; esac
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/metree-fuzz.XXXXXX") || exit 1
 
-# Longest input per harness: element inputs are a few dozen bytes; number texts reach the parser's
-# 4096-character limit.
-declare -A max_len=([element]=256 [kernel]=4200 [geometry]=8192 [generate]=10 [forest]=128 [balance]=128 [tessellate]=64 [voronoi]=64 [check]=256 [io]=16384 [solve]=512)
+source "$source_dir/harnesses.sh"
 
 # UBSan reports become crashes. ASan's leak checker stays off (GMP keeps its allocations); a small
 # quarantine and short allocation stacks make the GMP-heavy element harness about 2.5 times faster.
@@ -93,7 +91,6 @@ run_one() {
 # Two harnesses at a time (METREE_FUZZ_JOBS), one per core; the reports are printed in stage order.
 jobs=${METREE_FUZZ_JOBS:-2}
 case $jobs in '' | *[!0-9]* | 0) usage ;; esac
-stages=(element kernel geometry generate forest balance tessellate voronoi check io solve)
 for stage in "${stages[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
   mkdir -p "$work/$stage"

@@ -6,34 +6,18 @@
 #include <utility>
 
 #include "metree/generate.hpp"
+#include "splitmix64.hpp"
 #include "metree/kernel/errors.hpp"
 
 namespace metree::generate {
 namespace {
 
+using detail::Splitmix64;
+
 using geometry::Box_shape;
 using geometry::Extrusion_shape;
 using geometry::Polyhedron_shape;
 using geometry::Region_shape;
-
-/// splitmix64 (Steele, Lea, Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014):
-/// the same sequence everywhere, unlike the standard library's distributions.
-class Splitmix64 {
- public:
-  explicit Splitmix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  /// 0 .. n - 1 (the modulo's bias is irrelevant here, its determinism is not).
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-  bool chance(int in, int of) { return below(of) < in; }
-
- private:
-  std::uint64_t state_;
-};
 
 const char* const materials[] = {"Silicon", "Oxide", "Nitride", "Polysilicon", "Aluminum"};
 

@@ -4,6 +4,7 @@
 
 #include "metree/generate.hpp"
 #include "metree/kernel/errors.hpp"
+#include "splitmix64.hpp"
 
 namespace metree::generate {
 namespace {
@@ -30,10 +31,7 @@ const Class_entry& entry_of(Invalid_class c) {
 
 /// The region the fault goes into: the same for the same seed, any region of the device.
 std::size_t region_for(std::uint64_t seed, std::size_t regions) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL;  // one splitmix64 step, as in generate.cpp
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return static_cast<std::size_t>((z ^ (z >> 31)) % regions);
+  return static_cast<std::size_t>(detail::Splitmix64(seed).next() % regions);
 }
 
 geometry::Polyhedron_shape as_polyhedron(const geometry::Region_shape& shape) {

@@ -43,7 +43,7 @@ sys.exit(a != b)' "$1/summary.json" out/summary.json
 }
 temporaries() { find . -maxdepth 1 -name '.out.*' | sort; }
 
-# A run interrupted or failed with METREE_INJECT=$1: $2 is the exit status expected.
+# A run interrupted or failed with METREE_INJECT=$1; its output goes to ./stdout and ./stderr.
 interrupted_run() {
   # In a subshell of its own, whose "Killed" report goes to /dev/null with its stderr.
   (METREE_INJECT=$1 LD_PRELOAD=$inject "$metree" mesh "$device" "${new_options[@]}" -o out --quiet >stdout 2>stderr; exit $?) 2>/dev/null
