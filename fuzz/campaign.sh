@@ -1,31 +1,55 @@
 #!/usr/bin/env bash
 # A fuzz campaign (docs/fuzzing.md): every harness for its share of HOURS, two at a time on two cores;
 # the new inputs that add coverage are merged (-merge=1) into the committed corpus fuzz/corpus/<stage>/,
-# and docs/fuzzing.md gets the figures (between its campaign markers): CPU time, executions, corpus before and after, findings, and the
-# line and branch coverage of the harness' stage reached by its corpus.
+# each harness' figures are recorded in fuzz/campaigns/<stage>.json as soon as it finishes, and
+# docs/fuzzing.md gets the table of all records (between its campaign markers).
 #
-#   fuzz/campaign.sh HOURS [--no-docs]
+#   fuzz/campaign.sh HOURS [--stages a,b,...] [--no-docs]
 #
-# HOURS is wall time in all (a decimal, e.g. 0.5); each of the 11 harnesses runs HOURS * JOBS / 11 hours.
-# Needs build/fuzz (the `fuzz` preset, libFuzzer binaries) and, for coverage, build/coverage (the
-# `coverage` preset); both are configured and built here when missing. Findings are kept in the work
-# directory printed at the end; the exit status is 1 when there are any.
+# HOURS x JOBS is the CPU time of the campaign, shared equally by the harnesses run (all 11 unless
+# --stages names some): each gets HOURS * JOBS / (their number) hours of its own CPU time. libFuzzer's
+# -max_total_time counts wall time, so a harness that other work slowed down is run again on its grown
+# corpus until it has had its CPU time: a campaign on a shared machine takes longer, never less fuzzing.
+# A campaign can be run in parts (--stages), and killed: the harnesses already finished keep their
+# records. Needs build/fuzz (the `fuzz` preset, libFuzzer binaries) and, for coverage, build/coverage
+# (the `coverage` preset); both are configured and built here when missing. Findings are kept in the
+# work directory printed at the end; the exit status is 1 when there are any.
 set -u -o pipefail
-usage() { echo "usage: $0 HOURS [--no-docs]" >&2; exit 2; }
+usage() { echo "usage: $0 HOURS [--stages a,b,...] [--no-docs]" >&2; exit 2; }
 [ $# -ge 1 ] || usage
 hours=$1
+shift
 [[ $hours =~ ^[0-9]+(\.[0-9]+)?$ ]] || usage
-write_docs=yes
-[ "${2:-}" = --no-docs ] && write_docs=no
-
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$source_dir/fuzz/harnesses.sh"
+write_docs=yes
+while [ $# -gt 0 ]; do
+  case $1 in
+    --no-docs) write_docs=no ;;
+    --stages)
+      [ $# -ge 2 ] || usage
+      IFS=, read -r -a chosen <<<"$2"
+      for stage in "${chosen[@]}"; do
+        [ -n "${max_len[$stage]:-}" ] || { echo "$0: no harness '$stage' (harnesses: ${stages[*]})" >&2; exit 2; }
+      done
+      stages=("${chosen[@]}")
+      shift ;;
+    *) usage ;;
+  esac
+  shift
+done
+
 fuzz_build=$source_dir/build/fuzz
 coverage_build=$source_dir/build/coverage
+records=$source_dir/fuzz/campaigns
 jobs=${METREE_FUZZ_JOBS:-2}
-source "$source_dir/fuzz/harnesses.sh"
-seconds=$(python3 -c "print(max(1, int($hours * 3600 * $jobs / ${#stages[@]})))")
+# An input that runs longer is a finding (a hang). The pipeline harnesses mesh up to 2,000 points exactly,
+# about 1 s in an optimised build and 20 to 40 times that under the sanitizers on a shared core.
+unit_timeout=${METREE_FUZZ_UNIT_TIMEOUT:-60}
+cpu_seconds=$(python3 -c "print(max(1, int($hours * 3600 * $jobs / ${#stages[@]})))")
 work=$(mktemp -d "${TMPDIR:-/tmp}/metree-campaign.XXXXXX") || exit 1
-echo "campaign: ${#stages[@]} harnesses, $seconds s each, $jobs at a time; work in $work"
+mkdir -p "$records"
+echo "campaign: ${#stages[@]} harnesses, $cpu_seconds CPU s each, $jobs at a time; work in $work"
 
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_stacktrace=1}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:quarantine_size_mb=32:malloc_context_size=2}
@@ -41,20 +65,38 @@ build_trees() {
 
 files_in() { find "$1" -maxdepth 1 -type f ! -name '.*' | wc -l; }
 
-# One harness: fuzz a copy of the corpus, merge what adds coverage into the committed corpus, record.
-fuzz_one() {
-  local stage=$1 dir=$work/$1
-  local corpus=$dir/corpus artifacts=$dir/artifacts committed=$source_dir/fuzz/corpus/$1
-  mkdir -p "$corpus" "$artifacts"
-  cp "$committed"/* "$corpus"/
+# Runs of the harness on the work corpus until they have used the CPU budget or one finds something.
+# Each run appends "wall user system status" to $dir/runs and keeps its log as fuzz.N.log.
+fuzz_runs() {
+  local stage=$1 dir=$2 used=0 run=0 status=0
+  while :; do
+    local remaining=$((cpu_seconds - used))
+    [ "$remaining" -ge 10 ] && [ "$run" -lt 20 ] || break
+    /usr/bin/time -f "%e %U %S" -o "$dir/time" timeout --kill-after=10 $((2 * remaining + 300)) \
+      "$fuzz_build/fuzz/${stage}_fuzzer" -max_total_time="$remaining" -max_len="${max_len[$stage]}" -timeout="$unit_timeout" \
+      -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" >"$dir/fuzz.$run.log" 2>&1
+    status=$?
+    echo "$(tail -n 1 "$dir/time") $status" >>"$dir/runs"
+    used=$(awk '{ s += $2 + $3 } END { printf "%d", s }' "$dir/runs")
+    run=$((run + 1))
+    [ "$status" -eq 0 ] || break
+  done
+}
+
+# One harness: fuzz a copy of the corpus, merge what adds coverage into the committed corpus, measure the
+# stage's coverage by the merged corpus, record.
+campaign_one() {
+  local stage=$1 dir=$work/$1 committed=$source_dir/fuzz/corpus/$1
+  mkdir -p "$dir/corpus" "$dir/artifacts"
+  cp "$committed"/* "$dir/corpus"/
   local before; before=$(files_in "$committed")
-  /usr/bin/time -f "%e %U %S" -o "$dir/time" timeout --kill-after=10 $((seconds + 120)) "$fuzz_build/fuzz/${stage}_fuzzer" \
-    -max_total_time="$seconds" -max_len="${max_len[$stage]}" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$corpus" >"$dir/fuzz.log" 2>&1
-  echo $? >"$dir/status"
-  "$fuzz_build/fuzz/${stage}_fuzzer" -merge=1 -max_len="${max_len[$stage]}" -timeout=20 -rss_limit_mb=4096 \
-    "$committed" "$corpus" >"$dir/merge.log" 2>&1
+  fuzz_runs "$stage" "$dir"
+  "$fuzz_build/fuzz/${stage}_fuzzer" -merge=1 -max_len="${max_len[$stage]}" -timeout="$unit_timeout" -rss_limit_mb=4096 \
+    "$committed" "$dir/corpus" >"$dir/merge.log" 2>&1
   echo "$before $(files_in "$committed")" >"$dir/corpus_sizes"
+  coverage_one "$stage"
+  python3 "$source_dir/fuzz/campaign_report.py" record "$work" "$stage" "$cpu_seconds" >"$records/$stage.json"
+  echo "campaign: $stage done ($(date +%H:%M:%S))"
 }
 
 # The stage's line and branch coverage reached by its committed corpus, replayed in the coverage build.
@@ -72,12 +114,11 @@ build_trees
 for stage in "${stages[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
   echo "campaign: $stage ($(date +%H:%M:%S))"
-  fuzz_one "$stage" &
+  campaign_one "$stage" &
 done
 wait
-for stage in "${stages[@]}"; do coverage_one "$stage"; done
 
-python3 "$source_dir/fuzz/campaign_report.py" "$work" "$hours" "$seconds" "$jobs" "${stages[@]}" >"$work/report.md"
+python3 "$source_dir/fuzz/campaign_report.py" table "$records" >"$work/report.md"
 cat "$work/report.md"
 if [ $write_docs = yes ]; then
   # The figures go between the campaign markers; the rest of docs/fuzzing.md (the findings and their
@@ -85,8 +126,10 @@ if [ $write_docs = yes ]; then
   python3 "$source_dir/scripts/replace_marked.py" "$source_dir/docs/fuzzing.md" campaign "$work/report.md"
   echo "campaign: wrote the figures into docs/fuzzing.md"
 fi
-if grep -q "^FINDINGS" "$work/report.md"; then
-  echo "campaign: FINDINGS, kept in $work"
-  exit 1
-fi
+for stage in "${stages[@]}"; do
+  if grep -q '"findings": \[[^]]' "$records/$stage.json" 2>/dev/null; then
+    echo "campaign: FINDINGS, kept in $work"
+    exit 1
+  fi
+done
 echo "campaign: no findings (work in $work)"

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "metree/geometry/device.hpp"
+#include "metree/geometry/refinement_input.hpp"
 
 namespace metree::generate {
 
@@ -48,7 +49,21 @@ geometry::Device generate_device(const Generate_options& options);
 /// The command line that makes this device: "metree generate --seed N --regions K --features ...".
 std::string command_line(const Generate_options& options);
 
-/// The device as metree's TOML (docs/geometry.md); `comment` (one line) is written as its first line.
+/// A whole device file: the device (regions and contacts) and what its [refinement] and [[doping]]
+/// tables say.
+struct Device_file {
+  geometry::Device device;
+  geometry::Refinement_and_doping refinement;
+  friend bool operator==(const Device_file&, const Device_file&) = default;
+};
+
+/// The whole file as metree's TOML (docs/geometry.md, docs/refinement.md); `comment` (one line) is
+/// written as its first line. Every number is exact: a short decimal where it has one, "p/q" otherwise.
+/// Read back (read_device_toml, read_refinement_toml) it gives the same device, refinement and doping.
+/// \throws std::logic_error for size limits given for some axes only, which no reader returns.
+std::string write_device_file_toml(const Device_file& file, std::string_view comment);
+
+/// write_device_file_toml of the device alone (no refinement, no doping).
 std::string write_device_toml(const geometry::Device& device, std::string_view comment);
 
 /// The device as a TetGen .poly: every region face once (facet marker 1 on the boundary, 2 between two
@@ -56,7 +71,8 @@ std::string write_device_toml(const geometry::Device& device, std::string_view c
 /// the same corners in both and every region must be convex (the region point is its vertex centroid,
 /// rounded to 1/1000), as in generated devices.
 /// \throws std::logic_error when a coordinate is no finite decimal or a rounded region point is not
-///         strictly inside its region.
+///         strictly inside its region. Faces that do not conform are written as they are (that is how
+///         `--invalid overlap` makes its input); detail::require_conforming_faces checks them.
 std::string write_device_poly(const geometry::Device& device, std::string_view comment);
 
 /// The device as a Gmsh .geo for the built-in kernel: Point, Line, Curve Loop, Plane Surface (each shared
@@ -96,11 +112,33 @@ geometry::Device make_invalid(geometry::Device device, Invalid_class c, std::uin
 
 // --- Shrinking (metree shrink) -------------------------------------------------------------------------
 
-/// The smallest device found, by delta debugging over its regions (Zeller's ddmin: drop halves, then
-/// quarters, ..., then single regions, keeping every drop after which `still_fails` holds), for which
-/// `still_fails` holds. Only devices that pass geometry::validate_device are offered to it; the regions
-/// keep their order and everything else of the device stays. `tries` counts the calls of `still_fails`.
-/// \pre still_fails(device)
+/// What shrinking removed, and how often it asked.
+struct Shrink_counts {
+  int runs = 0;                  // calls of still_fails
+  int regions_removed = 0;
+  int entries_removed = 0;       // contacts, refinement boxes, interfaces, fields and doping profiles
+  int vertices_removed = 0;
+  int coordinates_rounded = 0;   // distinct (axis, value) pairs of the regions' shapes replaced by rounder ones
+};
+
+/// The smallest device file found on which `still_fails` holds, by four steps repeated until none
+/// changes anything (docs/generate.md, "Shrinking"):
+///   1. regions, by delta debugging (Zeller's ddmin: drop halves, then quarters, ..., then single
+///      regions); what names a dropped region goes with it (a refinement box in it, an interface of
+///      it, its name in a doping profile's list, and the profile when no region of its list is left);
+///   2. the other entries (contacts, refinement boxes, interfaces, fields, doping profiles), by ddmin;
+///   3. vertices: one corner of an extruded polygon, or of a polyhedron (which becomes the convex
+///      hull of the others), at a time;
+///   4. coordinates: each distinct value of one axis in the regions' shapes, everywhere at once, by
+///      the roundest value with fewer decimals (an integer, then one decimal, ...) that still fails.
+/// Only candidates that metree accepts (written as TOML, they read back through read_device_toml and
+/// read_refinement_toml) are offered to `still_fails`; regions and entries keep their order.
+/// \pre still_fails(file)
+Device_file shrink_device_file(const Device_file& file, const std::function<bool(const Device_file&)>& still_fails,
+                               Shrink_counts* counts = nullptr);
+
+/// shrink_device_file of a device without refinement and doping. `tries` counts the calls of
+/// `still_fails`. \pre still_fails(device)
 geometry::Device shrink_device(const geometry::Device& device, const std::function<bool(const geometry::Device&)>& still_fails,
                                int* tries = nullptr);
 

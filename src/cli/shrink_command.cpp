@@ -1,5 +1,5 @@
-// `metree shrink FILE --until COMMAND`: the smallest valid device of FILE's regions on which COMMAND
-// still fails, written in FILE's format (docs/generate.md, "Shrinking").
+// `metree shrink FILE --until COMMAND`: the smallest valid device file (regions, entries, vertices,
+// coordinates) on which COMMAND still fails, written in the chosen format (docs/generate.md, "Shrinking").
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "metree/generate.hpp"
+#include "metree/generate/polyhedra.hpp"
 #include "metree/geometry/device_reader.hpp"
 
 namespace metree::cli {
@@ -16,13 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The device as `format` (toml, poly, geo).
-std::string device_text(const geometry::Device& device, const std::string& format, const std::string& comment) {
-  try {
-    return generate::write_device(device, format, comment);
-  } catch (const std::logic_error& e) {
-    throw Input_error("cannot write the device as ." + format + " (" + e.what() + "): its regions must be convex and meet in whole faces");
-  }
+/// The file as `format`: all of it as TOML; the device alone as .poly or .geo, which hold no refinement,
+/// doping or contacts. \throws std::logic_error when the device cannot be written as .poly or .geo,
+/// which includes faces that do not conform: such a PLC would fail for another reason than the input's.
+std::string file_text(const generate::Device_file& file, const std::string& format, const std::string& comment) {
+  if (format == "toml") return generate::write_device_file_toml(file, comment);
+  generate::detail::require_conforming_faces(file.device);
+  return generate::write_device(file.device, format, comment);
 }
 
 /// COMMAND with every {} replaced by `path` (or `path` appended when it has none), run by /bin/sh.
@@ -36,6 +37,43 @@ bool command_fails(const std::string& command, const fs::path& path) {
   return !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 }
 
+std::size_t vertex_total(const geometry::Device& device) {
+  std::size_t total = 0;
+  for (const auto& region : device.regions) total += geometry::boundary(region.shape).vertices.size();
+  return total;
+}
+
+std::size_t entry_total(const generate::Device_file& f) {
+  const auto& r = f.refinement.refinement;
+  return f.device.contacts.size() + r.boxes.size() + r.interfaces.size() + r.fields.size() + f.refinement.doping.size();
+}
+
+/// "3 regions, 2 entries, 40 vertices".
+std::string size_text(const generate::Device_file& f) {
+  return std::to_string(f.device.regions.size()) + " regions, " + std::to_string(entry_total(f)) + " entries, " +
+         std::to_string(vertex_total(f.device)) + " vertices";
+}
+
+/// FILE's device, refinement and doping. Field files are renamed relative to the output's directory,
+/// where the candidates are written.
+generate::Device_file read_input(const Shrink_command_options& o, const fs::path& output) {
+  generate::Device_file file;
+  file.device = geometry::read_device_file(o.file);
+  file.refinement = geometry::read_refinement_file(o.file, file.device);
+  const fs::path input_directory = fs::absolute(o.file).parent_path();
+  const fs::path output_directory = fs::absolute(output).parent_path();
+  for (auto& field : file.refinement.refinement.fields)
+    if (fs::path(field.csv_path).is_relative())
+      field.csv_path = fs::relative(input_directory / field.csv_path, output_directory).string();
+  if (o.format != "toml" && (entry_total(file) > 0)) {
+    if (!o.quiet)
+      std::cerr << "shrink: a ." << o.format << " holds no contacts, refinement or doping: they are left out\n";
+    file.device.contacts.clear();
+    file.refinement = {};
+  }
+  return file;
+}
+
 }  // namespace
 
 int run_shrink(const Shrink_command_options& o) {
@@ -44,24 +82,40 @@ int run_shrink(const Shrink_command_options& o) {
   // rewritten, they would be another PLC. TOML shapes come back as they were written.
   if (input.extension() != ".toml")
     throw Input_error(o.file + ": metree shrink reads .toml devices (metree generate --format toml writes the same device as its .poly)");
-  const geometry::Device device = geometry::read_device_file(o.file);
   const fs::path output = o.output ? fs::path(*o.output) : fs::path(input).replace_extension(".shrunk." + o.format);
+  const generate::Device_file file = read_input(o, output);
   // Candidates live beside the output with the format's extension, as COMMAND expects them.
   const fs::path candidate = output.parent_path() / (".shrink-" + std::to_string(::getpid()) + "." + o.format);
   const std::string comment = "shrunk by metree shrink from " + input.filename().string();
-  auto fails = [&](const geometry::Device& d) {
-    io::write_file_atomically(candidate, device_text(d, o.format, comment));
+  try {
+    file_text(file, o.format, comment);
+  } catch (const std::logic_error& e) {
+    throw Input_error(o.file + ": cannot write the device as ." + o.format + " (" + e.what() +
+                      "): its regions must be convex and meet in whole faces");
+  }
+  int runs = 0;
+  auto fails = [&](const generate::Device_file& f) {
+    std::string text;
+    try {
+      text = file_text(f, o.format, comment);
+    } catch (const std::logic_error&) {
+      return false;  // a candidate that the format cannot hold is no candidate
+    }
+    io::write_file_atomically(candidate, text);
+    ++runs;
     const bool failed = command_fails(o.until, candidate);
-    if (!o.quiet) std::cerr << "shrink: " << d.regions.size() << " regions: " << (failed ? "fails" : "passes") << "\n";
+    if (!o.quiet) std::cerr << "shrink: " << size_text(f) << ": " << (failed ? "fails" : "passes") << "\n";
     return failed;
   };
-  int tries = 0;
   try {
-    if (!fails(device)) throw Input_error(o.file + ": the command does not fail on the device itself; there is nothing to shrink");
-    const geometry::Device smallest = generate::shrink_device(device, fails, &tries);
+    if (!fails(file)) throw Input_error(o.file + ": the command does not fail on the device itself; there is nothing to shrink");
+    generate::Shrink_counts counts;
+    const generate::Device_file smallest = generate::shrink_device_file(file, fails, &counts);
     fs::remove(candidate);
-    io::write_file_atomically(output, device_text(smallest, o.format, comment));
-    std::cout << "shrink: " << device.regions.size() << " regions -> " << smallest.regions.size() << " (" << tries + 1
+    io::write_file_atomically(output, file_text(smallest, o.format, comment));
+    std::cout << "shrink: " << file.device.regions.size() << " regions -> " << smallest.device.regions.size() << ", "
+              << entry_total(file) << " entries -> " << entry_total(smallest) << ", " << vertex_total(file.device) << " vertices -> "
+              << vertex_total(smallest.device) << ", " << counts.coordinates_rounded << " coordinates rounded (" << runs
               << " runs of the command); wrote " << output.string() << "\n";
   } catch (...) {
     std::error_code ignored;

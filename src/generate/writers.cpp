@@ -1,4 +1,4 @@
-// The device as TOML, TetGen .poly and Gmsh .geo text (metree/generate.hpp).
+// The device as TetGen .poly and Gmsh .geo text (metree/generate.hpp); TOML is toml_writer.cpp's.
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -16,33 +16,6 @@ using geometry::Region_polyhedron;
 
 std::string point_text(const Rational_point& p, const char* separator) {
   return exact_decimal(p[0]) + separator + exact_decimal(p[1]) + separator + exact_decimal(p[2]);
-}
-
-std::string toml_point(const Rational_point& p) { return "[" + point_text(p, ", ") + "]"; }
-
-std::string toml_shape(const geometry::Region_shape& shape) {
-  std::ostringstream out;
-  if (const auto* b = std::get_if<geometry::Box_shape>(&shape)) {
-    out << "box = { min = " << toml_point(b->min) << ", max = " << toml_point(b->max) << " }";
-  } else if (const auto* e = std::get_if<geometry::Extrusion_shape>(&shape)) {
-    out << "extrude = { axis = \"" << "xyz"[e->axis] << "\", from = " << exact_decimal(e->from) << ", to = " << exact_decimal(e->to)
-        << ", polygon = [";
-    for (std::size_t i = 0; i < e->polygon.size(); ++i)
-      out << (i ? ", " : "") << "[" << exact_decimal(e->polygon[i][0]) << ", " << exact_decimal(e->polygon[i][1]) << "]";
-    out << "] }";
-  } else {
-    const auto& p = std::get<geometry::Polyhedron_shape>(shape);
-    out << "polyhedron = { vertices = [";
-    for (std::size_t i = 0; i < p.vertices.size(); ++i) out << (i ? ", " : "") << toml_point(p.vertices[i]);
-    out << "], faces = [";
-    for (std::size_t f = 0; f < p.faces.size(); ++f) {
-      out << (f ? ", " : "") << "[";
-      for (std::size_t i = 0; i < p.faces[f].size(); ++i) out << (i ? ", " : "") << p.faces[f][i];
-      out << "]";
-    }
-    out << "] }";
-  }
-  return out.str();
 }
 
 /// The device's boundary complex: every vertex and every face once, each face with the regions it bounds.
@@ -134,15 +107,6 @@ std::string exact_decimal(const Rational& value) {
     fraction -= digit;
   }
   return text;
-}
-
-std::string write_device_toml(const Device& device, std::string_view comment) {
-  std::ostringstream out;
-  out << "# " << comment << "\nname = \"" << device.name << "\"\n";
-  for (const auto& region : device.regions)
-    out << "\n[[region]]\nname = \"" << region.name << "\"\nmaterial = \"" << region.material << "\"\n"
-        << toml_shape(region.shape) << "\n";
-  return out.str();
 }
 
 std::string write_device_poly(const Device& device, std::string_view comment) {

@@ -2,7 +2,7 @@
 # .poly describe the same regions, GEN-5 every face written once (generate_test.cpp), GEN-4 Gmsh and
 # TetGen mesh the .geo and .poly (foreign_test.cmake). The test executable links the generate stage alone (not metree_testing), so that
 # it builds as soon as the geometry stage has.
-add_executable(metree_generate_tests generate_test.cpp)
+add_executable(metree_generate_tests generate_test.cpp shrink_test.cpp)
 target_link_libraries(metree_generate_tests PRIVATE metree_generate metree_warnings GTest::gtest_main rapidcheck rapidcheck_gtest)
 gtest_discover_tests(metree_generate_tests
   TEST_PREFIX "generate."
@@ -63,28 +63,38 @@ foreach(case IN ITEMS "overlap|E0501" "open|E0406" "non-planar|E0404" "flipped-f
 endforeach()
 
 # The differential campaign (scripts/fuzz-generator.sh, docs/generate.md "Campaign") on 5 seeds per tool,
-# so that it keeps working; the campaigns themselves run outside CI.
-foreach(case IN ITEMS "tetgen|-pqA" "gmsh|-3")
+# so that it keeps working, with valid devices and with faulty ones (--invalid); the campaigns themselves
+# run outside CI.
+foreach(case IN ITEMS "tetgen|-pqA|" "gmsh|-3|" "tetgen|-pA|overlap" "gmsh|-3|non-planar")
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 tool)
   list(GET fields 1 switches)
-  add_test(NAME generate.campaign.${tool}
+  list(GET fields 2 class)
+  set(name ${tool})
+  set(invalid "")
+  set(said "")
+  if(class)
+    set(name ${tool}_invalid_${class})
+    set(invalid --invalid ${class})
+    set(said " --invalid ${class}")
+  endif()
+  add_test(NAME generate.campaign.${name}
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz-generator.sh ${tool} 5 ${switches} --metree $<TARGET_FILE:metree_cli>
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/campaign-${tool})
-  set_tests_properties(generate.campaign.${tool} PROPERTIES LABELS generate TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "fuzz_generator: ${tool} ${switches}: [0-9]+ [a-z ]+(, [0-9]+ [a-z ]+)*; report in"
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/campaign-${name} ${invalid})
+  set_tests_properties(generate.campaign.${name} PROPERTIES LABELS generate TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "fuzz_generator: ${tool} ${switches}${said}: [0-9]+ [^,;]+(, [0-9]+ [^,;]+)*; report in"
                        FAIL_REGULAR_EXPRESSION "Traceback|failed \\(a metree bug\\)")
 endforeach()
 
 # A finding of the campaign, shrunk and kept (tests/data/foreign/, docs/generate.md): TetGen 1.5 -pqAD2 on
-# seed 37 (4 regions), shrunk by metree shrink to 3 (still_fails.sh). TetGen's own check (-CC) says "The
-# mesh is Delaunay"; two of its tetrahedra hold a vertex inside their circumspheres (relative size 0.05,
-# far above round-off), which an independent check with Python's exact fractions confirms. metree's
-# verdict is pinned, and shrinking again gives the same device.
+# seed 37 (4 regions), shrunk by metree shrink to 2 regions with integer coordinates (still_fails.sh). Three
+# of TetGen's tetrahedra hold vertices inside their circumspheres (relative size 0.16 and 0.22, far above
+# round-off); TetGen's own check (-CC) finds a non-Delaunay face too. metree's verdict is pinned, and
+# shrinking again gives the same device.
 set(finding ${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-pqAD2-seed37)
 add_test(NAME generate.foreign.tetgen_pqAD2_seed37
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|--tolerance|1e-9|${finding}/shrunk.1.ele" -DEXPECT_STATUS=1
-                 "-DEXPECT_OUTPUT=\n  delaunay: point inside circumsphere: 2\n    tetrahedron 1 \\(region 3\\): point inside circumsphere: point 16 .*relative size 0.0501185"
+                 "-DEXPECT_OUTPUT=\n  delaunay: point inside circumsphere: 6\n    tetrahedron 1 \\(region 2\\): point inside circumsphere: point 0 \\(-1, -1, 3\\), relative size 0.162727"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
 set_tests_properties(generate.foreign.tetgen_pqAD2_seed37 PROPERTIES LABELS generate)
 # A finding of --invalid against TetGen 1.5.0 (docs/generate.md, "Invalid devices against TetGen"):
@@ -103,12 +113,12 @@ if(METREE_TETGEN_FOR_SHRINK)
                    $<TARGET_FILE:metree_cli> shrink ${finding}/device.toml --format poly --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/seed37.shrunk.poly
                    --until "${finding}/still_fails.sh {}")
   set_tests_properties(generate.foreign.tetgen_pqAD2_seed37_shrinks_again PROPERTIES LABELS generate
-                       PASS_REGULAR_EXPRESSION "shrink: 4 regions -> 3 \\(10 runs of the command\\)")
+                       PASS_REGULAR_EXPRESSION "shrink: 4 regions -> 2, 0 entries -> 0, 25 vertices -> 11, 10 coordinates rounded \\(32 runs of the command\\)")
 endif()
 
 # metree shrink on a predicate of its own: the device fails while it holds region r2 (grep finds it), so
 # the 6 regions shrink to r2 alone; a command that does not fail on the input is refused (exit 3).
 add_test(NAME generate.shrink.keeps_what_fails
-         COMMAND ${CMAKE_COMMAND} -DMETREE=$<TARGET_FILE:metree_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shrink
+         COMMAND ${CMAKE_COMMAND} -DMETREE=$<TARGET_FILE:metree_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shrink -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/shrink_test.cmake)
 set_tests_properties(generate.shrink.keeps_what_fails PROPERTIES LABELS generate TIMEOUT 60)

@@ -16,11 +16,13 @@ struct Source_location {
   std::string file;
   int line = 0;
   int column = 0;
+  friend bool operator==(const Source_location&, const Source_location&) = default;
 };
 
 /// `box = { min = [...], max = [...] }`.
 struct Box_shape {
   Rational_point min, max;
+  friend bool operator==(const Box_shape&, const Box_shape&) = default;
 };
 
 /// `extrude = { axis, from, to, polygon }`: the polygon lies in the plane of the two other axes, its
@@ -29,12 +31,14 @@ struct Extrusion_shape {
   int axis = 2;
   Rational from, to;
   std::vector<std::array<Rational, 2>> polygon;
+  friend bool operator==(const Extrusion_shape&, const Extrusion_shape&) = default;
 };
 
 /// `polyhedron = { vertices, faces }`: faces are cycles of vertex indices.
 struct Polyhedron_shape {
   std::vector<Rational_point> vertices;
   std::vector<std::vector<int>> faces;
+  friend bool operator==(const Polyhedron_shape&, const Polyhedron_shape&) = default;
 };
 
 using Region_shape = std::variant<Box_shape, Extrusion_shape, Polyhedron_shape>;
@@ -44,6 +48,7 @@ struct Region {
   std::string material;
   Region_shape shape;
   Source_location location;  // of the [[region]] table
+  friend bool operator==(const Region&, const Region&) = default;
 };
 
 /// `[[contact]]`: a named closed box that selects the device's boundary vertices inside it (the solver's
@@ -52,6 +57,7 @@ struct Contact {
   std::string name;  // unique among the contacts, [A-Za-z0-9_.-]+
   Rational_point min, max;  // min <= max on every axis
   Source_location location;  // of the [[contact]] table
+  friend bool operator==(const Contact&, const Contact&) = default;
 };
 
 struct Device {
@@ -59,6 +65,7 @@ struct Device {
   std::vector<Region> regions;
   Source_location location;
   std::vector<Contact> contacts;  // in file order; empty for TetGen .poly files
+  friend bool operator==(const Device&, const Device&) = default;
 };
 
 /// One problem found in an input: `file:line: error[CODE]: message`.

@@ -22,6 +22,7 @@ using Axis_lengths = std::array<std::optional<Rational>, 3>;
 struct Size_limits {
   Axis_lengths max_size;
   Axis_lengths min_size;
+  friend bool operator==(const Size_limits&, const Size_limits&) = default;
 };
 
 /// [[refinement.box]]: limits that apply to the leaves overlapping a box (in a volume) and/or lying in a
@@ -31,6 +32,7 @@ struct Refinement_box {
   std::optional<Rational_point> min, max;
   std::optional<std::string> region;
   Size_limits limits;
+  friend bool operator==(const Refinement_box&, const Refinement_box&) = default;
 };
 
 /// [[refinement.interface]]: near the interface of two regions, a size limit along the interface's
@@ -40,6 +42,7 @@ struct Interface_refinement {
   std::array<std::string, 2> regions;
   Rational distance;  // leaves within this distance (max-norm) of the interface
   Rational max_size;  // along the normal
+  friend bool operator==(const Interface_refinement&, const Interface_refinement&) = default;
 };
 
 /// [[refinement.field]]: an a-posteriori field sampled at points (a CSV file `x,y,z,value`), refined like
@@ -49,6 +52,7 @@ struct Field_refinement {
   Source_location location;
   std::string csv_path;  // relative paths are relative to the device file's directory
   Rational max_difference;
+  friend bool operator==(const Field_refinement&, const Field_refinement&) = default;
 };
 
 struct Refinement_input {
@@ -66,6 +70,7 @@ struct Refinement_input {
   std::vector<Refinement_box> boxes;
   std::vector<Interface_refinement> interfaces;
   std::vector<Field_refinement> fields;
+  friend bool operator==(const Refinement_input&, const Refinement_input&) = default;
 };
 
 enum class Dopant_type { donor, acceptor };
@@ -98,12 +103,14 @@ struct Doping_profile {
   /// The regions in which the profile applies (names); all regions when empty. Doping in an oxide is
   /// usually left out this way, and the net doping may then jump at an interface.
   std::vector<std::string> regions;
+  friend bool operator==(const Doping_profile&, const Doping_profile&) = default;
 };
 
 /// What a device file says about refinement and doping.
 struct Refinement_and_doping {
   Refinement_input refinement;
   std::vector<Doping_profile> doping;
+  friend bool operator==(const Refinement_and_doping&, const Refinement_and_doping&) = default;
 };
 
 /// Reads the [refinement] and [[doping]] tables of a device file's TOML text (the rest of the file is
