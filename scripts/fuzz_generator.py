@@ -89,12 +89,23 @@ def mesh(seed):
     return status, seconds, msh if os.path.exists(msh) else None, text
 
 
+def class_name(c):
+    """A hanging point that no cell uses is an orphan node, not a T-junction: it gets a class of its own
+    when every one of them is listed as such."""
+    if c["class"] == "conformity: hanging point":
+        unused = sum("which no cell uses" in item["text"] for item in c.get("listed", []))
+        if unused == c["count"]:
+            return "conformity: point used by no cell"
+    return c["class"]
+
+
 def classes(report):
     found = {}
     for region in report["regions"]:
         for c in region["classes"]:
             if not c["round_off"]:
-                found[c["class"]] = found.get(c["class"], 0) + c["count"]
+                name = class_name(c)
+                found[name] = found.get(name, 0) + c["count"]
     return found
 
 

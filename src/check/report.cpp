@@ -68,6 +68,14 @@ std::string face_text(const Mesh& mesh, Face_ref face) {
   return out.str();
 }
 
+/// Whether some cell has point p as a vertex: a point that no cell uses (an orphan node left in a file)
+/// is named as such, because it is not a T-junction although it lies in a cell.
+bool is_used(const Mesh& mesh, std::uint32_t p) {
+  return std::any_of(mesh.cells.begin(), mesh.cells.end(), [&](const Cell& cell) {
+    return std::find(cell.vertices.begin(), cell.vertices.end(), p) != cell.vertices.end();
+  });
+}
+
 std::string size_text(const Rational& relative_size) {
   std::ostringstream out;
   out << "relative size " << relative_size.get_d();
@@ -104,6 +112,7 @@ std::string describe(const Mesh& mesh, const Conformity_violation& v) {
     for (std::size_t i = 0; i < v.cells.size(); ++i) text += (i ? ", " : ": ") + cell_text(mesh, v.cells[i]);
   }
   if (v.point) text += (v.faces.empty() && v.cells.empty() ? ": " : ", ") + detail::point_text(mesh, *v.point);
+  if (v.point && v.problem == Conformity_problem::hanging_point && !is_used(mesh, *v.point)) text += ", which no cell uses";
   if (v.other_point) text += " equals " + detail::point_text(mesh, *v.other_point);
   if (v.problem == Conformity_problem::inverted_cell || v.problem == Conformity_problem::flat_cell ||
       v.problem == Conformity_problem::non_convex_cell || v.problem == Conformity_problem::non_planar_face)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "metree/generate.hpp"
 #include "metree/pipeline.hpp"
 
 namespace metree::cli {
@@ -80,12 +81,20 @@ struct Shrink_command_options {
   std::string until;                  // a shell command; {} is the candidate's path (appended without it)
   std::string format = "toml";        // what COMMAND is given and the result is written as: toml, poly, geo
   std::optional<std::string> output;  // -o FILE; default FILE's stem + ".shrunk." + format
+  std::optional<std::string> invalid;  // --invalid CLASS: COMMAND gets each candidate with this fault
+  std::string invalid_seed = "0";       // --invalid-seed N: the seed that chooses the faulty region
   bool quiet = false;
 };
 
 int run_fit(const Device_options& device, int max_depth);
 /// \throws Input_error (exit 3) when COMMAND does not fail on FILE itself.
 int run_shrink(const Shrink_command_options& options);
+/// The decimal digits of a seed as a 64-bit integer: no sign, no other character, no wrap-around.
+/// \throws Usage_error naming `option` otherwise.
+std::uint64_t parse_seed(const std::string& text, const std::string& option);
+/// The fault class `name` for files of `format`. \throws Input_error for an unknown class, Usage_error
+/// for flipped-face in a format whose faces have no orientation (poly, geo).
+generate::Invalid_class parse_fault(const std::string& name, const std::string& format);
 /// \throws Usage_error for a seed that is no integer from 0 to 2^64 - 1, an unknown or empty feature list.
 int run_generate(const Generate_command_options& options);
 int run_refine(const Pipeline_command_options& options);

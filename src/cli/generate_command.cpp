@@ -11,23 +11,26 @@
 
 namespace metree::cli {
 
-namespace {
-
-/// The seed's decimal digits as a 64-bit integer: no sign, no other character, no wrap-around.
-std::uint64_t parse_seed(const std::string& text) {
+std::uint64_t parse_seed(const std::string& text, const std::string& option) {
   std::uint64_t seed = 0;
   const char* end = text.data() + text.size();
   const auto [at, error] = std::from_chars(text.data(), end, seed);
   if (text.empty() || text[0] == '-' || error != std::errc{} || at != end)
-    throw Usage_error("--seed: '" + text + "' is no integer from 0 to 18446744073709551615");
+    throw Usage_error(option + ": '" + text + "' is no integer from 0 to 18446744073709551615");
   return seed;
 }
 
-}  // namespace
+generate::Invalid_class parse_fault(const std::string& name, const std::string& format) {
+  const generate::Invalid_class fault = generate::parse_invalid_class(name);
+  // A .poly facet or a .geo surface has no outside: a turned face is no fault there.
+  if (fault == generate::Invalid_class::flipped_face && format != "toml")
+    throw Usage_error("--invalid flipped-face: faces have no orientation in --format " + format + "; --format toml has");
+  return fault;
+}
 
 int run_generate(const Generate_command_options& o) {
   generate::Generate_options options;
-  options.seed = parse_seed(o.seed);
+  options.seed = parse_seed(o.seed, "--seed");
   options.regions = o.regions;
   if (o.features) {
     options.features.clear();
@@ -46,10 +49,7 @@ int run_generate(const Generate_command_options& o) {
   std::string comment = generate::command_line(options) + " --format " + o.format;
   if (o.invalid) {
     try {
-      const generate::Invalid_class fault = generate::parse_invalid_class(*o.invalid);
-      // A .poly facet or a .geo surface has no outside: a turned face is no fault there.
-      if (fault == generate::Invalid_class::flipped_face && o.format != "toml")
-        throw Usage_error("--invalid flipped-face: faces have no orientation in --format " + o.format + "; --format toml has");
+      const generate::Invalid_class fault = parse_fault(*o.invalid, o.format);
       device = generate::make_invalid(std::move(device), fault, options.seed);
       comment += " --invalid " + *o.invalid;
       if (o.format == "toml") comment += " (metree refuses it: " + generate::expected_code(fault) + ")";

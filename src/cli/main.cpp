@@ -218,6 +218,10 @@ void add_generate(CLI::App& app, Command_line& c) {
       ->capture_default_str()
       ->check(CLI::IsMember({"toml", "poly", "geo"}));
   c.shrink->add_option("-o,--output", s.output, "where to write the smallest failing device (default FILE.shrunk.FORMAT)");
+  c.shrink->add_option("--invalid", s.invalid,
+                       "give COMMAND each candidate with one fault of CLASS, as metree generate --invalid makes it (the result is the faulty device)");
+  c.shrink->add_option("--invalid-seed", s.invalid_seed, "the seed that chooses the faulty region: metree generate's --seed")
+      ->capture_default_str();
   c.shrink->add_flag("--quiet,-q", s.quiet, "no progress on the terminal");
 }
 

@@ -11,20 +11,32 @@
 #include "metree/generate.hpp"
 #include "metree/generate/polyhedra.hpp"
 #include "metree/geometry/device_reader.hpp"
+#include "usage_error.hpp"
 
 namespace metree::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// The file as `format`: all of it as TOML; the device alone as .poly or .geo, which hold no refinement,
-/// doping or contacts. \throws std::logic_error when the device cannot be written as .poly or .geo,
-/// which includes faces that do not conform: such a PLC would fail for another reason than the input's.
-std::string file_text(const generate::Device_file& file, const std::string& format, const std::string& comment) {
-  if (format == "toml") return generate::write_device_file_toml(file, comment);
-  generate::detail::require_conforming_faces(file.device);
-  return generate::write_device(file.device, format, comment);
-}
+/// What COMMAND is given: the file, or with --invalid the file with its fault.
+struct Candidate_writer {
+  std::string format;
+  std::string comment;
+  std::optional<generate::Invalid_class> fault;
+  std::uint64_t fault_seed = 0;
+
+  /// The file as `format`: all of it as TOML; the device alone as .poly or .geo, which hold no
+  /// refinement, doping or contacts. \throws std::logic_error when the device cannot be written as .poly
+  /// or .geo, which includes faces that do not conform (checked before a fault is put in): such a PLC
+  /// would fail for another reason than the input's.
+  std::string text(const generate::Device_file& file) const {
+    if (format != "toml") generate::detail::require_conforming_faces(file.device);
+    generate::Device_file written = file;
+    if (fault) written.device = generate::make_invalid(file.device, *fault, fault_seed);
+    if (format == "toml") return generate::write_device_file_toml(written, comment);
+    return generate::write_device(written.device, format, comment);
+  }
+};
 
 /// COMMAND with every {} replaced by `path` (or `path` appended when it has none), run by /bin/sh.
 bool command_fails(const std::string& command, const fs::path& path) {
@@ -86,9 +98,18 @@ int run_shrink(const Shrink_command_options& o) {
   const generate::Device_file file = read_input(o, output);
   // Candidates live beside the output with the format's extension, as COMMAND expects them.
   const fs::path candidate = output.parent_path() / (".shrink-" + std::to_string(::getpid()) + "." + o.format);
-  const std::string comment = "shrunk by metree shrink from " + input.filename().string();
+  Candidate_writer writer{o.format, "shrunk by metree shrink from " + input.filename().string(), std::nullopt, 0};
+  if (o.invalid) {
+    try {
+      writer.fault = parse_fault(*o.invalid, o.format);
+    } catch (const Input_error& e) {
+      throw Usage_error(std::string("--invalid: ") + e.what());
+    }
+    writer.fault_seed = parse_seed(o.invalid_seed, "--invalid-seed");
+    writer.comment += " --invalid " + *o.invalid + " --invalid-seed " + o.invalid_seed;
+  }
   try {
-    file_text(file, o.format, comment);
+    writer.text(file);
   } catch (const std::logic_error& e) {
     throw Input_error(o.file + ": cannot write the device as ." + o.format + " (" + e.what() +
                       "): its regions must be convex and meet in whole faces");
@@ -97,7 +118,7 @@ int run_shrink(const Shrink_command_options& o) {
   auto fails = [&](const generate::Device_file& f) {
     std::string text;
     try {
-      text = file_text(f, o.format, comment);
+      text = writer.text(f);
     } catch (const std::logic_error&) {
       return false;  // a candidate that the format cannot hold is no candidate
     }
@@ -112,7 +133,7 @@ int run_shrink(const Shrink_command_options& o) {
     generate::Shrink_counts counts;
     const generate::Device_file smallest = generate::shrink_device_file(file, fails, &counts);
     fs::remove(candidate);
-    io::write_file_atomically(output, file_text(smallest, o.format, comment));
+    io::write_file_atomically(output, writer.text(smallest));
     std::cout << "shrink: " << file.device.regions.size() << " regions -> " << smallest.device.regions.size() << ", "
               << entry_total(file) << " entries -> " << entry_total(smallest) << ", " << vertex_total(file.device) << " vertices -> "
               << vertex_total(smallest.device) << ", " << counts.coordinates_rounded << " coordinates rounded (" << runs

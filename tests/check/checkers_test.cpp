@@ -96,7 +96,22 @@ TEST(Checkers, HangingNodeIsNotConforming) {
   ASSERT_NE(hanging, report.violations.end());
   EXPECT_EQ(hanging->cells, std::vector<std::uint32_t>{0});
   EXPECT_NE(describe(mesh, *hanging).find("hanging point"), std::string::npos);
+  EXPECT_EQ(describe(mesh, *hanging).find("no cell uses"), std::string::npos);  // the small cubes use it
   EXPECT_FALSE(is_delaunay(mesh));  // (2,1,1) is inside the big cube's sphere as well
+}
+
+// A point that no cell uses, inside a cell (Gmsh 4.11 left such a node in a mesh, docs/generate.md): a
+// hanging point of that cell, named as unused.
+TEST(Checkers, UnusedPointInsideACellIsNamedAsUnused) {
+  Mesh mesh = testing::cube_as_six_tetrahedra();
+  const auto orphan = static_cast<std::uint32_t>(mesh.points.size());
+  mesh.points.push_back({make_rational(1, 2), make_rational(1, 4), make_rational(1, 8)});
+  const Conformity_report report = conformity_violations(mesh, {});
+  ASSERT_EQ(count(report, Conformity_problem::hanging_point), 1u);
+  const auto hanging = std::find_if(report.violations.begin(), report.violations.end(),
+                                    [](const auto& v) { return v.problem == Conformity_problem::hanging_point; });
+  EXPECT_EQ(hanging->point, orphan);
+  EXPECT_NE(describe(mesh, *hanging).find(", which no cell uses"), std::string::npos) << describe(mesh, *hanging);
 }
 
 TEST(Checkers, QuadrilateralAgainstTwoTrianglesIsPartlyCovered) {

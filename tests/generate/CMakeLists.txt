@@ -86,27 +86,62 @@ foreach(case IN ITEMS "tetgen|-pqA|" "gmsh|-3|" "tetgen|-pA|overlap" "gmsh|-3|no
                        FAIL_REGULAR_EXPRESSION "Traceback|failed \\(a metree bug\\)")
 endforeach()
 
+# metree's verdict on a kept finding of tests/data/foreign/: `metree ARGS` (a |-separated list) exits
+# with STATUS and prints something that matches OUTPUT.
+function(metree_foreign_verdict name args status output)
+  add_test(NAME generate.foreign.${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=${args}" -DEXPECT_STATUS=${status}
+                   "-DEXPECT_OUTPUT=${output}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
+  set_tests_properties(generate.foreign.${name} PROPERTIES LABELS generate)
+endfunction()
+
 # A finding of the campaign, shrunk and kept (tests/data/foreign/, docs/generate.md): TetGen 1.5 -pqAD2 on
 # seed 37 (4 regions), shrunk by metree shrink to 2 regions with integer coordinates (still_fails.sh). Three
 # of TetGen's tetrahedra hold vertices inside their circumspheres (relative size 0.16 and 0.22, far above
 # round-off); TetGen's own check (-CC) finds a non-Delaunay face too. metree's verdict is pinned, and
 # shrinking again gives the same device.
 set(finding ${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-pqAD2-seed37)
-add_test(NAME generate.foreign.tetgen_pqAD2_seed37
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=check|--tolerance|1e-9|${finding}/shrunk.1.ele" -DEXPECT_STATUS=1
-                 "-DEXPECT_OUTPUT=\n  delaunay: point inside circumsphere: 6\n    tetrahedron 1 \\(region 2\\): point inside circumsphere: point 0 \\(-1, -1, 3\\), relative size 0.162727"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
-set_tests_properties(generate.foreign.tetgen_pqAD2_seed37 PROPERTIES LABELS generate)
-# A finding of --invalid against TetGen 1.5.0 (docs/generate.md, "Invalid devices against TetGen"):
-# `tetgen -pA` aborts on this overlap ("terminate called after throwing an instance of 'int'", exit
-# 134); metree refuses it with a message and exit 3.
-add_test(NAME generate.foreign.tetgen_invalid_overlap_seed1
-         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli>
-                 "-DARGS=fit|${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-invalid-overlap-seed1/device.poly" -DEXPECT_STATUS=3
-                 "-DEXPECT_OUTPUT=device.poly:[0-9]+: error\\[E0712\\]: an enclosed part of the PLC has neither a region point"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
-set_tests_properties(generate.foreign.tetgen_invalid_overlap_seed1 PROPERTIES LABELS generate)
+metree_foreign_verdict(tetgen_pqAD2_seed37 "check|--tolerance|1e-9|${finding}/shrunk.1.ele" 1
+  "\n  delaunay: point inside circumsphere: 6\n    tetrahedron 1 \\(region 2\\): point inside circumsphere: point 0 \\(-1, -1, 3\\), relative size 0.162727")
+# Findings of --invalid against TetGen 1.5.0 (docs/generate.md, "Invalid devices against TetGen"):
+# `tetgen -pA` aborts on these ("terminate called after throwing an instance of 'int'", exit 134). Each is
+# seed 1 of its class, shrunk by `metree shrink --invalid CLASS --invalid-seed 1` with tetgen-aborts.sh;
+# metree refuses each shrunk file with a message and exit 3, and shrinking again gives the same file.
 find_program(METREE_TETGEN_FOR_SHRINK tetgen)
+foreach(case IN ITEMS "overlap|E0712|an enclosed part of the PLC has neither a region point|3 regions -> 1, 0 entries -> 0, 24 vertices -> 8, 2 coordinates rounded \\(5 runs"
+                      "non-planar|E0705|facet is not planar|3 regions -> 2, 0 entries -> 0, 24 vertices -> 16, 2 coordinates rounded \\(10 runs"
+                      "repeated-vertex|E0706|polygon repeats a corner|3 regions -> 2, 0 entries -> 0, 24 vertices -> 16, 2 coordinates rounded \\(10 runs")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 class)
+  list(GET fields 1 code)
+  list(GET fields 2 message)
+  list(GET fields 3 shrunk)
+  set(dir ${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-invalid-${class}-seed1)
+  metree_foreign_verdict(tetgen_invalid_${class}_seed1 "fit|${dir}/shrunk.poly" 3 "shrunk.poly:[0-9]+: error\\[${code}\\]: ${message}")
+  if(METREE_TETGEN_FOR_SHRINK)
+    add_test(NAME generate.foreign.tetgen_invalid_${class}_seed1_shrinks_again
+             COMMAND $<TARGET_FILE:metree_cli> shrink ${dir}/device.toml --invalid ${class} --invalid-seed 1 --format poly --quiet
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/invalid-${class}.shrunk.poly --until "${PROJECT_SOURCE_DIR}/tests/data/foreign/tetgen-aborts.sh {}")
+    set_tests_properties(generate.foreign.tetgen_invalid_${class}_seed1_shrinks_again PROPERTIES LABELS generate TIMEOUT 60
+                         PASS_REGULAR_EXPRESSION "shrink: ${shrunk} of the command\\); wrote")
+  endif()
+endforeach()
+# A finding of the campaign with 12 regions (docs/generate.md, "Campaign"): Gmsh 4.8.4 -3 -clmax 0.1 on seed 2
+# leaves a node that no element uses, inside a tetrahedron; shrunk by metree shrink to 2 regions
+# (still_fails.sh). meshio finds the same unused node. metree's verdict on Gmsh's mesh of the shrunk .geo
+# is pinned, and shrinking again gives the same device.
+set(orphan ${PROJECT_SOURCE_DIR}/tests/data/foreign/gmsh-orphan-node-seed2)
+metree_foreign_verdict(gmsh_orphan_node_seed2 "check|${orphan}/shrunk.msh" 1
+  "\n  conformity: hanging point: 1\n    hanging point: tetrahedron 5750 \\(r2\\), point 1999 \\([^)]*\\), which no cell uses\n")
+find_program(METREE_GMSH_FOR_SHRINK gmsh)
+if(METREE_GMSH_FOR_SHRINK)
+  add_test(NAME generate.foreign.gmsh_orphan_node_seed2_shrinks_again
+           COMMAND ${CMAKE_COMMAND} -E env METREE=$<TARGET_FILE:metree_cli>
+                   $<TARGET_FILE:metree_cli> shrink ${orphan}/device.toml --format geo --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/orphan.shrunk.geo
+                   --until "${orphan}/still_fails.sh {}")
+  set_tests_properties(generate.foreign.gmsh_orphan_node_seed2_shrinks_again PROPERTIES LABELS generate TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "shrink: 12 regions -> 2, 0 entries -> 0, 79 vertices -> 16, 1 coordinates rounded \\(29 runs of the command\\)")
+endif()
 if(METREE_TETGEN_FOR_SHRINK)
   add_test(NAME generate.foreign.tetgen_pqAD2_seed37_shrinks_again
            COMMAND ${CMAKE_COMMAND} -E env METREE=$<TARGET_FILE:metree_cli>
