@@ -225,10 +225,14 @@ struct Mesh_file_options {
   io::Msh_version msh_version = io::Msh_version::v4_1;
 };
 
-/// mesh.msh, mesh.vtu, points.csv, edges.csv, volumes.csv and summary.json, by name. Everything in them
-/// is the same from run to run but summary.json's "run" (seconds and peak memory).
+/// mesh.msh, mesh.vtu, points.csv, edges.csv, volumes.csv and summary.json, by name: byte-identical from
+/// run to run for the same input and options (no time or memory figure is in them; run_json has those).
 /// \pre the result has a mesh and box data (Mesh_options::smoothing and box_data).
 std::map<std::string, std::string> mesh_files(const Pipeline_result& result, const Mesh_file_options& options = {});
+
+/// What differs from run to run, as the JSON object `"run"` of `metree mesh --json`: seconds per stage
+/// (with `files_seconds` for making the files) and peak memory (docs/formats.md). Never written to a file.
+std::string run_json(const Pipeline_result& result, double files_seconds);
 
 // --- `metree check` on any mesh file --------------------------------------------------------------
 

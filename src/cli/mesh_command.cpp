@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 
 namespace metree::cli {
@@ -45,12 +47,16 @@ int run_mesh(const Pipeline_command_options& options, const Mesh_options& mesh_o
 
   const auto started = std::chrono::steady_clock::now();
   const auto files = pipeline::mesh_files(p, {mesh_options.msh_version});
+  const double files_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   io::write_directory_atomically(directory, files);
   if (pipeline_options.progress.done)
     std::cerr << "write: " << directory.string()
               << elapsed(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()) << "\n";
   if (options.json) {
-    std::cout << files.at("summary.json");
+    // summary.json and, on stdout only, what differs from run to run.
+    auto summary = nlohmann::ordered_json::parse(files.at("summary.json"));
+    summary["run"] = nlohmann::ordered_json::parse(pipeline::run_json(p, files_seconds));
+    std::cout << summary.dump(2) << "\n";
     return 0;
   }
   print_summary(p, mesh_options.tets_only, directory, files);

@@ -100,8 +100,7 @@ Json run_summary(const Stage_seconds& s, double files_seconds) {
 }
 
 /// summary.json: Table 1's counts, the checkers' verdicts, the input's SHA-256 and the files.
-std::string summary_text(const Pipeline_result& p, const Mesh_file_options& options, const std::map<std::string, std::string>& files,
-                         double files_seconds) {
+std::string summary_text(const Pipeline_result& p, const Mesh_file_options& options, const std::map<std::string, std::string>& files) {
   Json summary;
   summary["metree_version"] = version_string;
   summary["input"] = {{"file", p.input.file}, {"sha256", sha256_hex(p.input.bytes)}};
@@ -117,8 +116,7 @@ std::string summary_text(const Pipeline_result& p, const Mesh_file_options& opti
   for (const auto& [name, contents] : files) file_list.push_back(name);
   file_list.push_back("summary.json");
   summary["files"] = file_list;
-  // Everything above is the same from run to run; "run" is not (docs/formats.md, "summary.json").
-  summary["run"] = run_summary(p.seconds, files_seconds);
+  // Nothing here differs from run to run: the times and the memory are run_json's.
   return summary.dump(2) + "\n";
 }
 
@@ -127,7 +125,6 @@ std::string summary_text(const Pipeline_result& p, const Mesh_file_options& opti
 std::map<std::string, std::string> mesh_files(const Pipeline_result& result, const Mesh_file_options& options) {
   if (!result.meshed.mesh || !result.meshed.box_data)
     throw Internal_error("mesh_files needs a mesh and its box data (Mesh_options::smoothing and box_data)");
-  detail::Stopwatch clock;
   const Mesh& mesh = *result.meshed.mesh;
   const Box_data& box_data = *result.meshed.box_data;
   std::map<std::string, std::string> files;
@@ -136,9 +133,10 @@ std::map<std::string, std::string> mesh_files(const Pipeline_result& result, con
   files["points.csv"] = io::write_points_csv(mesh);
   files["edges.csv"] = io::write_edges_csv(mesh, box_data);
   files["volumes.csv"] = io::write_volumes_csv(mesh, box_data);
-  const double files_seconds = clock.lap();
-  files["summary.json"] = summary_text(result, options, files, files_seconds);
+  files["summary.json"] = summary_text(result, options, files);
   return files;
 }
+
+std::string run_json(const Pipeline_result& result, double files_seconds) { return run_summary(result.seconds, files_seconds).dump(2); }
 
 }  // namespace metree::pipeline

@@ -1,7 +1,7 @@
 # The tests of `metree mesh` (tests/cli/CMakeLists.txt), by MODE:
 #   run        runs METREE with ARGS (separated by |) and -o DIR into a fresh DIR (with EXISTING: over an
 #              earlier directory, which it replaces): exit 0 and exactly FILES, no temporary directory left
-#   identical  every file of DIR and OTHER is byte-identical, summary.json apart from its "run" key
+#   identical  every file of DIR and OTHER is byte-identical, summary.json included
 #   same_file  DIR/FILE and OTHER/FILE are byte-identical
 #   fails      METREE with ARGS -o DIR exits EXPECT_STATUS (output matching EXPECT_OUTPUT) and leaves no
 #              DIR behind, or - with EXISTING set - DIR exactly as it was; and no temporary directory
@@ -65,10 +65,6 @@ elseif(MODE STREQUAL "identical")
   foreach(name IN LISTS first)
     file(READ ${DIR}/${name} a)
     file(READ ${OTHER}/${name} b)
-    if(name STREQUAL "summary.json")
-      string(JSON a REMOVE "${a}" run)
-      string(JSON b REMOVE "${b}" run)
-    endif()
     if(NOT a STREQUAL b)
       fail("${DIR}/${name} and ${OTHER}/${name} differ")
     endif()

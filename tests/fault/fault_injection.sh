@@ -33,13 +33,9 @@ make_references() {
 }
 
 reset_output() { rm -rf out && cp -r old out; }
-# out/ holds the same files as $1; summary.json's "run" (seconds and memory of this run) may differ.
+# out/ holds the same files as $1, byte for byte (summary.json too: no time is written).
 same_as() {
-  diff -rq --exclude=summary.json "$1" out >/dev/null && [ -f out/summary.json ] &&
-    python3 -c 'import json, sys
-a, b = (json.load(open(f)) for f in sys.argv[1:])
-a.pop("run", None), b.pop("run", None)
-sys.exit(a != b)' "$1/summary.json" out/summary.json
+  diff -rq "$1" out >/dev/null && [ -f out/summary.json ]
 }
 temporaries() { find . -maxdepth 1 -name '.out.*' | sort; }
 

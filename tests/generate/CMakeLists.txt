@@ -126,6 +126,11 @@ foreach(case IN ITEMS "overlap|E0712|an enclosed part of the PLC has neither a r
                          PASS_REGULAR_EXPRESSION "shrink: ${shrunk} of the command\\); wrote")
   endif()
 endforeach()
+# Gmsh 4.8.4 -3 meshes overlapping volumes with exit status 0 (docs/generate.md, "Invalid devices against
+# TetGen and Gmsh"): seed 1 of --invalid overlap, shrunk by `metree shrink --invalid overlap --invalid-seed 1`
+# with gmsh-accepts.sh to one region and its moved copy. metree's verdict on Gmsh's mesh is pinned.
+metree_foreign_verdict(gmsh_invalid_overlap_seed1 "check|${PROJECT_SOURCE_DIR}/tests/data/foreign/gmsh-invalid-overlap-seed1/shrunk.msh" 1
+  "\n  conformity: hanging point: 115\n")
 # A finding of the campaign with 12 regions (docs/generate.md, "Campaign"): Gmsh 4.8.4 -3 -clmax 0.1 on seed 2
 # leaves a node that no element uses, inside a tetrahedron; shrunk by metree shrink to 2 regions
 # (still_fails.sh). meshio finds the same unused node. metree's verdict on Gmsh's mesh of the shrunk .geo

@@ -24,9 +24,6 @@ std::string contents(const std::filesystem::path& path) {
   return text.str();
 }
 
-/// summary.json up to its "run" key, the only part that differs from run to run (docs/formats.md).
-std::string without_run(const std::string& summary) { return summary.substr(0, summary.find("\n  \"run\": {")); }
-
 void expect_same_files(const std::string& device, const std::string& directory, const Pipeline_options& options) {
   const Pipeline_result result = run_pipeline(read_pipeline_input(example(device)), options);
   const auto files = mesh_files(result);
@@ -36,12 +33,8 @@ void expect_same_files(const std::string& device, const std::string& directory, 
     ++on_disk;
     const std::string name = entry.path().filename().string();
     ASSERT_TRUE(files.count(name)) << name << " was written by metree mesh, not by mesh_files";
-    if (name == "summary.json") {
-      ASSERT_NE(files.at(name).find("\n  \"run\": {"), std::string::npos);
-      EXPECT_EQ(without_run(files.at(name)), without_run(contents(entry.path()))) << name;
-    } else {
-      EXPECT_TRUE(files.at(name) == contents(entry.path())) << name << " differs from what metree mesh wrote";
-    }
+    // Every file, summary.json too: no time or memory figure is written (run_json has them).
+    EXPECT_TRUE(files.at(name) == contents(entry.path())) << name << " differs from what metree mesh wrote";
   }
   EXPECT_EQ(on_disk, files.size());
 }

@@ -71,12 +71,8 @@ def test_point_data_and_cells_are_the_cli_vtu(resistor, resistor_cli):
 
 def test_write_gives_the_cli_files(resistor, resistor_cli, tmp_path):
     resistor.write(tmp_path / "out")
-    for name in ["mesh.msh", "mesh.vtu", "points.csv", "edges.csv", "volumes.csv"]:
+    for name in ["mesh.msh", "mesh.vtu", "points.csv", "edges.csv", "volumes.csv", "summary.json"]:
         assert (tmp_path / "out" / name).read_bytes() == (resistor_cli / name).read_bytes(), name
-    ours = json.loads((tmp_path / "out" / "summary.json").read_text())
-    theirs = json.loads((resistor_cli / "summary.json").read_text())
-    del ours["run"], theirs["run"]
-    assert ours == theirs
 
 
 @pytest.mark.parametrize("regions, name, options", [
