@@ -3,12 +3,20 @@
 tool and switches (and fault class), with the counts of each outcome.
 
     scripts/fuzz_generator_summary.py valid|invalid [REPORT_DIR ...]   (default: build/fuzz-generator/*)
+    scripts/fuzz_generator_summary.py --write-docs [REPORT_DIR ...]
 
-`valid` tabulates the campaigns on valid devices, `invalid` those with --invalid CLASS."""
+`valid` tabulates the campaigns on valid devices, `invalid` those with --invalid CLASS; --write-docs puts
+both tables into docs/generate.md, between its campaign-valid and campaign-invalid markers."""
+import io
 import json
 import pathlib
 import statistics
+import subprocess
 import sys
+import tempfile
+from contextlib import redirect_stdout
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
 def load(directories):
@@ -50,12 +58,8 @@ def invalid_row(report):
     return "| " + " | ".join(cells) + " |"
 
 
-def main():
-    if len(sys.argv) < 2 or sys.argv[1] not in ("valid", "invalid"):
-        sys.exit(__doc__)
-    directories = sys.argv[2:] or sorted(str(p) for p in pathlib.Path("build/fuzz-generator").iterdir() if p.is_dir())
-    reports = load(directories)
-    if sys.argv[1] == "valid":
+def print_table(kind, reports):
+    if kind == "valid":
         print("| tool, switches | devices x regions | admissible | kept its promises, not admissible | promise broken | "
               "crashes, time-outs | other | points (median, largest) | tool seconds, all |")
         print("|---|---|---|---|---|---|---|---|---|")
@@ -67,6 +71,30 @@ def main():
         print("|---|---|---|---|---|---|---|---|---|")
         for r in sorted((r for r in reports if r.get("invalid")), key=lambda r: (r["invalid"], r["tool"])):
             print(invalid_row(r))
+
+
+def write_docs(reports):
+    for kind in ("valid", "invalid"):
+        text = io.StringIO()
+        with redirect_stdout(text):
+            print_table(kind, reports)
+        with tempfile.NamedTemporaryFile("w", suffix=".md") as table:
+            table.write(text.getvalue())
+            table.flush()
+            subprocess.run([sys.executable, str(ROOT / "scripts" / "replace_marked.py"), str(ROOT / "docs" / "generate.md"),
+                            f"campaign-{kind}", table.name], check=True)
+    print("fuzz_generator_summary: wrote the tables into docs/generate.md")
+
+
+def main():
+    if len(sys.argv) < 2 or sys.argv[1] not in ("valid", "invalid", "--write-docs"):
+        sys.exit(__doc__)
+    directories = sys.argv[2:] or sorted(str(p) for p in (ROOT / "build" / "fuzz-generator").iterdir() if p.is_dir())
+    reports = load(directories)
+    if sys.argv[1] == "--write-docs":
+        write_docs(reports)
+    else:
+        print_table(sys.argv[1], reports)
 
 
 if __name__ == "__main__":
