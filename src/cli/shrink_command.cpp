@@ -110,6 +110,8 @@ int run_shrink(const Shrink_command_options& o) {
   }
   try {
     writer.text(file);
+  } catch (const Internal_error&) {
+    throw;
   } catch (const std::logic_error& e) {
     throw Input_error(o.file + ": cannot write the device as ." + o.format + " (" + e.what() +
                       "): its regions must be convex and meet in whole faces");
@@ -119,6 +121,8 @@ int run_shrink(const Shrink_command_options& o) {
     std::string text;
     try {
       text = writer.text(f);
+    } catch (const Internal_error&) {
+      throw;
     } catch (const std::logic_error&) {
       return false;  // a candidate that the format cannot hold is no candidate
     }

@@ -63,9 +63,13 @@ bool is_accepted(const Device_file& file) {
     const geometry::Device device = geometry::read_device_toml(text, "candidate.toml");
     geometry::read_refinement_toml(text, "candidate.toml", device);
     return true;
+  } catch (const Internal_error&) {
+    throw;  // a bug, not a property of the candidate
   } catch (const Input_error&) {
     return false;
-  } catch (const std::logic_error&) {
+  } catch (const Limit_error&) {
+    return false;
+  } catch (const std::logic_error&) {  // the writer: size limits for some axes only
     return false;
   }
 }
@@ -214,17 +218,13 @@ class Shrinker {
 
   bool shrink_vertices(Device_file& file) {
     bool changed = false;
-    for (auto& region : file.device.regions)
-      for (std::size_t v = 0; v < vertex_count(region.shape);) {
-        const auto smaller = without_vertex(region.shape, v);
-        if (!smaller) {
-          ++v;
-          continue;
-        }
+    for (std::size_t r = 0; r < file.device.regions.size(); ++r)
+      for (std::size_t v = 0; v < vertex_count(file.device.regions[r].shape);) {
+        const auto smaller = without_vertex(file.device.regions[r].shape, v);
         Device_file candidate = file;
-        candidate.device.regions[static_cast<std::size_t>(&region - file.device.regions.data())].shape = *smaller;
-        if (fails(candidate)) {
-          region.shape = *smaller;
+        if (smaller) candidate.device.regions[r].shape = *smaller;
+        if (smaller && fails(candidate)) {
+          file = std::move(candidate);  // the next vertex now has index v
           ++counts_.vertices_removed;
           changed = true;
         } else {
