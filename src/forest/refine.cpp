@@ -12,16 +12,12 @@ using element::Axis_set;
 using element::smallest_closed_superset;
 using geometry::Size_limits;
 
-namespace {
-
-std::string describe(const Leaf_view& leaf) {
-  std::string s = std::string(to_string(leaf.node.element.type)) + " in region " + std::to_string(leaf.node.region) + " at [";
+std::string describe_leaf(const Leaf_view& leaf, std::string_view kind) {
+  std::string s = std::string(kind) + " in region " + std::to_string(leaf.node.region) + " at [";
   for (std::size_t k = 0; k < 3; ++k)
     s += (k ? "] x [" : "") + to_exact_string(leaf.min[k]) + ", " + to_exact_string(leaf.max[k]);
   return s + "]";
 }
-
-}  // namespace
 
 Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, Axis_set requested, const Size_limits& limits,
                         bool isotropic, bool& blocked) {
@@ -71,7 +67,7 @@ Refine_statistics refine_forest(Forest& forest, const Refinement_criteria& crite
       }
       for (int k = 0; k < 3; ++k)
         if (axes.contains(k) && node.level[static_cast<std::size_t>(k)] >= options.max_depth)
-          throw Limit_error("max_depth " + std::to_string(options.max_depth) + " reached: the " + describe(view) +
+          throw Limit_error("max_depth " + std::to_string(options.max_depth) + " reached: the " + describe_leaf(view, to_string(view.node.element.type)) +
                             " still asks for a split across " + axes.to_string() +
                             " (raise max_depth, or set a min_size that stops the refinement earlier)");
       const Node_index first = forest.refine(leaf, axes);

@@ -36,11 +36,6 @@ std::uint64_t lattice_corners(const std::array<int, 3>& halvings) {
   return product;
 }
 
-std::string describe_brick(const Leaf_view& leaf) {
-  std::string s = "brick macro-element in region " + std::to_string(leaf.node.region) + " at [";
-  for (std::size_t k = 0; k < 3; ++k) s += (k ? "] x [" : "") + to_exact_string(leaf.min[k]) + ", " + to_exact_string(leaf.max[k]);
-  return s + "]";
-}
 
 }  // namespace
 
@@ -60,13 +55,13 @@ void forecast_size_refinement(const Forest& forest, const Refinement_criteria& c
       halvings[k] = halvings_needed(view.extent[k], *global.max_size[k], global.min_size[k], room + 1);
       if (halvings[k] > room)
         throw Limit_error("max_depth " + std::to_string(options.max_depth) + " is too small for max_size " +
-                          to_exact_string(*global.max_size[k]) + " along " + std::string(1, "xyz"[k]) + ": the " + describe_brick(view) +
+                          to_exact_string(*global.max_size[k]) + " along " + std::string(1, "xyz"[k]) + ": the " + describe_leaf(view, "brick macro-element") +
                           " needs more than " + std::to_string(options.max_depth) +
                           " halvings (raise max_depth, or set a min_size that stops the refinement earlier)");
     }
     const std::uint64_t corners = lattice_corners(halvings);
     if (corners > options.max_points)
-      throw Limit_error("max_points " + std::to_string(options.max_points) + " is too small for max_size: the " + describe_brick(view) +
+      throw Limit_error("max_points " + std::to_string(options.max_points) + " is too small for max_size: the " + describe_leaf(view, "brick macro-element") +
                         " alone needs at least " + std::to_string(corners) + " points (raise max_points or coarsen max_size)");
   }
 }

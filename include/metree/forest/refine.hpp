@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <string_view>
 
 #include "metree/forest/criteria.hpp"
 
@@ -45,6 +47,9 @@ struct Refine_statistics {
 /// `blocked` is set when min_size prevented a requested split.
 element::Axis_set split_axes_for(const Forest_node& node, const Leaf_view& leaf, element::Axis_set requested, const geometry::Size_limits& limits,
                         bool isotropic, bool& blocked);
+
+/// "KIND in region R at [x0, x1] x [y0, y1] x [z0, z1]": a leaf in the messages of the limits.
+std::string describe_leaf(const Leaf_view& leaf, std::string_view kind);
 
 /// Refuses at once (Limit_error) what the global max_size alone would make refine_forest refuse later:
 /// on a brick macro-element, whose axes split independently, the halvings that max_size needs (with
