@@ -121,6 +121,10 @@ struct Shrink_counts {
   int coordinates_rounded = 0;   // distinct (axis, value) pairs of the regions' shapes replaced by rounder ones
 };
 
+/// The entries of a file other than its regions: contacts, refinement boxes, interfaces, fields and
+/// doping profiles (what step 2 of shrink_device_file drops).
+std::size_t entry_count(const Device_file& file);
+
 /// The smallest device file found on which `still_fails` holds, by four steps repeated until none
 /// changes anything (docs/generate.md, "Shrinking"):
 ///   1. regions, by delta debugging (Zeller's ddmin: drop halves, then quarters, ..., then single

@@ -55,14 +55,9 @@ std::size_t vertex_total(const geometry::Device& device) {
   return total;
 }
 
-std::size_t entry_total(const generate::Device_file& f) {
-  const auto& r = f.refinement.refinement;
-  return f.device.contacts.size() + r.boxes.size() + r.interfaces.size() + r.fields.size() + f.refinement.doping.size();
-}
-
 /// "3 regions, 2 entries, 40 vertices".
 std::string size_text(const generate::Device_file& f) {
-  return std::to_string(f.device.regions.size()) + " regions, " + std::to_string(entry_total(f)) + " entries, " +
+  return std::to_string(f.device.regions.size()) + " regions, " + std::to_string(generate::entry_count(f)) + " entries, " +
          std::to_string(vertex_total(f.device)) + " vertices";
 }
 
@@ -77,7 +72,7 @@ generate::Device_file read_input(const Shrink_command_options& o, const fs::path
   for (auto& field : file.refinement.refinement.fields)
     if (fs::path(field.csv_path).is_relative())
       field.csv_path = fs::relative(input_directory / field.csv_path, output_directory).string();
-  if (o.format != "toml" && (entry_total(file) > 0)) {
+  if (o.format != "toml" && (generate::entry_count(file) > 0)) {
     if (!o.quiet)
       std::cerr << "shrink: a ." << o.format << " holds no contacts, refinement or doping: they are left out\n";
     file.device.contacts.clear();
@@ -139,7 +134,7 @@ int run_shrink(const Shrink_command_options& o) {
     fs::remove(candidate);
     io::write_file_atomically(output, writer.text(smallest));
     std::cout << "shrink: " << file.device.regions.size() << " regions -> " << smallest.device.regions.size() << ", "
-              << entry_total(file) << " entries -> " << entry_total(smallest) << ", " << vertex_total(file.device) << " vertices -> "
+              << generate::entry_count(file) << " entries -> " << generate::entry_count(smallest) << ", " << vertex_total(file.device) << " vertices -> "
               << vertex_total(smallest.device) << ", " << counts.coordinates_rounded << " coordinates rounded (" << runs
               << " runs of the command); wrote " << output.string() << "\n";
   } catch (...) {

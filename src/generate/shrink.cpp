@@ -92,13 +92,6 @@ Device_file with_regions(const Device_file& file, const Subset& keep) {
   return d;
 }
 
-/// The entries of a file other than regions, in order: contacts, refinement boxes, interfaces, fields,
-/// doping profiles.
-std::size_t entry_count(const Device_file& f) {
-  const auto& r = f.refinement.refinement;
-  return f.device.contacts.size() + r.boxes.size() + r.interfaces.size() + r.fields.size() + f.refinement.doping.size();
-}
-
 template <class T>
 std::vector<T> kept(const std::vector<T>& items, const Subset& keep, std::size_t& first) {
   std::vector<T> result;
@@ -261,6 +254,11 @@ class Shrinker {
 };
 
 }  // namespace
+
+std::size_t entry_count(const Device_file& f) {
+  const auto& r = f.refinement.refinement;
+  return f.device.contacts.size() + r.boxes.size() + r.interfaces.size() + r.fields.size() + f.refinement.doping.size();
+}
 
 Device_file shrink_device_file(const Device_file& file, const std::function<bool(const Device_file&)>& still_fails, Shrink_counts* counts) {
   Shrink_counts local;
