@@ -262,11 +262,10 @@ class Reader : public detail::Toml_reader {
   bool has_region_key_ = false;
 };
 
-// toml++ 3.3.0's is_non_ascii_horizontal_whitespace reaches TOML_UNREACHABLE (__builtin_unreachable,
-// undefined behaviour) for many non-ASCII code points, e.g. U+00E9, whenever the parser asks whether
-// such a character is white space: outside strings and comments, and after the line-ending backslash
-// of a multi-line basic string (found by fuzz/geometry_fuzzer.cpp). TOML 1.0 allows non-ASCII text only
-// inside strings and comments, so these places are refused here, before toml++ sees the text.
+// TOML 1.0 allows non-ASCII text only inside strings and comments. toml++ 3.3.0 takes some non-ASCII
+// characters for white space (U+00A0, U+2000 to U+200B, U+3000, ...) and reports others in terms of
+// whatever it was parsing, so they are refused here, before toml++ sees the text, with one message.
+// (Whether toml++ can be asked about any code point safely is toml.hpp's business, not this scan's.)
 // Returns the 1-based line and column (in code points) of the first such character.
 std::optional<std::pair<int, int>> find_non_ascii_outside_strings(std::string_view text) {
   enum class State { normal, comment, basic, multi_basic, literal, multi_literal } state = State::normal;
@@ -309,9 +308,9 @@ std::optional<std::pair<int, int>> find_non_ascii_outside_strings(std::string_vi
         break;
       case State::multi_basic:
         if (byte == '\\') {
-          // A line-ending backslash: toml++ skips the white space and line breaks that follow and asks
-          // whether the next character is white space, so that one must be ASCII. Otherwise an escape,
-          // whose character must be ASCII too (every TOML escape is).
+          // A line-ending backslash: toml++ skips the white space and line breaks that follow, and with
+          // them non-ASCII characters that TOML does not count as white space, so the next character must
+          // be ASCII. Otherwise an escape, whose character must be ASCII too (every TOML escape is).
           std::size_t j = i + 1;
           while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n')) ++j;
           if (j < text.size() && static_cast<unsigned char>(text[j]) >= 0x80) return std::pair{line, column};

@@ -2,7 +2,7 @@
 // Reading values from a toml++ document exactly, with diagnostics that name file, line and column:
 // shared by the readers of the device file's sections (device_reader.cpp, refinement_reader.cpp).
 // Private to the geometry stage: toml++ is a header-only library used only in these files.
-#include <toml++/toml.h>
+#include "toml.hpp"  // toml++ with its undefined behaviour on bad input made safe
 
 #include <algorithm>
 #include <array>
@@ -17,7 +17,7 @@
 
 namespace metree::geometry::detail {
 
-/// Parses TOML text, refusing first what toml++ 3.3.0 cannot parse safely (device_reader.cpp says why).
+/// Parses TOML text, refusing first non-ASCII text outside strings and comments (device_reader.cpp says why).
 /// \throws Device_error (E0101) with line and column.
 toml::table parse_toml(std::string_view text, const std::string& file_name);
 

@@ -106,8 +106,8 @@ TEST(Reader, FloatsAreSlicedCorrectlyAfterAByteOrderMarkTabsAndCarriageReturns) 
   }
 }
 
-// toml++ 3.3.0 has undefined behaviour when it asks whether some non-ASCII characters are white space;
-// the reader refuses them where TOML does not allow them anyway, and keeps them in strings and comments.
+// TOML allows non-ASCII text only in strings and comments; the reader refuses it elsewhere before
+// toml++ (which would take U+00A0 for white space) sees it, and keeps it in strings and comments.
 TEST(Reader, NonAsciiOutsideStringsAndCommentsIsASyntaxError) {
   const std::string ok = "# lengths in \xC2\xB5m\nname = \"d\" # \xC3\xA9\n[[region]]\nname = 'r'\nmaterial = \"m\"\n"
                          "box = { min = [0, 0, 0], max = [1, 1, 1] }\n[[doping]]\nnote = \"\"\"\xC3\xA9\\\n  x \xC3\xA9 \\\" \xC3\xA9\"\"\"\n";
@@ -119,6 +119,23 @@ TEST(Reader, NonAsciiOutsideStringsAndCommentsIsASyntaxError) {
     ASSERT_EQ(ds.size(), 1u);
     EXPECT_EQ(ds[0].code, "E0101");
     EXPECT_GT(ds[0].location.column, 0);
+  }
+}
+
+// Texts on which toml++ 3.3.0 itself has undefined behaviour (src/geometry/toml.hpp): a non-ASCII
+// character where the parser scans ahead to the end of a value, which the reader's scan takes for the
+// inside of a literal string (found by fuzz/geometry_fuzzer.cpp), and a table header that does not start
+// with a key (an assertion in toml++). Each is a syntax error with a line and a column. Under the
+// sanitizers of the fuzz build (fuzz.geometry.replay on fuzz/corpus/geometry/toml-*) the unpatched toml++
+// stops at the first.
+TEST(Reader, TextsOnWhichTomlPlusPlusHadUndefinedBehaviourAreSyntaxErrors) {
+  for (const std::string& text : {std::string("name = \"d\"\na = 1'\xC3\xA9-true\xC3\xA9\t\n"),
+                                  std::string("''=1'\xC3\xA9-true\xC3\xA9\t"), std::string("[,]\n"),
+                                  std::string("name = \"d\"\n[ ,x]\n")}) {
+    const auto ds = refusal(text);
+    ASSERT_EQ(ds.size(), 1u);
+    EXPECT_EQ(ds[0].code, "E0101") << to_string(ds[0]);
+    EXPECT_GT(ds[0].location.line, 0);
   }
 }
 
