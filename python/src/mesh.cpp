@@ -102,6 +102,8 @@ class Meshed {
     out["smoothing_loops"] = p.meshed.smoothed.loops;
     out["points_before_smoothing"] = p.meshed.smoothed.points_before;
     out["added_points"] = p.meshed.smoothed.points_added;
+    out["inserted_points"] = p.meshed.smoothed.points_inserted;
+    out["smoothing_refinements"] = p.meshed.smoothed.refinements;
     out["tets_only"] = p.options.mesh.tets_only;
     out["isotropic"] = p.options.isotropic;
     out["balance"] = pipeline::to_string(p.options.mesh.balance);

@@ -42,6 +42,8 @@ Json counts_summary(const Pipeline_result& p) {
   counts["points_before_smoothing"] = smoothed.points_before;
   counts["added_points"] = smoothed.points_added;
   counts["added_points_percent"] = smoothed.added_percent();
+  counts["inserted_points"] = smoothed.points_inserted;  // Algorithm 3 inserted these (rules 1 and 3)
+  counts["smoothing_refinements"] = smoothed.refinements;  // and refined this many leaves (rules 2, 4, 5)
   return counts;
 }
 

@@ -39,3 +39,10 @@ add_test(NAME pipeline.docs_example COMMAND metree_pipeline_example ${PROJECT_SO
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(pipeline.docs_example PROPERTIES LABELS pipeline
   PASS_REGULAR_EXPRESSION "pyramid: [1-9][0-9]* points, [1-9][0-9]* cells, admissible, box volumes sum to 13/6")
+
+# bench/table1 (a benchmark) on much coarser devices, so that the script keeps working.
+find_program(METREE_TABLE1_PYTHON NAMES python3 REQUIRED)
+add_test(NAME pipeline.table1.coarse
+         COMMAND ${METREE_TABLE1_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/table1_coarse.py $<TARGET_FILE:metree_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table1-coarse.md)
+set_tests_properties(pipeline.table1.coarse PROPERTIES LABELS pipeline TIMEOUT 600)

@@ -34,6 +34,9 @@ def test_counts_are_the_cli_summary(resistor, resistor_cli):
         assert sum(int(np.count_nonzero(regions == r)) for regions in resistor.cell_regions.values()) == region["cells"]
     assert resistor.summary["leaves"] == counts["leaves"]
     assert resistor.summary["macro_elements"] == counts["macro_elements"]["total"]
+    for key in ("smoothing_loops", "points_before_smoothing", "added_points", "inserted_points", "smoothing_refinements"):
+        assert resistor.summary[key] == counts[key], key
+    assert counts["points"] == counts["points_before_smoothing"] + counts["added_points"]
     assert resistor.report.admissible and summary["check"]["admissible"]
 
 
