@@ -45,7 +45,9 @@ def mesh(metree, device, options, work, timeout):
     """Runs `metree mesh` once; returns its JSON summary with the child's CPU seconds and peak RSS, or the
     failure (exit status and last line of stderr)."""
     out = Path(work) / (device.stem + "-" + str(len(os.listdir(work))))
-    command = [metree, "mesh", str(device), "-o", str(out), "--quiet", "--json", "--threads", "1", *options]
+    # Table 1's meshes have at most 10^5 points; a run that passes 10^6 has diverged (docs/table1.md).
+    command = [metree, "mesh", str(device), "-o", str(out), "--quiet", "--json", "--threads", "1", "--max-points", "1000000",
+               *options]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     try:
