@@ -7,9 +7,9 @@
 #   fuzz/campaign.sh HOURS [--stages a,b,...] [--no-docs]
 #
 # HOURS x JOBS is the CPU time of the campaign, shared equally by the harnesses run (all 11 unless
-# --stages names some): each gets HOURS * JOBS / (their number) hours of its own CPU time. libFuzzer's
-# -max_total_time counts wall time, so a harness that other work slowed down is run again on its grown
-# corpus until it has had its CPU time: a campaign on a shared machine takes longer, never less fuzzing.
+# --stages names some): each gets HOURS * JOBS / (their number) hours of its own CPU time. Each harness is
+# one libFuzzer run that a watchdog stops when it has had its CPU time (fuzz_runs below): a campaign on a
+# shared machine takes longer, never less fuzzing.
 # A campaign can be run in parts (--stages), and killed: the harnesses already finished keep their
 # records. Needs build/fuzz (the `fuzz` preset, libFuzzer binaries) and, for coverage, build/coverage
 # (the `coverage` preset); both are configured and built here when missing. Findings are kept in the
@@ -65,22 +65,41 @@ build_trees() {
 
 files_in() { find "$1" -maxdepth 1 -type f ! -name '.*' | wc -l; }
 
-# Runs of the harness on the work corpus until they have used the CPU budget or one finds something.
-# Each run appends "wall user system status" to $dir/runs and keeps its log as fuzz.N.log.
+# One libFuzzer run of the harness on the work corpus, stopped with SIGINT by a watchdog once the fuzzer
+# has used its CPU budget (its own user and system time, from /proc/PID/stat). Not -max_total_time: that
+# counts wall time, so on a shared machine it gives less than the budget, and a rerun on the grown corpus
+# spends its time replaying the corpus (libFuzzer runs every input first) and may be cut off there. The
+# watchdog also stops a run that has had 4 x budget + 600 s of wall time (SIGTERM, then SIGKILL): only a
+# fuzzer that ignores SIGINT gets there; an input that hangs is the unit timeout's business. Writes
+# "wall user system status" to $dir/runs and the log to fuzz.0.log; status 0 when the watchdog stopped the
+# run (libFuzzer's exit code for an interrupted run is 72), 124 when the wall-time limit did.
 fuzz_runs() {
-  local stage=$1 dir=$2 used=0 run=0 status=0
-  while :; do
-    local remaining=$((cpu_seconds - used))
-    [ "$remaining" -ge 10 ] && [ "$run" -lt 20 ] || break
-    /usr/bin/time -f "%e %U %S" -o "$dir/time" timeout --kill-after=10 $((2 * remaining + 300)) \
-      "$fuzz_build/fuzz/${stage}_fuzzer" -max_total_time="$remaining" -max_len="${max_len[$stage]}" -timeout="$unit_timeout" \
-      -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" >"$dir/fuzz.$run.log" 2>&1
-    status=$?
-    echo "$(tail -n 1 "$dir/time") $status" >>"$dir/runs"
-    used=$(awk '{ s += $2 + $3 } END { printf "%d", s }' "$dir/runs")
-    run=$((run + 1))
-    [ "$status" -eq 0 ] || break
+  local stage=$1 dir=$2
+  /usr/bin/time -f "%e %U %S" -o "$dir/time" \
+    "$fuzz_build/fuzz/${stage}_fuzzer" -max_len="${max_len[$stage]}" -timeout="$unit_timeout" -rss_limit_mb=4096 \
+    -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" >"$dir/fuzz.0.log" 2>&1 &
+  local timer=$! fuzzer="" stopped=""
+  while [ -z "$fuzzer" ] && kill -0 "$timer" 2>/dev/null; do fuzzer=$(pgrep -P "$timer"); sleep 1; done
+  local ticks start=$SECONDS
+  ticks=$(getconf CLK_TCK)
+  while [ -n "$fuzzer" ] && kill -0 "$fuzzer" 2>/dev/null; do
+    local cpu
+    cpu=$(awk '{ print int(($14 + $15) / '"$ticks"') }' "/proc/$fuzzer/stat" 2>/dev/null) || break
+    if [ -z "$stopped" ] && [ "${cpu:-0}" -ge "$cpu_seconds" ]; then
+      kill -INT "$fuzzer" 2>/dev/null
+      stopped=budget
+    elif [ "$stopped" != wall ] && [ $((SECONDS - start)) -ge $((4 * cpu_seconds + 600)) ]; then
+      kill -TERM "$fuzzer" 2>/dev/null
+      (sleep 10 && kill -KILL "$fuzzer" 2>/dev/null) &
+      stopped=wall
+    fi
+    sleep 2
   done
+  wait "$timer"
+  local status=$?
+  if [ "$stopped" = budget ] && [ "$status" -eq 72 ]; then status=0; fi
+  if [ "$stopped" = wall ]; then status=124; fi
+  echo "$(tail -n 1 "$dir/time") $status" >"$dir/runs"
 }
 
 # One harness: fuzz a copy of the corpus, merge what adds coverage into the committed corpus, measure the
