@@ -68,7 +68,8 @@ def table(records_dir):
     records = [json.loads(p.read_text()) for p in sorted(records_dir.glob("*.json"))]
     records.sort(key=lambda r: HARNESS_ORDER.index(r["stage"]) if r["stage"] in HARNESS_ORDER else len(HARNESS_ORDER))
     print("The last campaign of each harness (`fuzz/campaigns/<stage>.json`). CPU s is the harness' own time, "
-          "from one or more libFuzzer runs on its growing corpus; exec/s is per CPU second.\n")
+          "from one libFuzzer run that a watchdog stops at the budget (campaigns before 25 December 2026: one or "
+          "more runs on the growing corpus, replays included); exec/s is per CPU second.\n")
     print("| harness | date | CPU s (budget) | runs | executions | exec/s | corpus before | corpus after | findings "
           "| slow units | stage .cpp linked | stage lines | stage branches |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
