@@ -36,7 +36,9 @@ foreach(stage IN LISTS metree_fuzz_stages)
   endif()
   add_test(NAME fuzz.${stage}.replay
            COMMAND ${stage}_fuzzer_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${stage})
-  set_tests_properties(fuzz.${stage}.replay PROPERTIES LABELS fuzz)
+  # The replays of the big corpora (tessellate, generate: one to two minutes) start first, so that ctest -j2
+  # does not end on one of them alone.
+  set_tests_properties(fuzz.${stage}.replay PROPERTIES LABELS fuzz COST 1000)
 
   if(METREE_BUILD_FUZZERS)
     add_executable(${stage}_fuzzer ${stage}_fuzzer.cpp)

@@ -55,7 +55,7 @@ TEST(DeviceFileToml, EveryGoodDeviceFileReadsBackTheSame) {
   const fs::path source = fs::path(__FILE__).parent_path().parent_path().parent_path();
   int files = 0, with_doping = 0;
   for (const fs::path& directory : {source / "examples", source / "tests" / "data" / "good"})
-    for (const auto& entry : fs::directory_iterator(directory)) {
+    for (const auto& entry : fs::recursive_directory_iterator(directory)) {  // examples/paper/ too
       if (entry.path().extension() != ".toml") continue;
       SCOPED_TRACE(entry.path().string());
       const Device_file original = read_file_text(geometry::read_text_file(entry.path().string()), entry.path().string());

@@ -106,7 +106,8 @@ TEST(MacroGrid, ABrickBesideAPrismTriangleIsCutAlongItsDiagonal) {
 TEST(MacroGrid, EveryExampleSatisfiesTheThreeProperties) {
   const fs::path examples = fs::path(__FILE__).parent_path().parent_path().parent_path() / "examples";
   int count = 0;
-  for (const auto& entry : fs::directory_iterator(examples)) {
+  for (const auto& entry : fs::recursive_directory_iterator(examples)) {  // examples/paper/ too
+    if (!entry.is_regular_file()) continue;
     SCOPED_TRACE(entry.path().string());
     const Device d = read_device_file(entry.path().string());
     const Macro_grid g = fit_device(d);
@@ -115,7 +116,7 @@ TEST(MacroGrid, EveryExampleSatisfiesTheThreeProperties) {
     EXPECT_EQ(testing::face_to_face_violation(g), std::nullopt);
     ++count;
   }
-  EXPECT_GE(count, 6);
+  EXPECT_GE(count, 11);
 }
 
 }  // namespace
