@@ -82,8 +82,8 @@ def row(name, s):
     cells = []
     for k, (mine, theirs) in enumerate(zip(ours, paper)):
         digits = 1 if k in (2, 3, 4) else 0
-        mine_text = mine if isinstance(mine, str) else number(mine if k not in (2, 3, 4) else float(mine), digits)
-        theirs_text = theirs if isinstance(theirs, str) else number(theirs if not isinstance(theirs, float) else theirs, 1)
+        mine_text = mine if isinstance(mine, str) else number(mine, digits)
+        theirs_text = theirs if isinstance(theirs, str) else number(theirs, 1)
         cells.append(f"{mine_text} ({theirs_text})")
     split = f"{number(inserted)} inserted, {number(refined)} refinements" if inserted is not None else ""
     return f"| {name} | {' | '.join(cells)} | {split} |", c["points"]
