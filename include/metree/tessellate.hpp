@@ -224,7 +224,8 @@ struct Smoothing_statistics {
 
 /// Algorithm 3: repeat { make the forest 1-irregular (balance_synchronous); for every leaf that is not
 /// splittable, insert an edge midpoint that makes it so, else refine it across one axis if that makes
-/// all its children splittable, else insert all its edge midpoints if that makes it so, else refine it
+/// all its children splittable, else insert the fewest (two or three) points that make it so together,
+/// else insert all its edge midpoints if that makes it so, else refine it
 /// across its longest edge that does not deepen its tree, else across its longest edge } until a pass
 /// changes nothing and no boundary leaf's sphere holds another leaf's point across the outside of the
 /// domain (such a leaf is refined across its longest edge; docs/tessellate.md). Each pass decides
@@ -232,6 +233,17 @@ struct Smoothing_statistics {
 /// the order of the leaves. \throws Limit_error naming max_loops, max_depth or max_points.
 Smoothing_statistics make_leaves_splittable(forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
                                             const Smoothing_options& options = {});
+
+/// The most points Algorithm 3 inserts together into one leaf to settle it (its rule 3), before it
+/// inserts all missing edge midpoints.
+inline constexpr std::size_t max_points_inserted_together = 3;
+
+/// Rule 3 of Algorithm 3 (smoothing.cpp) for a leaf with this element and key: of the missing edge
+/// midpoints and quadrilateral face centres that are lattice points, the fewest (two, then three) whose
+/// insertion together makes the leaf splittable; of such sets, those of least total squared edge length
+/// (a face centre counts with its face's diagonal), their union if that makes it splittable too. Else {}.
+std::vector<Leaf_position> fewest_settling_insertions(const element::Element& element, const Leaf_key& key,
+                                                      Tessellation_cache& cache);
 
 struct Tessellation_counts {
   std::array<std::size_t, 4> cells_by_type{};  // indexed by Cell_type

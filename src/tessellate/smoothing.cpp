@@ -9,15 +9,17 @@
 //      longest edges (a face centre counts with its face's diagonal);
 //   2. else the refinement across one axis (closed) whose children are all splittable at once, within the
 //      depth the tree had before smoothing ("refinement across the problematic direction"): it adds only
-//      the children's corners, where rule 3 would put a point on every edge and so into every neighbour;
-//   3. else, if inserting all its missing edge midpoints makes it splittable, insert them all
-//      (Figure 16 (c) inserts two); else the same with all missing face centres too;
-//   4. else refine it across its longest axes (all of equal longest physical extent) whose closed split
+//      the children's corners, where rule 4 would put a point on every edge and so into every neighbour;
+//   3. else the fewest candidates, two or three, whose insertion together makes it splittable (Figure 16
+//      (c) inserts two): of those sets, the ones of least total squared edge length, their union;
+//   4. else, if inserting all its missing edge midpoints makes it splittable, insert them all; else the
+//      same with all missing face centres too;
+//   5. else refine it across its longest axes (all of equal longest physical extent) whose closed split
 //      does not deepen its tree beyond the depth the tree had before smoothing;
-//   5. else across its longest axes within max_depth; else a Limit_error.
+//   6. else across its longest axes within max_depth; else a Limit_error.
 // When no leaf asks for anything, the leaves on the boundary of the domain are looked at against the
 // whole mesh (encroachment.hpp): one whose sphere reaches across the outside onto a point of another
-// leaf is refined as in rules 4 and 5, and the passes go on.
+// leaf is refined as in rules 5 and 6, and the passes go on.
 #include <algorithm>
 #include <optional>
 #include <set>
@@ -86,7 +88,52 @@ std::vector<Leaf_position> single_insertions(const Insertion_candidates& c, cons
   return singles;
 }
 
-// Rule 3: all candidate edge midpoints, if they make the leaf splittable; else all candidates, if they do.
+// Calls f(mask) for every mask of `size` bits among `bits`, from `from` on.
+template <class F>
+void for_each_subset(const std::vector<std::uint32_t>& bits, std::size_t size, std::size_t from, std::uint32_t mask,
+                     const F& f) {
+  if (size == 0) return f(mask);
+  for (std::size_t i = from; i + size <= bits.size(); ++i) for_each_subset(bits, size - 1, i + 1, mask | bits[i], f);
+}
+
+std::int64_t squared_edge_lengths(const Leaf_key& key, std::uint32_t mask) {
+  std::int64_t sum = 0;
+  for (Leaf_position p = 0; p < leaf_position_count; ++p)
+    if ((mask >> p & 1u) != 0) sum += squared_edge_length(key, p);
+  return sum;
+}
+
+}  // namespace
+
+std::vector<Leaf_position> fewest_settling_insertions(const Element& element, const Leaf_key& key,
+                                                      Tessellation_cache& cache) {
+  const auto c = insertion_candidates(element, key);
+  std::vector<std::uint32_t> bits;
+  for (const auto p : c.positions) bits.push_back(1u << p);
+  for (std::size_t size = 2; size <= max_points_inserted_together; ++size) {
+    std::int64_t least = -1;
+    std::uint32_t chosen = 0;
+    for_each_subset(bits, size, 0, 0, [&](std::uint32_t mask) {
+      const std::int64_t cost = squared_edge_lengths(key, mask);
+      if (least >= 0 && cost > least) return;
+      if (!cache.get(Leaf_key{key.half_extents, key.points | mask}).splittable()) return;
+      if (cost != least) chosen = 0;
+      least = cost;
+      chosen |= mask;
+    });
+    if (chosen == 0) continue;
+    if (!cache.get(Leaf_key{key.half_extents, key.points | chosen}).splittable()) return {};
+    std::vector<Leaf_position> out;
+    for (const auto p : c.positions)
+      if ((chosen >> p & 1u) != 0) out.push_back(p);
+    return out;
+  }
+  return {};
+}
+
+namespace {
+
+// Rule 4: all candidate edge midpoints, if they make the leaf splittable; else all candidates, if they do.
 std::vector<Leaf_position> full_insertions(const Insertion_candidates& c, const Leaf_key& key,
                                            Tessellation_cache& cache) {
   for (const std::uint32_t mask : {c.with_edge_midpoints, c.with_all})
@@ -120,7 +167,7 @@ bool fits_depth(const Forest_node& node, Axis_set axes, int limit) {
   return true;
 }
 
-// Rules 4 and 5: the axes to refine across (closed), or none when max_depth forbids every choice.
+// Rules 5 and 6: the axes to refine across (closed), or none when max_depth forbids every choice.
 Axis_set axes_to_refine(const Forest_node& node, const Leaf_key& key, int tree_depth, int max_depth, bool& deeper) {
   std::set<std::int64_t, std::greater<>> extents(key.half_extents.begin(), key.half_extents.end());
   for (const int limit : {tree_depth, max_depth}) {
@@ -138,7 +185,7 @@ Axis_set axes_to_refine(const Forest_node& node, const Leaf_key& key, int tree_d
   return {};
 }
 
-// Rules 4 and 5 as a decision: the axes, counted as deeper when past the tree's depth, or a Limit_error
+// Rules 5 and 6 as a decision: the axes, counted as deeper when past the tree's depth, or a Limit_error
 // saying why the leaf needed refining.
 Axis_set longest_axes(const Forest_node& node, const Leaf_key& key, int tree_depth, int max_depth,
                       Smoothing_statistics& stats, const std::string& why) {
@@ -221,7 +268,7 @@ struct Pass_decisions {
   std::vector<std::pair<Node_index, Axis_set>> refinements;
 };
 
-// Rules 1 to 5 for one leaf; true when the leaf asked for anything.
+// Rules 1 to 6 for one leaf; true when the leaf asked for anything.
 bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_edge_table& edges, Node_index leaf,
                  const Leaf_key& key, int tree_depth, const Smoothing_options& options, Tessellation_cache& cache,
                  Smoothing_statistics& stats, Pass_decisions& out) {
@@ -244,7 +291,8 @@ bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_ed
         ++stats.settling_refinements;
         return true;
       }
-      points = full_insertions(candidates, key, cache);
+      points = fewest_settling_insertions(node.element, key, cache);
+      if (points.empty()) points = full_insertions(candidates, key, cache);
     }
     for (const auto p : points) out.insertions.insert(*position_point(node.element.box, p));
     if (!points.empty()) return true;

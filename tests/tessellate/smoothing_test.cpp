@@ -1,6 +1,9 @@
 // Algorithm 3's rules on hand-made forests whose outcome can be worked out on paper (smoothing.cpp).
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <string>
+
 #include "metree/balance.hpp"
 #include "metree/check.hpp"
 #include "metree/tessellate.hpp"
@@ -26,6 +29,51 @@ Node_index leaf_with_corner(const Forest& forest, const Lattice_point& min) {
 // holds those midpoints at distance^2 16^2 + 512^2 (Theorem 4 fails: 16 < 25). No single midpoint mends
 // that, and refining B1 across z within the tree's depth gives two regular bricks (rule 2), where
 // inserting all its edge midpoints (rule 3) would have put points on the edges of every neighbour.
+std::uint32_t points_of(const std::string& picture) {  // '#' at position p = i + 3j + 9k: a point
+  std::uint32_t points = 0;
+  for (std::size_t p = 0; p < picture.size(); ++p)
+    if (picture[p] == '#') points |= 1u << p;
+  return points;
+}
+
+// A slab 2 x 80 x 20 (half-extents 1, 40, 10) from examples/paper/ecl.toml, where neighbours gave its face
+// x = 2 the midpoints of both z-edges but its face x = 0 neither: its Voronoi vertices leave it, and no
+// single point mends that. The two midpoints on the face x = 0 do (the slab is then an extrusion across
+// its thin axis); inserting all missing edge midpoints, the rule that follows, would put points on the
+// long y-edges too, shared with the neighbours in the slab's layer, and did so over and over until ECL
+// had 1.5 million points in 45 passes.
+TEST(Smoothing, TheFewestPointsThatSettleALeafAreInsertedTogether) {
+  const Element slab{Element_type::brick, 0, Lattice_box{{{0, 0, 0}}, {{4, 160, 40}}}};
+  const Leaf_key key{{1, 40, 10}, points_of("#.##.##.#..#.....#####.####")};
+  Tessellation_cache cache;
+  ASSERT_FALSE(cache.get(key).splittable());
+  const std::uint32_t candidates =
+      (edge_midpoint_positions(slab.type, 0) | face_centre_positions(slab.type, 0)) & ~key.points;
+  for (Leaf_position p = 0; p < leaf_position_count; ++p)
+    if ((candidates >> p & 1u) != 0) {
+      EXPECT_FALSE(cache.get(Leaf_key{key.half_extents, key.points | 1u << p}).splittable()) << "position " << p;
+    }
+
+  const auto inserted = fewest_settling_insertions(slab, key, cache);
+  EXPECT_EQ(inserted, (std::vector<Leaf_position>{9, 15}));  // (0, 0, 1) and (0, 2, 1)
+  std::uint32_t with = key.points;
+  for (const auto p : inserted) with |= 1u << p;
+  EXPECT_TRUE(cache.get(Leaf_key{key.half_extents, with}).splittable());
+  EXPECT_GT(std::popcount(edge_midpoint_positions(slab.type, 0) & ~key.points), 2);
+}
+
+// Of the sets that settle a leaf, the rule takes those of least total squared edge length: on this brick
+// 4 x 10 x 20 (in its key's units) two pairs do, the midpoints of its x-edges at y = 0 (squared lengths
+// 16 + 16) and those of its z-edges at y = 0 (400 + 400); the first pair is inserted.
+TEST(Smoothing, OfTheSettlingSetsThoseOnTheShortestEdgesAreInserted) {
+  const Element brick{Element_type::brick, 0, Lattice_box{{{0, 0, 0}}, {{8, 20, 40}}}};
+  const Leaf_key key{{2, 5, 10}, points_of("#.#...#.#......####.#...###")};
+  Tessellation_cache cache;
+  ASSERT_FALSE(cache.get(key).splittable());
+  ASSERT_TRUE(cache.get(Leaf_key{key.half_extents, key.points | 1u << 9 | 1u << 11}).splittable());
+  EXPECT_EQ(fewest_settling_insertions(brick, key, cache), (std::vector<Leaf_position>{1, 19}));
+}
+
 TEST(Smoothing, ALeafIsRefinedAcrossTheAxisThatSettlesIt) {
   const Lattice_frame frame({std::vector<Rational>{0, 32}, std::vector<Rational>{0, 1024}, std::vector<Rational>{0, 100}},
                             20);
