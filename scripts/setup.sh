@@ -16,6 +16,7 @@ packages=(
   python3-meshio gmsh tetgen                       # real clients of the io tests (tests/io)
   pybind11-dev python3-dev                         # the Python module (python/, docs/python.md)
   python3-numpy python3-pytest                     # its arrays and its tests (tests/python)
+  python3-matplotlib                               # docs/figures (scripts/figures.py, its test)
 )
 
 missing=()

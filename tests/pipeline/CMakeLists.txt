@@ -46,3 +46,11 @@ add_test(NAME pipeline.table1.coarse
          COMMAND ${METREE_TABLE1_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/table1_coarse.py $<TARGET_FILE:metree_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table1-coarse.md)
 set_tests_properties(pipeline.table1.coarse PROPERTIES LABELS pipeline TIMEOUT 600)
+
+# scripts/figures.py (docs/figures/) regenerates one small figure; Debian's python3 has meshio and matplotlib.
+find_program(METREE_FIGURES_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME pipeline.figures.mosfet
+         COMMAND ${METREE_FIGURES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.py $<TARGET_FILE:metree_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures)
+set_tests_properties(pipeline.figures.mosfet PROPERTIES LABELS pipeline TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "figures: .*mosfet.png, 1000 x 800, [0-9]+ bytes")
