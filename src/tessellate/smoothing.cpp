@@ -103,6 +103,43 @@ std::int64_t squared_edge_lengths(const Leaf_key& key, std::uint32_t mask) {
   return sum;
 }
 
+// For each hull polygon of the leaf that fails Theorem 4, the candidates in its plane. A set of
+// insertions with none of them leaves that plane's points, and so its Delaunay subdivision and the
+// point inside the polygon's sphere, as they are: it cannot settle the leaf. Coplanarity is tested on
+// the positions' offsets, an affine image of the leaf, exactly in integers.
+// Three positions of a polygon that span its plane (the first three may lie on one edge).
+std::array<std::array<int, 3>, 3> spanning_triple(const std::vector<Leaf_position>& polygon) {
+  const auto a = leaf_position_offsets(polygon[0]), b = leaf_position_offsets(polygon[1]);
+  for (std::size_t i = 2; i < polygon.size(); ++i) {
+    const auto c = leaf_position_offsets(polygon[i]);
+    const std::array<int, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    if (u[1] * w[2] != u[2] * w[1] || u[2] * w[0] != u[0] * w[2] || u[0] * w[1] != u[1] * w[0]) return {a, b, c};
+  }
+  return {a, b, b};  // not reached for a polygon; a degenerate triple makes every candidate coplanar
+}
+
+std::vector<std::uint32_t> candidates_in_failing_planes(const Leaf_tessellation& t, const std::vector<Leaf_position>& candidates) {
+  std::vector<std::uint32_t> planes;
+  for (const auto& v : t.violations) {
+    const auto p = spanning_triple(v.polygon);
+    std::uint32_t in_plane = 0;
+    for (const auto c : candidates) {
+      const auto q = leaf_position_offsets(c);
+      std::array<std::array<int, 3>, 3> d{};
+      for (std::size_t a = 0; a < 3; ++a) {
+        d[0][a] = p[1][a] - p[0][a];
+        d[1][a] = p[2][a] - p[0][a];
+        d[2][a] = q[a] - p[0][a];
+      }
+      const int det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                      d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+      if (det == 0) in_plane |= 1u << c;
+    }
+    planes.push_back(in_plane);
+  }
+  return planes;
+}
+
 }  // namespace
 
 std::vector<Leaf_position> fewest_settling_insertions(const Element& element, const Leaf_key& key,
@@ -110,17 +147,24 @@ std::vector<Leaf_position> fewest_settling_insertions(const Element& element, co
   const auto c = insertion_candidates(element, key);
   std::vector<std::uint32_t> bits;
   for (const auto p : c.positions) bits.push_back(1u << p);
+  const auto planes = candidates_in_failing_planes(cache.get(key), c.positions);
+  const auto may_settle = [&](std::uint32_t mask) {
+    return std::all_of(planes.begin(), planes.end(), [&](std::uint32_t in_plane) { return (mask & in_plane) != 0; });
+  };
   for (std::size_t size = 2; size <= max_points_inserted_together; ++size) {
+    // In order of cost, so that the search stops at the first cost that settles the leaf: most leaves
+    // are settled by the cheapest sets, and each set looked at may be a leaf template to compute.
+    std::vector<std::pair<std::int64_t, std::uint32_t>> sets;
+    for_each_subset(bits, size, 0, 0, [&](std::uint32_t mask) { sets.emplace_back(squared_edge_lengths(key, mask), mask); });
+    std::sort(sets.begin(), sets.end());
     std::int64_t least = -1;
     std::uint32_t chosen = 0;
-    for_each_subset(bits, size, 0, 0, [&](std::uint32_t mask) {
-      const std::int64_t cost = squared_edge_lengths(key, mask);
-      if (least >= 0 && cost > least) return;
-      if (!cache.get(Leaf_key{key.half_extents, key.points | mask}).splittable()) return;
-      if (cost != least) chosen = 0;
+    for (const auto& [cost, mask] : sets) {
+      if (least >= 0 && cost > least) break;
+      if (!may_settle(mask) || !cache.get(Leaf_key{key.half_extents, key.points | mask}).splittable()) continue;
       least = cost;
       chosen |= mask;
-    });
+    }
     if (chosen == 0) continue;
     if (!cache.get(Leaf_key{key.half_extents, key.points | chosen}).splittable()) return {};
     std::vector<Leaf_position> out;
