@@ -103,48 +103,44 @@ std::int64_t squared_edge_lengths(const Leaf_key& key, std::uint32_t mask) {
   return sum;
 }
 
-// For each hull polygon of the leaf that fails Theorem 4, the candidates in its plane. A set of
-// insertions with none of them leaves that plane's points, and so its Delaunay subdivision and the
-// point inside the polygon's sphere, as they are: it cannot settle the leaf. Coplanarity is tested on
-// the positions' offsets, an affine image of the leaf, exactly in integers.
-// Three positions of a polygon that span its plane (the first three may lie on one edge).
-std::array<std::array<int, 3>, 3> spanning_triple(const std::vector<Leaf_position>& polygon) {
+// A point of a polygon's plane and a normal of it, from three positions' offsets that span it (the first
+// three may lie on one edge). Offsets are an affine image of the leaf, so coplanarity is kept.
+struct Offset_plane {
+  std::array<int, 3> point, normal;
+  bool contains(const std::array<int, 3>& q) const {
+    return normal[0] * (q[0] - point[0]) + normal[1] * (q[1] - point[1]) + normal[2] * (q[2] - point[2]) == 0;
+  }
+};
+
+Offset_plane plane_of(const std::vector<Leaf_position>& polygon) {
   const auto a = leaf_position_offsets(polygon[0]), b = leaf_position_offsets(polygon[1]);
+  const std::array<int, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   for (std::size_t i = 2; i < polygon.size(); ++i) {
     const auto c = leaf_position_offsets(polygon[i]);
-    const std::array<int, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    if (u[1] * w[2] != u[2] * w[1] || u[2] * w[0] != u[0] * w[2] || u[0] * w[1] != u[1] * w[0]) return {a, b, c};
+    const std::array<int, 3> w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const std::array<int, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    if (n != std::array<int, 3>{}) return {a, n};
   }
-  return {a, b, b};  // not reached for a polygon; a degenerate triple makes every candidate coplanar
+  return {a, {}};  // not reached for a polygon; a zero normal makes every candidate coplanar
 }
 
+// For each hull polygon of the leaf that fails Theorem 4, the candidates in its plane. A set of
+// insertions with none of them leaves that plane's points, and so its Delaunay subdivision and the
+// point inside the polygon's sphere, as they are: it cannot settle the leaf.
 std::vector<std::uint32_t> candidates_in_failing_planes(const Leaf_tessellation& t, const std::vector<Leaf_position>& candidates) {
   std::vector<std::uint32_t> planes;
   for (const auto& v : t.violations) {
-    const auto p = spanning_triple(v.polygon);
+    const Offset_plane plane = plane_of(v.polygon);
     std::uint32_t in_plane = 0;
-    for (const auto c : candidates) {
-      const auto q = leaf_position_offsets(c);
-      std::array<std::array<int, 3>, 3> d{};
-      for (std::size_t a = 0; a < 3; ++a) {
-        d[0][a] = p[1][a] - p[0][a];
-        d[1][a] = p[2][a] - p[0][a];
-        d[2][a] = q[a] - p[0][a];
-      }
-      const int det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
-                      d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
-      if (det == 0) in_plane |= 1u << c;
-    }
+    for (const auto c : candidates)
+      if (plane.contains(leaf_position_offsets(c))) in_plane |= 1u << c;
     planes.push_back(in_plane);
   }
   return planes;
 }
 
-}  // namespace
-
-std::vector<Leaf_position> fewest_settling_insertions(const Element& element, const Leaf_key& key,
-                                                      Tessellation_cache& cache) {
-  const auto c = insertion_candidates(element, key);
+// Rule 3 on the leaf's candidates (fewest_settling_insertions).
+std::vector<Leaf_position> fewest_insertions(const Insertion_candidates& c, const Leaf_key& key, Tessellation_cache& cache) {
   std::vector<std::uint32_t> bits;
   for (const auto p : c.positions) bits.push_back(1u << p);
   const auto planes = candidates_in_failing_planes(cache.get(key), c.positions);
@@ -173,6 +169,13 @@ std::vector<Leaf_position> fewest_settling_insertions(const Element& element, co
     return out;
   }
   return {};
+}
+
+}  // namespace
+
+std::vector<Leaf_position> fewest_settling_insertions(const Element& element, const Leaf_key& key,
+                                                      Tessellation_cache& cache) {
+  return fewest_insertions(insertion_candidates(element, key), key, cache);
 }
 
 namespace {
@@ -335,7 +338,7 @@ bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_ed
         ++stats.settling_refinements;
         return true;
       }
-      points = fewest_settling_insertions(node.element, key, cache);
+      points = fewest_insertions(candidates, key, cache);
       if (points.empty()) points = full_insertions(candidates, key, cache);
     }
     for (const auto p : points) out.insertions.insert(*position_point(node.element.box, p));
