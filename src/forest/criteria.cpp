@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <map>
+#include <unordered_set>
 
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/parallel.hpp"
 #include "metree/kernel/vector.hpp"
 
 namespace metree::forest {
@@ -64,9 +66,24 @@ bool box_meets_polygon(const Rational_point& lo, const Rational_point& hi, const
   return true;
 }
 
+// The separating axis test's first three axes (the box's own) on the polygon's bounding box: most
+// interface faces are far from most leaves, and this decides those without arithmetic.
+bool boxes_meet(const Rational_point& lo, const Rational_point& hi, const Rational_point& other_lo,
+                const Rational_point& other_hi) {
+  for (std::size_t k = 0; k < 3; ++k)
+    if (hi[k] < other_lo[k] || other_hi[k] < lo[k]) return false;
+  return true;
+}
+
 Interface_face interface_face(const Lattice_frame& frame, const std::vector<Lattice_point>& vertices) {
   Interface_face face;
   for (const auto& v : vertices) face.vertices.push_back(physical_point(frame, v));
+  face.lo = face.hi = face.vertices.front();
+  for (const auto& v : face.vertices)
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (v[k] < face.lo[k]) face.lo[k] = v[k];
+      if (face.hi[k] < v[k]) face.hi[k] = v[k];
+    }
   const auto normal = polygon_normal(face.vertices);
   for (int k = 0; k < 3; ++k)
     if (sgn(normal[static_cast<std::size_t>(k)]) != 0) face.normal_axes = face.normal_axes | Axis_set::of(k);
@@ -187,23 +204,52 @@ void for_each_axis_edge(const std::vector<Lattice_point>& vertices, F&& f) {
     }
 }
 
-Axis_set Refinement_criteria::doping_request(const Forest_node& node, Criteria_cache& cache) const {
+void Refinement_criteria::add_doping_enclosures(const Forest& forest, const std::vector<Node_index>& leaves,
+                                                Criteria_cache& cache, unsigned threads) const {
+  if (!input_.max_asinh_difference || doping_.empty()) return;
+  struct Missing {
+    std::uint32_t doping_class, region;
+    Lattice_point point;
+  };
+  std::vector<Missing> missing;
+  std::vector<std::unordered_set<Lattice_point, Lattice_point_hash>> listed;
+  for (const Node_index leaf : leaves) {
+    const Forest_node& node = forest.node(leaf);
+    const std::uint32_t doping_class = doping_.doping_class(node.region);
+    if (doping_class == 0) continue;
+    if (cache.asinh_by_class.size() <= doping_class) cache.asinh_by_class.resize(doping_class + 1);
+    if (listed.size() <= doping_class) listed.resize(doping_class + 1);
+    for (const Lattice_point& p : vertices(node.element))
+      if (!cache.asinh_by_class[doping_class].contains(p) && listed[doping_class].insert(p).second)
+        missing.push_back({doping_class, node.region, p});
+  }
+  // The regions of one doping class have the same profiles, so any of them gives the enclosure.
+  std::vector<Enclosure> values(missing.size());
+  parallel::parallel_chunks<char>(missing.size(), threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      values[i] = doping_.asinh_enclosure(physical_point(frame_, missing[i].point), missing[i].region);
+    return char{};
+  });
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    cache.asinh_by_class[missing[i].doping_class].emplace(missing[i].point, values[i]);
+}
+
+Axis_set Refinement_criteria::doping_request(const Forest_node& node, const Criteria_cache& cache, std::size_t& ties) const {
   if (!input_.max_asinh_difference || doping_.empty()) return {};
   const std::uint32_t doping_class = doping_.doping_class(node.region);
   if (doping_class == 0) return {};
-  if (cache.asinh_by_class.size() <= doping_class) cache.asinh_by_class.resize(doping_class + 1);
-  auto& values = cache.asinh_by_class[doping_class];
-  const auto enclosure = [&](const Lattice_point& p) {
-    const auto it = values.find(p);
-    if (it != values.end()) return it->second;
-    return values.emplace(p, doping_.asinh_enclosure(physical_point(frame_, p), node.region)).first->second;
-  };
+  const auto& values = cache.asinh_by_class.at(doping_class);
   Axis_set axes;
   for_each_axis_edge(vertices(node.element), [&](const Lattice_point& a, const Lattice_point& b, int k) {
     if (axes.contains(k)) return;
-    const Enclosure ea = enclosure(a), eb = enclosure(b);
+    const Enclosure ea = values.at(a), eb = values.at(b);
+    // The points' physical coordinates (rationals) only when the enclosures do not decide.
+    if (const auto decided = Doping_field::asinh_difference_decided(ea, eb, *input_.max_asinh_difference)) {
+      if (*decided) axes = axes | Axis_set::of(k);
+      return;
+    }
     if (doping_.asinh_difference_exceeds(physical_point(frame_, a), physical_point(frame_, b), node.region, ea, eb,
-                                         *input_.max_asinh_difference, &cache.doping_ties))
+                                         *input_.max_asinh_difference, &ties))
       axes = axes | Axis_set::of(k);
   });
   return axes;
@@ -222,7 +268,7 @@ Axis_set Refinement_criteria::interface_request(const Leaf_view& leaf) const {
     for (const auto& face : interface_faces_[i]) {
       const Axis_set normal_wanted(face.normal_axes.bits() & wanted.bits());
       if (normal_wanted.is_empty() || axes.includes(normal_wanted)) continue;
-      if (box_meets_polygon(lo, hi, face.vertices)) axes = axes | normal_wanted;
+      if (boxes_meet(lo, hi, face.lo, face.hi) && box_meets_polygon(lo, hi, face.vertices)) axes = axes | normal_wanted;
     }
   }
   return axes;
@@ -248,16 +294,46 @@ Axis_set Refinement_criteria::field_request(const Forest_node& node, Criteria_ca
   return axes;
 }
 
-Axis_request Refinement_criteria::requested(const Forest& forest, Node_index leaf, Criteria_cache& cache) const {
-  const Forest_node& node = forest.node(leaf);
+Axis_request Refinement_criteria::built_in_request(const Forest_node& node, const Criteria_cache& cache,
+                                                  std::size_t& ties) const {
   const Leaf_view v = view(node);
   Axis_request r;
   r.size = size_request(v);
-  r.doping = doping_request(node, cache);
+  r.doping = doping_request(node, cache, ties);
   r.interface = interface_request(v);
-  r.field = field_request(node, cache);
-  for (const auto& indicator : indicators_) r.custom = r.custom | indicator(v);
   return r;
+}
+
+Axis_request Refinement_criteria::requested(const Forest& forest, Node_index leaf, Criteria_cache& cache) const {
+  return requested(forest, std::vector<Node_index>{leaf}, cache, 1).front();
+}
+
+std::vector<Axis_request> Refinement_criteria::requested(const Forest& forest, const std::vector<Node_index>& leaves,
+                                                         Criteria_cache& cache, unsigned threads) const {
+  add_doping_enclosures(forest, leaves, cache, threads);
+  struct Chunk {
+    std::vector<Axis_request> requests;
+    std::size_t ties = 0;
+  };
+  const auto chunks = parallel::parallel_chunks<Chunk>(leaves.size(), threads, [&](std::size_t begin, std::size_t end) {
+    Chunk c;
+    for (std::size_t i = begin; i < end; ++i) c.requests.push_back(built_in_request(forest.node(leaves[i]), cache, c.ties));
+    return c;
+  });
+  std::vector<Axis_request> requests;
+  requests.reserve(leaves.size());
+  for (const auto& c : chunks) {
+    requests.insert(requests.end(), c.requests.begin(), c.requests.end());
+    cache.doping_ties += c.ties;
+  }
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const Forest_node& node = forest.node(leaves[i]);
+    requests[i].field = field_request(node, cache);
+    if (indicators_.empty()) continue;
+    const Leaf_view v = view(node);
+    for (const auto& indicator : indicators_) requests[i].custom = requests[i].custom | indicator(v);
+  }
+  return requests;
 }
 
 }  // namespace metree::forest

@@ -229,8 +229,7 @@ Enclosure Doping_field::asinh_enclosure(const Rational_point& p, std::uint32_t r
   return to_doubles(a);
 }
 
-bool Doping_field::asinh_difference_exceeds(const Rational_point& p, const Rational_point& q, std::uint32_t region,
-                                            Enclosure ap, Enclosure aq, const Rational& limit, std::size_t* ties) const {
+std::optional<bool> Doping_field::asinh_difference_decided(Enclosure ap, Enclosure aq, const Rational& limit) {
   {
     // In doubles first: a difference rounded to nearest is within half an ulp, so one ulp outwards
     // bounds it (the enclosures are finite: asinh of a finite doping is below 2^10 in magnitude);
@@ -248,8 +247,13 @@ bool Doping_field::asinh_difference_exceeds(const Rational_point& p, const Ratio
     mpfr_set_d(a.hi.get(), ap.hi, MPFR_RNDU);
     mpfr_set_d(b.lo.get(), aq.lo, MPFR_RNDD);
     mpfr_set_d(b.hi.get(), aq.hi, MPFR_RNDU);
-    if (const auto answer = decide(a, b, limit, 64)) return *answer;
+    return decide(a, b, limit, 64);
   }
+}
+
+bool Doping_field::asinh_difference_exceeds(const Rational_point& p, const Rational_point& q, std::uint32_t region,
+                                            Enclosure ap, Enclosure aq, const Rational& limit, std::size_t* ties) const {
+  if (const auto answer = asinh_difference_decided(ap, aq, limit)) return *answer;
   const auto& profiles = profiles_of(region);
   for (const int bits : {256, 1024, 4096}) {
     Interval a(bits), b(bits);

@@ -53,9 +53,12 @@ Refine_statistics refine_forest(Forest& forest, const Refinement_criteria& crite
   while (!generation.empty()) {
     ++statistics.rounds;
     next.clear();
-    for (const Node_index leaf : generation) {
+    // A leaf's request depends on the leaf alone, so the splits of this generation change no other's.
+    const std::vector<Axis_request> requests = criteria.requested(forest, generation, cache, options.threads);
+    for (std::size_t i = 0; i < generation.size(); ++i) {
+      const Node_index leaf = generation[i];
+      const Axis_request& request = requests[i];
       ++statistics.leaf_checks;
-      const Axis_request request = criteria.requested(forest, leaf, cache);
       if (request.all().is_empty()) continue;
       const Forest_node node = forest.node(leaf);  // a copy: refine reallocates the nodes
       const Leaf_view view = criteria.view(node);

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "detail.hpp"
+#include "metree/kernel/parallel.hpp"
 
 namespace metree::pipeline::detail {
 namespace {
@@ -11,15 +12,19 @@ namespace {
 /// The net doping at each point: in the lowest-numbered region with a doping profile among the regions
 /// of the cells at the point (an interface point between silicon and oxide takes silicon's), 0 where
 /// no such region touches the point.
-std::vector<double> net_doping_at_points(const Mesh& mesh, const forest::Doping_field& doping) {
+std::vector<double> net_doping_at_points(const Mesh& mesh, const forest::Doping_field& doping, unsigned threads) {
   constexpr std::uint32_t none = ~std::uint32_t{0};
   std::vector<std::uint32_t> region(mesh.points.size(), none);
   for (const Cell& cell : mesh.cells)
     if (doping.doping_class(cell.region) != 0)
       for (const std::uint32_t v : cell.vertices) region[v] = std::min(region[v], cell.region);
+  // Each point's value is a function of the point alone, so the chunks may run in any order.
   std::vector<double> values(mesh.points.size(), 0.0);
-  for (std::size_t i = 0; i < mesh.points.size(); ++i)
-    if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
+  parallel::parallel_chunks<char>(mesh.points.size(), threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
+    return char{};
+  });
   return values;
 }
 
@@ -41,7 +46,7 @@ std::vector<Point_field> point_fields(const Pipeline_result& result) {
   const auto& refinement = result.input.refinement;
   if (!refinement.doping.empty()) {
     const forest::Doping_field doping(refinement.doping, refinement.refinement.intrinsic_density, result.region_names);
-    fields.push_back({"net_doping", net_doping_at_points(mesh, doping)});
+    fields.push_back({"net_doping", net_doping_at_points(mesh, doping, result.options.mesh.threads)});
   }
   return fields;
 }

@@ -62,6 +62,7 @@ forest::Forest refine(const Pipeline_input& input, const geometry::Macro_grid& g
   refine_options.isotropic = options.isotropic;
   refine_options.max_depth = limits.max_depth;
   refine_options.max_points = limits.max_points;
+  refine_options.threads = options.mesh.threads;
   if (options.progress.update)
     refine_options.progress = [&](const forest::Refine_statistics& s) {
       options.progress.update("refine: round " + std::to_string(s.rounds) + ", " + count(s.splits, "splits") + ", " +

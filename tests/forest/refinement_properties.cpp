@@ -269,6 +269,29 @@ RC_GTEST_PROP(Refinement, DopingAlongOneAxisSplitsOnlyAcrossItAndMeetsTheLimit, 
   RC_TAG(splits > 0 ? "refined" : "not refined");
 }
 
+// REF-THREADS: the criteria of a generation run in parallel (doping enclosures first, then the
+// leaves); the forest and every count are those of one thread, with doping, size limits and an
+// indicator (which runs on the calling thread).
+RC_GTEST_PROP(Refinement, TheForestDoesNotDependOnTheThreadCount, ()) {
+  const auto c = *refinement_case();
+  auto input = *size_input();
+  auto profile = *doping_profile_gen();
+  input.max_asinh_difference = make_rational(*rc::gen::inRange(1, 9), 2);
+  for (std::size_t k = 0; k < 3; ++k) input.limits.min_size[k] = make_rational(1, 16);
+  Refinement_criteria criteria(c.device, c.grid, input, Doping_field({profile}, input.intrinsic_density, {"r0", "r1"}), {});
+  if (*rc::gen::arbitrary<bool>())  // split across x what lies left of x = 1/2
+    criteria.add_indicator([](const Leaf_view& v) { return v.max[0] <= Rational(1, 2) ? Axis_set::of(0) : Axis_set{}; });
+  Forest one = forest_of(c), several = forest_of(c);
+  const auto a = refine_forest(one, criteria, {false, test_max_depth, 1'000'000, {}, 1});
+  const auto b = refine_forest(several, criteria, {false, test_max_depth, 1'000'000, {}, *rc::gen::inRange(2u, 5u)});
+  RC_ASSERT(sorted_leaves(one) == sorted_leaves(several));
+  RC_ASSERT(one.point_count() == several.point_count());
+  RC_ASSERT(a.splits == b.splits && a.leaf_checks == b.leaf_checks && a.by_doping == b.by_doping &&
+            a.by_size == b.by_size && a.by_custom == b.by_custom && a.doping_ties == b.doping_ties &&
+            a.blocked_by_min_size == b.blocked_by_min_size);
+  RC_TAG(a.by_doping > 0 ? "doping split" : "no doping split");
+}
+
 }  // namespace
 }  // namespace metree::testing
 

@@ -48,6 +48,7 @@ struct Criteria_cache {
 /// An interface face of the macro-grid: a face shared by macro-elements of two regions.
 struct Interface_face {
   std::vector<Rational_point> vertices;  // physical, in order around the face
+  Rational_point lo, hi;                 // its bounding box
   element::Axis_set normal_axes;                  // the axes in which its normal has a non-zero component
 };
 
@@ -70,6 +71,13 @@ class Refinement_criteria {
 
   /// The axes the criteria ask for (before closure and min_size).
   Axis_request requested(const Forest& forest, Node_index leaf, Criteria_cache& cache) const;
+  /// requested() for each of `leaves`, in order, on `threads` threads (0: one per core). The doping
+  /// enclosures `cache` lacks are computed first, in parallel; then the size, doping and interface
+  /// criteria of the leaves run in parallel, reading the cache; the sampled fields and the indicators
+  /// (a caller's code, which need not be thread-safe) run on this thread. The same result for every
+  /// thread count.
+  std::vector<Axis_request> requested(const Forest& forest, const std::vector<Node_index>& leaves,
+                                      Criteria_cache& cache, unsigned threads) const;
 
   /// The limits that apply to a leaf: the global ones and those of every [[refinement.box]] it
   /// overlaps in a volume (and whose region it is in); per axis the smallest max_size and the
@@ -78,7 +86,13 @@ class Refinement_criteria {
 
  private:
   element::Axis_set size_request(const Leaf_view& leaf) const;
-  element::Axis_set doping_request(const Forest_node& node, Criteria_cache& cache) const;
+  /// The doping criterion on enclosures already in `cache` (add_doping_enclosures); counts ties in `ties`.
+  element::Axis_set doping_request(const Forest_node& node, const Criteria_cache& cache, std::size_t& ties) const;
+  /// The size, doping and interface criteria: they only read `cache`, so leaves may run in parallel.
+  Axis_request built_in_request(const Forest_node& node, const Criteria_cache& cache, std::size_t& ties) const;
+  /// The corners of `leaves` whose doping enclosure `cache` lacks, computed on `threads` threads.
+  void add_doping_enclosures(const Forest& forest, const std::vector<Node_index>& leaves, Criteria_cache& cache,
+                             unsigned threads) const;
   element::Axis_set interface_request(const Leaf_view& leaf) const;
   element::Axis_set field_request(const Forest_node& node, Criteria_cache& cache) const;
 

@@ -12,6 +12,7 @@
 // Results are therefore identical on every platform, unlike libm's exp.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ class Doping_field {
   /// An enclosure of A(p) = asinh(N(p) / (2 n_i)) computed with `bits` bits.
   Enclosure asinh_enclosure(const Rational_point& p, std::uint32_t region, int bits = 64) const;
 
+  /// Whether |A(p) - A(q)| > limit (limit > 0), decided from the two enclosures alone (in doubles, then
+  /// at 64 bits), or nothing when they do not decide: the usual case needs neither point.
+  static std::optional<bool> asinh_difference_decided(Enclosure ap, Enclosure aq, const Rational& limit);
   /// Whether |A(p) - A(q)| > limit (limit > 0) in region `region`, certainly; `ap` and `aq` are
   /// asinh_enclosure(p) and asinh_enclosure(q) (callers cache them). Refines the precision when they
   /// do not decide. Adds 1 to `*ties` when even 4096 bits do not decide (the answer is then false).

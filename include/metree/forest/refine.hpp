@@ -30,6 +30,8 @@ struct Refine_options {
   std::uint64_t max_points = default_max_points;
   /// Called now and then with the statistics so far (progress on a terminal); may be empty.
   std::function<void(const struct Refine_statistics&)> progress;
+  /// Threads of the criteria (0: one per core); the forest does not depend on it.
+  unsigned threads = 0;
 };
 
 struct Refine_statistics {
