@@ -193,6 +193,20 @@ std::vector<Leaf_position> full_insertions(const Insertion_candidates& c, const 
   return {};
 }
 
+}  // namespace
+
+Leaf_insertion settling_insertion(const Element& element, const Leaf_key& key, Tessellation_cache& cache,
+                                  const std::function<bool()>& rule_2) {
+  const auto candidates = insertion_candidates(element, key);
+  if (auto points = single_insertions(candidates, key, cache); !points.empty()) return {1, std::move(points)};
+  if (rule_2 && rule_2()) return {2, {}};
+  if (auto points = fewest_insertions(candidates, key, cache); !points.empty()) return {3, std::move(points)};
+  if (auto points = full_insertions(candidates, key, cache); !points.empty()) return {4, std::move(points)};
+  return {};
+}
+
+namespace {
+
 // A splittable leaf whose face misses a neighbour's edge across a quadrilateral face gets that face's
 // centre (the segment's midpoint); across a triangle the leaf is refined instead.
 std::vector<Leaf_position> face_centres_for(const std::vector<std::array<Leaf_position, 2>>& missing) {
@@ -329,20 +343,16 @@ bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_ed
     for (const auto p : centres) out.insertions.insert(*position_point(node.element.box, p));
     if (!centres.empty()) return true;
   } else {
-    const auto candidates = insertion_candidates(node.element, key);
-    auto points = single_insertions(candidates, key, cache);
-    if (points.empty()) {
+    const auto insertion = settling_insertion(node.element, key, cache, [&] {
       const Axis_set axes = settling_refinement(forest, frame, node, key, tree_depth, cache);
-      if (!axes.is_empty()) {
-        out.refinements.emplace_back(leaf, axes);
-        ++stats.settling_refinements;
-        return true;
-      }
-      points = fewest_insertions(candidates, key, cache);
-      if (points.empty()) points = full_insertions(candidates, key, cache);
-    }
-    for (const auto p : points) out.insertions.insert(*position_point(node.element.box, p));
-    if (!points.empty()) return true;
+      if (axes.is_empty()) return false;
+      out.refinements.emplace_back(leaf, axes);
+      ++stats.settling_refinements;
+      return true;
+    });
+    if (insertion.rule == 2) return true;
+    for (const auto p : insertion.points) out.insertions.insert(*position_point(node.element.box, p));
+    if (!insertion.points.empty()) return true;
   }
   out.refinements.emplace_back(leaf, longest_axes(node, key, tree_depth, options.max_depth, stats,
                                                   " is not splittable and no edge midpoint helps"));

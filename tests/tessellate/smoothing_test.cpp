@@ -62,6 +62,36 @@ TEST(Smoothing, TheFewestPointsThatSettleALeafAreInsertedTogether) {
   EXPECT_GT(std::popcount(edge_midpoint_positions(slab.type, 0) & ~key.points), 2);
 }
 
+// settling_insertion keeps the rules' order: rule 1 before the caller's rule 2, rule 2 before rule 3. The
+// brick 2 x 8 x 4 of docs/table1.md ("CMOS with Omega_me does not settle") is settled by its fourth
+// y-edge midpoint (2, 4, 4) alone, so rule 2 is never asked; the slab above needs two points, so rule 2
+// is asked, and when it refines, nothing is inserted.
+TEST(Smoothing, TheInsertionRulesComeInTheirOrderAroundRule2) {
+  Tessellation_cache cache;
+  const Element thin{Element_type::brick, 0, Lattice_box{{{0, 0, 0}}, {{2, 8, 4}}}};
+  const Leaf_key thin_key{{1, 4, 2}, points_of("#.##.##.#.........#.##..#.#")};
+  int asked = 0;
+  const auto refines = [&] {
+    ++asked;
+    return true;
+  };
+  const Leaf_insertion one = settling_insertion(thin, thin_key, cache, refines);
+  EXPECT_EQ(one.rule, 1);
+  EXPECT_EQ(one.points, (std::vector<Leaf_position>{23}));
+  EXPECT_EQ(asked, 0);
+
+  const Element slab{Element_type::brick, 0, Lattice_box{{{0, 0, 0}}, {{2, 80, 20}}}};
+  const Leaf_key slab_key{{1, 40, 10}, points_of("#.##.##.#..#.....#####.####")};
+  const Leaf_insertion refined = settling_insertion(slab, slab_key, cache, refines);
+  EXPECT_EQ(refined.rule, 2);
+  EXPECT_TRUE(refined.points.empty());
+  EXPECT_EQ(asked, 1);
+  const Leaf_insertion two = settling_insertion(slab, slab_key, cache, [] { return false; });
+  EXPECT_EQ(two.rule, 3);
+  EXPECT_EQ(two.points, (std::vector<Leaf_position>{9, 15}));
+  EXPECT_EQ(settling_insertion(slab, slab_key, cache).points, two.points);
+}
+
 // Of the sets that settle a leaf, the rule takes those of least total squared edge length: on this brick
 // 4 x 10 x 20 (in its key's units) two pairs do, the midpoints of its x-edges at y = 0 (squared lengths
 // 16 + 16) and those of its z-edges at y = 0 (400 + 400); the first pair is inserted.
