@@ -30,6 +30,27 @@ endfunction()
 
 set(METREE_RC_PARAMS "max_success=300" CACHE STRING "RapidCheck parameters for the property tests")
 
+# Tests that run the command line and expect an exit status and output (cli/expect_status.cmake). Each
+# case is "name|argument|...|status|regular expression"; the test PREFIX.name runs metree with the
+# arguments, and gets the LABELS and FIXTURES (FIXTURES_REQUIRED) given.
+function(metree_status_tests prefix)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "FIXTURES" "LABELS;CASES")
+  foreach(case IN LISTS arg_CASES)
+    string(REPLACE "|" ";" fields "${case}")
+    list(POP_FRONT fields name)
+    list(POP_BACK fields expect)
+    list(POP_BACK fields status)
+    string(REPLACE ";" "|" arguments "${fields}")
+    add_test(NAME ${prefix}.${name}
+             COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DEXPECT_STATUS=${status}
+                     "-DEXPECT_OUTPUT=${expect}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_status.cmake)
+    set_tests_properties(${prefix}.${name} PROPERTIES LABELS "${arg_LABELS}")
+    if(arg_FIXTURES)
+      set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED "${arg_FIXTURES}")
+    endif()
+  endforeach()
+endfunction()
+
 foreach(stage kernel element geometry generate forest balance tessellate voronoi io check solve pipeline cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})

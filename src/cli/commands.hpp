@@ -86,6 +86,17 @@ struct Shrink_command_options {
   bool quiet = false;
 };
 
+/// `metree explain leaf`: the leaf named by its type, its key's half-extents and its key string (docs/cli.md).
+struct Explain_leaf_options {
+  std::string type;          // brick, prism or pyramid
+  std::string half_extents;  // "hx,hy,hz": coprime positive integers, position (i, j, k) at (i hx, j hy, k hz)
+  std::string key;           // 27 characters, '#' at position i + 3j + 9k where S has a point, else '.'
+};
+
+/// The leaf's tessellation before and after Algorithm 3's insertion, as JSON on stdout.
+/// \throws Input_error (exit 3) for an unknown type, half-extents that are not coprime positive
+///         integers, or a key that is not 27 characters of '#' and '.' or not a leaf of that type.
+int run_explain_leaf(const Explain_leaf_options& options);
 int run_fit(const Device_options& device, int max_depth);
 /// \throws Input_error (exit 3) when COMMAND does not fail on FILE itself.
 int run_shrink(const Shrink_command_options& options);

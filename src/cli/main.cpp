@@ -10,6 +10,7 @@
 #include <map>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,7 @@ void add_pipeline_options(CLI::App& command, metree::cli::Pipeline_command_optio
 struct Command_line {
   CLI::App* explain = nullptr;
   std::string topic;
+  std::optional<std::string> leaf_type, leaf_half_extents, leaf_key;
   CLI::App* fit = nullptr;
   metree::cli::Device_options fit_device;
   int fit_depth = metree::default_max_depth;
@@ -140,9 +142,16 @@ struct Command_line {
 
 void add_explain_and_fit(CLI::App& app, Command_line& c) {
   c.explain = app.add_subcommand("explain", "print one of the tables metree is built on");
-  c.explain->add_option("topic", c.topic, "refinement (the split table of Section 3.3) or patterns (the cut patterns of Fig. 13)")
+  c.explain->add_option("topic", c.topic,
+                        "refinement (the split table of Section 3.3), patterns (the cut patterns of Fig. 13) or leaf (one leaf "
+                        "before and after Algorithm 3, as JSON)")
       ->required()
-      ->check(CLI::IsMember({"refinement", "patterns"}));
+      ->check(CLI::IsMember({"refinement", "patterns", "leaf"}));
+  // Checked by run_explain_leaf rather than here: a wrong leaf is invalid input (exit 3), like a wrong file.
+  c.explain->add_option("--type", c.leaf_type, "explain leaf: brick, prism or pyramid");
+  c.explain->add_option("--half-extents", c.leaf_half_extents,
+                        "explain leaf: hx,hy,hz, coprime positive integers; position (i, j, k) is at (i hx, j hy, k hz)");
+  c.explain->add_option("--key", c.leaf_key, "explain leaf: 27 characters, '#' at position i + 3j + 9k where the leaf has a point, else '.'");
   c.fit = app.add_subcommand("fit", "read a device, check it and fit it with macro-elements (Section 4.2)");
   add_device_options(*c.fit, c.fit_device);
   c.fit->add_option("--max-depth", c.fit_depth, "the lattice resolution: the deepest refinement allowed")
@@ -225,12 +234,21 @@ void add_generate(CLI::App& app, Command_line& c) {
   c.shrink->add_flag("--quiet,-q", s.quiet, "no progress on the terminal");
 }
 
-int run_command(const Command_line& c) {
-  using namespace metree::cli;
-  if (*c.explain) {
+int run_explain(const Command_line& c) {
+  const bool leaf_options = c.leaf_type || c.leaf_half_extents || c.leaf_key;
+  if (c.topic != "leaf") {
+    if (leaf_options) throw metree::cli::Usage_error("--type, --half-extents and --key are options of `metree explain leaf`");
     std::cout << (c.topic == "refinement" ? metree::element::explain_refinement() : metree::geometry::explain_cut_patterns());
     return 0;
   }
+  if (!c.leaf_type || !c.leaf_half_extents || !c.leaf_key)
+    throw metree::cli::Usage_error("explain leaf needs --type, --half-extents and --key");
+  return metree::cli::run_explain_leaf({*c.leaf_type, *c.leaf_half_extents, *c.leaf_key});
+}
+
+int run_command(const Command_line& c) {
+  using namespace metree::cli;
+  if (*c.explain) return run_explain(c);
   if (*c.fit) return run_fit(c.fit_device, c.fit_depth);
   if (*c.refine) return run_refine(c.refine_options);
   if (*c.mesh) return run_mesh(c.mesh_pipeline, c.mesh_options);

@@ -91,6 +91,30 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^metree [0-
 set_tests_properties(cli.usage.no_command cli.usage.unknown_topic cli.explain.refinement cli.version
                      PROPERTIES LABELS cli)
 
+# metree explain leaf on leaves worked out by hand (explain_leaf.py says how): Theorem 4's failing
+# polygon, its sphere and the point inside, exactly; the points Algorithm 3 inserts, one or two.
+find_program(METREE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+foreach(case IN ITEMS thin_brick ecl_slab tall_prism flat_prism)
+  add_test(NAME cli.explain.leaf.${case}
+           COMMAND ${METREE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/explain_leaf.py $<TARGET_FILE:metree_cli> ${case})
+  # The script's exit status decides (a PASS_REGULAR_EXPRESSION would override it, and its failure
+  # messages name the case too).
+  set_tests_properties(cli.explain.leaf.${case} PROPERTIES LABELS cli)
+endforeach()
+# A leaf that is no leaf is invalid input (exit 3), the option and the reason named; a missing option
+# is a usage error (exit 2).
+set(prism_key "###.....#.........#.#.....#")
+metree_status_tests(cli.explain.leaf_refused LABELS cli CASES
+  "type|explain|leaf|--type|wedge|--half-extents|1,1,1|--key|${prism_key}|3|--type: 'wedge' is no element type"
+  "key_length|explain|leaf|--type|prism|--half-extents|1,1,1|--key|###|3|--key: '###' has 3 characters, not 27"
+  "key_character|explain|leaf|--type|prism|--half-extents|1,1,1|--key|###.....#.........#.#.....x|3|character 26 is 'x'"
+  "extents_zero|explain|leaf|--type|prism|--half-extents|1,0,1|--key|${prism_key}|3|not three positive integers"
+  "extents_fraction|explain|leaf|--type|prism|--half-extents|1,1.5,1|--key|${prism_key}|3|not three integers"
+  "extents_common_factor|explain|leaf|--type|prism|--half-extents|2,2,2|--key|${prism_key}|3|has a common factor"
+  "corners|explain|leaf|--type|brick|--half-extents|1,1,1|--key|${prism_key}|3|are those of no brick in any orientation"
+  "brick_centre|explain|leaf|--type|brick|--half-extents|1,1,1|--key|#.#...#.#....#....#.#...#.#|3|position 13 \\(1, 1, 1\\) is no corner"
+  "missing_key|explain|leaf|--type|prism|--half-extents|1,1,1|2|explain leaf needs --type, --half-extents and --key")
+
 # metree mesh (docs/cli.md): runs on small examples into fixture directories, then each claim is its own
 # test on them: every file written, byte-identical from run to run, read by meshio (both MSH versions,
 # VTU) and Gmsh, judged admissible by metree check with the box data, --tets-only with the same box
@@ -134,7 +158,6 @@ foreach(example IN LISTS metree_examples)
   set_tests_properties(cli.mesh.threads_agree.${stem} PROPERTIES LABELS cli FIXTURES_REQUIRED "threads_${stem}_1;threads_${stem}_2")
 endforeach()
 
-find_program(METREE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(METREE_GMSH gmsh)
 foreach(case IN ITEMS "pyramid|box_volume" "pyramid_2.2|box_volume" "pyramid_tets|box_volume" "trench_tets|box_volume"
                       "mosfet|box_volume|net_doping")

@@ -62,28 +62,19 @@ endforeach()
 # The exit statuses of metree check: a broken file 3 (with its code), a missing one 5, a bad option 2,
 # round-off below --tolerance exit 0 (moved-vertex's violations have relative sizes near 1.3e-6).
 set(broken_vtu ${CMAKE_CURRENT_SOURCE_DIR}/data/bad-cell-type.vtu)
-foreach(case IN ITEMS "bad_file|check|${broken_vtu}|3|error\\[E1007\\]" "missing_file|check|${samples}/none.msh|5|cannot open"
-                      "unknown_format|check|${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt|3|error\\[E1001\\]"
-                      "bad_tolerance|check|${samples}/mesh.vtu|--tolerance|abc|2|--tolerance"
-                      "tolerance_large|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-5|0|admissible \\(0 violations, [1-9][0-9]* round-off\\)"
-                      "tolerance_small|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-7|1|not admissible \\(22 violations"
-                      "json|check|${samples}/mesh-4.1.msh|--json|0|\"admissible\": true"
-                      "box_data|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/volumes.csv|--edges|${samples}-pair/edges.csv|0|volume 1.000000 \\(1\\), box volumes 1.000000 \\(1\\), largest box volume disagreement none, largest coupling disagreement none"
-                      "box_data_bad|check|${samples}-pair-bad/mesh.msh|--volumes|${samples}-pair-bad/volumes.csv|--edges|${samples}-pair-bad/edges.csv|1|largest box volume disagreement 1.000000 \\(1\\), largest coupling disagreement 2.000000 \\(2\\)\n.*box data: box volume differs from the mesh's own: 1\n    point 0: box volume 0.000000 \\(0\\), the mesh's own 0.125000 \\(1/8\\)\n.*box data: box volumes differ from the cells' volume: 1\n    DeltaVolume = -0.125000 \\(-1/8\\).*box data: coupling differs from the mesh's own: 1\n    edge 0-1: coupling -0.250000 \\(-1/4\\), the mesh's own 0.250000 \\(1/4\\).*box data: negative coupling: 1"
-                      "box_data_rounded|check|${samples}-pair-rounded/mesh.msh|--edges|${samples}-pair-rounded/edges.csv|1|largest coupling disagreement 0.000000 \\(1/2500000\\)\n.*box data: coupling differs from the mesh's own: 12\n.*not admissible \\(24 violations"
-                      "box_data_round_off|check|${samples}-pair-rounded/mesh.msh|--edges|${samples}-pair-rounded/edges.csv|--tolerance|1e-6|0|round-off box data: coupling differs from the mesh's own: 12\n.*: admissible \\(0 violations, 24 round-off\\)"
-                      "box_data_broken|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/edges.csv|3|error\\[E1030\\]"
-                      "quiet|check|${samples}-broken/t-junction.msh|--quiet|1|^[^\n]*t-junction.msh: not admissible \\([0-9]+ violations, 0 round-off\\)\n$")
-  string(REPLACE "|" ";" fields "${case}")
-  list(POP_FRONT fields name)
-  list(POP_BACK fields expect)
-  list(POP_BACK fields status)
-  string(REPLACE ";" "|" arguments "${fields}")
-  add_test(NAME io.check.status.${name}
-           COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:metree_cli> "-DARGS=${arguments}" -DEXPECT_STATUS=${status}
-                   "-DEXPECT_OUTPUT=${expect}" -P ${expect_status})
-  set_tests_properties(io.check.status.${name} PROPERTIES LABELS "io;cli" FIXTURES_REQUIRED io_samples)
-endforeach()
+metree_status_tests(io.check.status LABELS io cli FIXTURES io_samples CASES
+  "bad_file|check|${broken_vtu}|3|error\\[E1007\\]" "missing_file|check|${samples}/none.msh|5|cannot open"
+  "unknown_format|check|${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt|3|error\\[E1001\\]"
+  "bad_tolerance|check|${samples}/mesh.vtu|--tolerance|abc|2|--tolerance"
+  "tolerance_large|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-5|0|admissible \\(0 violations, [1-9][0-9]* round-off\\)"
+  "tolerance_small|check|${samples}-broken/moved-vertex.msh|--tolerance|1e-7|1|not admissible \\(22 violations"
+  "json|check|${samples}/mesh-4.1.msh|--json|0|\"admissible\": true"
+  "box_data|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/volumes.csv|--edges|${samples}-pair/edges.csv|0|volume 1.000000 \\(1\\), box volumes 1.000000 \\(1\\), largest box volume disagreement none, largest coupling disagreement none"
+  "box_data_bad|check|${samples}-pair-bad/mesh.msh|--volumes|${samples}-pair-bad/volumes.csv|--edges|${samples}-pair-bad/edges.csv|1|largest box volume disagreement 1.000000 \\(1\\), largest coupling disagreement 2.000000 \\(2\\)\n.*box data: box volume differs from the mesh's own: 1\n    point 0: box volume 0.000000 \\(0\\), the mesh's own 0.125000 \\(1/8\\)\n.*box data: box volumes differ from the cells' volume: 1\n    DeltaVolume = -0.125000 \\(-1/8\\).*box data: coupling differs from the mesh's own: 1\n    edge 0-1: coupling -0.250000 \\(-1/4\\), the mesh's own 0.250000 \\(1/4\\).*box data: negative coupling: 1"
+  "box_data_rounded|check|${samples}-pair-rounded/mesh.msh|--edges|${samples}-pair-rounded/edges.csv|1|largest coupling disagreement 0.000000 \\(1/2500000\\)\n.*box data: coupling differs from the mesh's own: 12\n.*not admissible \\(24 violations"
+  "box_data_round_off|check|${samples}-pair-rounded/mesh.msh|--edges|${samples}-pair-rounded/edges.csv|--tolerance|1e-6|0|round-off box data: coupling differs from the mesh's own: 12\n.*: admissible \\(0 violations, 24 round-off\\)"
+  "box_data_broken|check|${samples}-pair/mesh.msh|--volumes|${samples}-pair/edges.csv|3|error\\[E1030\\]"
+  "quiet|check|${samples}-broken/t-junction.msh|--quiet|1|^[^\n]*t-junction.msh: not admissible \\([0-9]+ violations, 0 round-off\\)\n$")
 
 # TetGen, a real client, meshes examples/pyramid.poly; metree check judges it. Pinned: the verdict classes
 # (not the counts), so that a regression in the readers or checkers shows (tetgen_verdict.cmake says why
