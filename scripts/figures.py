@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """The figures of docs/figures/, drawn from metree's own output (docs/tutorial.md, docs/table1.md).
 
-Each figure is made by running `metree mesh` on a device and reading the mesh.vtu it writes (meshio):
+Each figure is made by running `metree mesh` on a device and reading the mesh.vtu it writes (meshio), or
+`metree explain leaf` on one leaf and reading its JSON:
   patterns.png        the refinement of one brick, one prism and one pyramid across chosen axes (Figs. 5 to 7)
   <device>.png        a cut through the device's mesh, whole and zoomed: regions coloured, then the net
                       doping shaded (Figs. 18 to 20), for examples/mosfet.toml and examples/paper/
   oct-me-mosfet.png   Omega_oct beside Omega_me on mosfet (Fig. 21 is CMOS, on which Algorithm 3 does not
                       settle yet: docs/table1.md)
+  algorithm3.png      one prism leaf before and after Algorithm 3's insertion (Fig. 16), from `metree explain
+                      leaf`: tall, one point settles it; flat, the same pattern needs two
 
   scripts/figures.py --metree build/dev/metree                  # all of them into docs/figures/
   scripts/figures.py --metree M --only mosfet --out DIR --size 0.2   # one, coarser (the test's)
@@ -14,6 +17,7 @@ Each figure is made by running `metree mesh` on a device and reading the mesh.vt
 Needs Debian's python3-meshio, python3-matplotlib and python3-numpy (/usr/bin/python3).
 """
 import argparse
+import json
 import math
 import subprocess
 import sys
@@ -27,7 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import meshio  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Line3DCollection  # noqa: E402
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
 
 SOURCE = Path(__file__).resolve().parent.parent
 DPI = 100
@@ -204,26 +208,145 @@ def patterns_figure(metree, work, out):
     plt.close(fig)
 
 
+# Fig. 16's prism: the midpoint of one leg at z = 0 makes the hypotenuse face's sphere hold a point.
+# Tall (2 x 2 x 2), the hypotenuse midpoint below settles it; flat (4 x 4 x 2), that point lies inside the
+# top triangle's sphere, and the one above it goes in too (docs/tessellate.md, "One leaf, before and after").
+ALGORITHM3_LEAVES = [("prism", "1,1,1", "###.....#.........#.#.....#"), ("prism", "2,2,1", "###.....#.........#.#.....#")]
+FACES = {  # VTK's vertex order, the same as Gmsh's for these cells
+    "tetrahedron": [(0, 1, 2), (0, 1, 3), (1, 2, 3), (0, 2, 3)],
+    "pyramid": [(0, 1, 2, 3), (0, 1, 4), (1, 2, 4), (2, 3, 4), (3, 0, 4)],
+    "prism": [(0, 1, 2), (3, 4, 5), (0, 1, 4, 3), (1, 2, 5, 4), (2, 0, 3, 5)],
+    "hexahedron": [(0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)],
+}
+CELL_COLOURS = {"tetrahedron": "tab:blue", "pyramid": "tab:orange", "prism": "tab:green", "hexahedron": "tab:purple"}
+
+
+def explain_leaf(metree, kind, half_extents, key):
+    command = [metree, "explain", "leaf", "--type", kind, "--half-extents", half_extents, "--key", key]
+    r = subprocess.run(command, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"figures: {' '.join(command)} failed with exit {r.returncode}: {r.stderr.strip()}")
+    return json.loads(r.stdout)
+
+
+def coordinates(tessellation):
+    return {p["position"]: np.array(p["double"]) for p in tessellation["points"]}
+
+
+def plane_basis(points):
+    """Two orthonormal vectors spanning the plane of these coplanar points."""
+    u = points[1] - points[0]
+    normal = next(n for n in (np.cross(u, q - points[0]) for q in points[2:]) if np.linalg.norm(n) > 0)
+    u, normal = u / np.linalg.norm(u), normal / np.linalg.norm(normal)
+    return u, np.cross(normal, u)
+
+
+def leaf_axes(ax, leaf, title):
+    extent = [2 * h for h in leaf["half_extents"]]
+    ax.set_xlim(0, extent[0]), ax.set_ylim(0, extent[1]), ax.set_zlim(0, extent[2])
+    ax.set_box_aspect(extent)
+    ax.set_xticks([0, extent[0] / 2, extent[0]]), ax.set_yticks([0, extent[1] / 2, extent[1]])
+    ax.set_zticks([0, extent[2] / 2, extent[2]])
+    ax.tick_params(labelsize=7)
+    ax.set_xlabel("x"), ax.set_ylabel("y"), ax.set_zlabel("z")
+    ax.view_init(elev=30, azim=-75)
+    ax.computed_zorder = False  # the points in front of the faces, whatever the depth
+    ax.set_title(title, fontsize=8)
+
+
+def draw_points(ax, at, positions, **style):
+    xyz = np.array([at[p] for p in positions])
+    ax.scatter(xyz[:, 0], xyz[:, 1], xyz[:, 2], depthshade=False, zorder=10, **style)
+
+
+def draw_before(ax, leaf, label):
+    before = leaf["before"]
+    at = coordinates(before)
+    ax.add_collection3d(Line3DCollection([(at[a], at[b]) for a, b in before["hull_edges"]], colors="black", linewidths=0.8))
+    offending = set()
+    for v in before["theorem_4_violations"]:
+        polygon = np.array([at[p] for p in v["polygon"]])
+        u, w = plane_basis(polygon)
+        centre = np.array(v["centre"]["double"])
+        order = np.argsort([math.atan2((q - centre) @ w, (q - centre) @ u) for q in polygon])
+        ax.add_collection3d(Poly3DCollection([polygon[order]], facecolors="tab:red", alpha=0.25, edgecolors="tab:red"))
+        t = np.linspace(0, 2 * math.pi, 120)
+        r = math.sqrt(v["squared_radius"]["double"])
+        circle = centre + r * (np.outer(np.cos(t), u) + np.outer(np.sin(t), w))
+        ax.plot(circle[:, 0], circle[:, 1], circle[:, 2], color="tab:red", linestyle="--", linewidth=0.8)
+        inside = at[v["point"]]
+        ax.plot(*zip(centre, inside), color="tab:red", linestyle=":", linewidth=1)
+        ax.scatter(*centre, color="tab:red", marker="+", s=60, depthshade=False, zorder=10)
+        offending.add(v["point"])
+    draw_points(ax, at, [p for p in at if p not in offending], color="black", s=12)
+    draw_points(ax, at, sorted(offending), color="tab:red", s=80, marker="X")
+    v = before["theorem_4_violations"][0]
+    dims = " x ".join(str(2 * h) for h in leaf["half_extents"])
+    leaf_axes(ax, leaf, f"({label}) {leaf['type']} {dims}, not splittable: the point x lies inside the diametral\n"
+                        f"sphere of the red face (+ its centre; dashed: its circle in the face's plane),\n"
+                        f"distance² {v['squared_distance']['exact']} < radius² {v['squared_radius']['exact']} (Theorem 4)")
+
+
+def draw_after(ax, leaf, label):
+    a = leaf["algorithm3"]
+    after = a["after"]
+    at = coordinates(after)
+    counts = {}
+    for cell in after["cells"]:
+        # Each cell shrunk towards its centroid, so that the cells stand apart.
+        xyz = np.array([at[p] for p in cell["vertices"]])
+        xyz = xyz.mean(axis=0) + 0.9 * (xyz - xyz.mean(axis=0))
+        faces = [xyz[list(f)] for f in FACES[cell["type"]]]
+        ax.add_collection3d(Poly3DCollection(faces, facecolors=CELL_COLOURS[cell["type"]], alpha=0.2,
+                                             edgecolors=CELL_COLOURS[cell["type"]], linewidths=0.8))
+        counts[cell["type"]] = counts.get(cell["type"], 0) + 1
+    inserted = [p["position"] for p in a["inserted"]]
+    draw_points(ax, at, [p for p in at if p not in inserted], color="black", s=12)
+    draw_points(ax, at, inserted, color="black", s=130, marker="*")
+    plural = {"tetrahedron": "tetrahedra", "pyramid": "pyramids", "prism": "prisms", "hexahedron": "hexahedra"}
+    cells = ", ".join(f"{n} {t if n == 1 else plural[t]}" for t, n in counts.items())
+    points = " and ".join(str(tuple(int(c) for c in p["double"])) for p in a["inserted"])
+    leaf_axes(ax, leaf, f"({label}) Algorithm 3's rule {a['rule']} inserts {points} (*):\n"
+                        f"splittable, {cells} (shrunk apart)")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=CELL_COLOURS[t], alpha=0.4) for t in counts]
+    ax.legend(handles, list(counts), fontsize=7, loc="upper left", framealpha=0.8)
+
+
+def algorithm3_figure(metree, out):
+    fig = plt.figure(figsize=(10, 10), dpi=DPI)
+    for row, (kind, half_extents, key) in enumerate(ALGORITHM3_LEAVES):
+        leaf = explain_leaf(metree, kind, half_extents, key)
+        draw_before(fig.add_subplot(2, 2, 2 * row + 1, projection="3d"), leaf, "a" if row == 0 else "a'")
+        draw_after(fig.add_subplot(2, 2, 2 * row + 2, projection="3d"), leaf, "b" if row == 0 else "c")
+    fig.suptitle("Algorithm 3 on one 1-irregular prism leaf (cf. Fig. 16), from metree explain leaf: the same\n"
+                 "pattern tall (top) takes one point, flat (bottom) two", fontsize=10)
+    fig.subplots_adjust(left=0.02, right=0.96, bottom=0.03, top=0.9, wspace=0.08, hspace=0.22)  # tight_layout crowds 3-D axes
+    fig.savefig(out / "algorithm3.png")
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--metree", required=True)
     p.add_argument("--out", default=str(SOURCE / "docs" / "figures"))
-    p.add_argument("--only", nargs="*", help="figures to make: patterns, oct-me, or device names (default all)")
+    p.add_argument("--only", nargs="*", help="figures to make: patterns, oct-me, algorithm3, or device names (default all)")
     p.add_argument("--size", help="a --max-size for the device figures (coarser, for the test)")
     a = p.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    wanted = a.only or ["patterns", "oct-me", *DEVICES]
+    wanted = a.only or ["patterns", "oct-me", "algorithm3", *DEVICES]
     with tempfile.TemporaryDirectory() as work:
         for name in wanted:
             if name == "patterns":
                 patterns_figure(a.metree, work, out)
             elif name == "oct-me":
                 oct_me_figure(a.metree, work, out)
+            elif name == "algorithm3":
+                algorithm3_figure(a.metree, out)
             elif name in DEVICES:
                 device_figure(a.metree, name, work, out, a.size)
             else:
-                sys.exit(f"figures: no figure '{name}' (patterns, oct-me, {', '.join(DEVICES)})")
+                sys.exit(f"figures: no figure '{name}' (patterns, oct-me, algorithm3, {', '.join(DEVICES)})")
             print(f"figures: wrote {out / (name if name != 'oct-me' else 'oct-me-mosfet')}.png")
 
 

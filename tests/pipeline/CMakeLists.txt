@@ -54,3 +54,8 @@ add_test(NAME pipeline.figures.mosfet
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures)
 set_tests_properties(pipeline.figures.mosfet PROPERTIES LABELS pipeline TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "figures: .*mosfet.png, 1000 x 800, [0-9]+ bytes")
+add_test(NAME pipeline.figures.algorithm3
+         COMMAND ${METREE_FIGURES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.py $<TARGET_FILE:metree_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures algorithm3 1000 1000)
+set_tests_properties(pipeline.figures.algorithm3 PROPERTIES LABELS pipeline TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "figures: .*algorithm3.png, 1000 x 1000, [0-9]+ bytes")
