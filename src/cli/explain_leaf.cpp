@@ -50,6 +50,10 @@ std::array<std::int64_t, 3> parse_half_extents(const std::string& text) {
     at = next;
   }
   if (at != end) refuse("--half-extents", "'" + text + "' is not three integers hx,hy,hz");
+  // tessellate_leaf's limit, checked before the element's box (twice the half-extents) is made.
+  for (const auto extent : h)
+    if (extent >= std::int64_t{1} << 50)
+      throw Limit_error("metree explain leaf: --half-extents: '" + text + "': a key's half-extents must be below 2^50");
   // A key's half-extents are the leaf's shape in lowest terms: a multiple would be the same leaf.
   if (std::gcd(std::gcd(h[0], h[1]), h[2]) != 1)
     refuse("--half-extents", "'" + text + "' has a common factor; a key's half-extents are coprime");

@@ -101,8 +101,8 @@ foreach(case IN ITEMS thin_brick ecl_slab tall_prism flat_prism)
   # messages name the case too).
   set_tests_properties(cli.explain.leaf.${case} PROPERTIES LABELS cli)
 endforeach()
-# A leaf that is no leaf is invalid input (exit 3), the option and the reason named; a missing option
-# is a usage error (exit 2).
+# A leaf that is no leaf is invalid input (exit 3), the option and the reason named; half-extents of
+# 2^50 or more a limit (exit 4); a missing option a usage error (exit 2).
 set(prism_key "###.....#.........#.#.....#")
 metree_status_tests(cli.explain.leaf_refused LABELS cli CASES
   "type|explain|leaf|--type|wedge|--half-extents|1,1,1|--key|${prism_key}|3|--type: 'wedge' is no element type"
@@ -111,6 +111,7 @@ metree_status_tests(cli.explain.leaf_refused LABELS cli CASES
   "extents_zero|explain|leaf|--type|prism|--half-extents|1,0,1|--key|${prism_key}|3|not three positive integers"
   "extents_fraction|explain|leaf|--type|prism|--half-extents|1,1.5,1|--key|${prism_key}|3|not three integers"
   "extents_common_factor|explain|leaf|--type|prism|--half-extents|2,2,2|--key|${prism_key}|3|has a common factor"
+  "extents_limit|explain|leaf|--type|prism|--half-extents|1,1,4611686018427387904|--key|${prism_key}|4|must be below 2\\^50"
   "corners|explain|leaf|--type|brick|--half-extents|1,1,1|--key|${prism_key}|3|are those of no brick in any orientation"
   "brick_centre|explain|leaf|--type|brick|--half-extents|1,1,1|--key|#.#...#.#....#....#.#...#.#|3|position 13 \\(1, 1, 1\\) is no corner"
   "missing_key|explain|leaf|--type|prism|--half-extents|1,1,1|2|explain leaf needs --type, --half-extents and --key")
