@@ -165,10 +165,21 @@ std::array<std::int64_t, 3> extent_ratios(const element::Element& element, const
 /// two triangles.
 class Leaf_edge_table {
  public:
+  /// An empty table, for update().
+  Leaf_edge_table() = default;
   /// The table of `leaves` = forest.leaves() with `keys` = leaf_keys(forest, frame, leaves), built on
-  /// `threads` threads (0: one per core); the table does not depend on their number.
+  /// `threads` threads (0: one per core); the table does not depend on their number. The reference
+  /// that update() is tested against.
   Leaf_edge_table(const forest::Forest& forest, const std::vector<forest::Node_index>& leaves,
                   const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads = 1);
+  /// The table of `leaves` and `keys` as the constructor makes it, from the table of an earlier state of
+  /// the same forest (or an empty one): only the leaves that are new, whose key changed or that are no
+  /// leaves any more are looked at. A leaf's entries depend on its element and key alone (its points
+  /// keep their numbers, and an edge midpoint is a point exactly when its position is in the key).
+  /// `cache` must be the one of every earlier update (the table keeps pointers to its templates).
+  void update(const forest::Forest& forest, const std::vector<forest::Node_index>& leaves,
+              const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads = 1);
+
   bool contains(const Lattice_point& a, const Lattice_point& b) const;
   /// Where two leaf edges cross: the common midpoint, not a point of the table, of two non-parallel
   /// leaf edges (two neighbours split a common face region across different axes, a "+" of edges with
@@ -178,10 +189,32 @@ class Leaf_edge_table {
   /// subdivision t (sorted pairs of positions).
   std::vector<std::array<Leaf_position, 2>> missing_edges(const forest::Forest_node& leaf, const Leaf_key& key,
                                                           const Leaf_tessellation& t) const;
+  /// The same entries, each with the same count of leaves (for the tests: update() against the constructor).
+  friend bool operator==(const Leaf_edge_table& a, const Leaf_edge_table& b) {
+    return a.edges_ == b.edges_ && a.open_ == b.open_ && a.crossings_ == b.crossings_;
+  }
+
+  /// A leaf edge's midpoint that is no point, with the edge's primitive direction (first nonzero
+  /// coordinate positive): where two such entries share the midpoint but not the direction, edges cross.
+  struct Open_midpoint {
+    Lattice_point midpoint;
+    std::array<Lattice_coordinate, 3> direction;
+    friend auto operator<=>(const Open_midpoint&, const Open_midpoint&) = default;
+  };
 
  private:
-  const forest::Forest* forest_;
-  std::vector<std::uint64_t> edges_;  // point numbers, (smaller << 32) | larger; sorted, unique
+  void find_crossings();
+
+  const forest::Forest* forest_ = nullptr;
+  // Each entry with the number of leaves that have it (update() removes a leaf's entries when the leaf
+  // changes); sorted, every count positive.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges_;  // point numbers, (smaller << 32) | larger
+  std::vector<std::pair<Open_midpoint, std::uint32_t>> open_;
+  struct Entered {  // a leaf whose entries are in the table: its key's points and template then
+    std::uint32_t points = 0;
+    const Leaf_tessellation* tessellation = nullptr;  // none: not in the table
+  };
+  std::vector<Entered> entered_;  // by node
   std::vector<Lattice_point> crossings_;
 };
 

@@ -1,9 +1,11 @@
 // The leaf edge table: every leaf's hull edges by point numbers in one sorted array, and the points
-// where leaf edges cross, for Algorithm 3's face-to-face test.
+// where leaf edges cross, for Algorithm 3's face-to-face test. Built from scratch by the constructor (the
+// reference), or carried from pass to pass by update(), which looks only at the leaves that changed.
 #include <algorithm>
 #include <numeric>
 
 #include "metree/element/element.hpp"
+#include "metree/kernel/errors.hpp"
 #include "metree/kernel/parallel.hpp"
 #include "metree/tessellate.hpp"
 #include "leaf_positions.hpp"
@@ -16,6 +18,7 @@ using element::vertices;
 using forest::Forest;
 using forest::Forest_node;
 using forest::Node_index;
+using Open_midpoint = Leaf_edge_table::Open_midpoint;
 
 namespace {
 
@@ -23,15 +26,17 @@ std::uint64_t edge_code(forest::Point_number a, forest::Point_number b) {
   return static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
 }
 
-// A leaf edge's midpoint that is no point, with the edge's primitive direction (first nonzero
-// coordinate positive): where two such entries share the midpoint but not the direction, edges cross.
-struct Open_midpoint {
-  Lattice_point midpoint;
-  std::array<Lattice_coordinate, 3> direction;
-  friend auto operator<=>(const Open_midpoint&, const Open_midpoint&) = default;
-};
+// The position of a corner of the element's box.
+Leaf_position corner_position(const Element& e, const Lattice_point& v) {
+  int p = 0;
+  for (int axis = 2; axis >= 0; --axis) p = 3 * p + (v[axis] == e.box.max[axis] ? 2 : 0);
+  return static_cast<Leaf_position>(p);
+}
 
-void add_open_midpoints(const Forest& forest, const Element& e, std::vector<Open_midpoint>& out) {
+// The open midpoints of the element's edges; `is_point(m, position)` says whether the midpoint m, at
+// that position of the leaf, is a point.
+template <class Is_point>
+void add_open_midpoints(const Element& e, const Is_point& is_point, std::vector<Open_midpoint>& out) {
   const auto v = vertices(e);
   const Element_topology& top = topology(e.type);
   for (int k = 0; k < top.edge_count; ++k) {
@@ -40,7 +45,7 @@ void add_open_midpoints(const Forest& forest, const Element& e, std::vector<Open
     std::array<Lattice_coordinate, 3> d{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
     if ((d[0] | d[1] | d[2]) & 1) continue;  // no lattice midpoint: at the lattice's resolution
     const Lattice_point m{{p[0] + d[0] / 2, p[1] + d[1] / 2, p[2] + d[2] / 2}};
-    if (forest.contains_point(m)) continue;
+    if (is_point(m, *midpoint_position(corner_position(e, p), corner_position(e, q)))) continue;
     const Lattice_coordinate g = std::gcd(std::gcd(d[0], d[1]), d[2]);
     for (auto& x : d) x /= g;
     if (d < std::array<Lattice_coordinate, 3>{}) for (auto& x : d) x = -x;
@@ -48,12 +53,66 @@ void add_open_midpoints(const Forest& forest, const Element& e, std::vector<Open
   }
 }
 
-// Sorted `part` merged into sorted `all`.
+// One leaf's entries: its hull edges (by the template of its key) and its edges' open midpoints.
+struct Entries {
+  std::vector<std::uint64_t> edges;
+  std::vector<Open_midpoint> open;
+};
+
+template <class Is_point>
+void add_entries(const Forest& forest, const Element& e, const Leaf_key& key, const Leaf_tessellation& t,
+                 const Is_point& is_point, Entries& out) {
+  std::array<forest::Point_number, leaf_position_count> number{};
+  for (Leaf_position p = 0; p < leaf_position_count; ++p)
+    if ((key.points >> p & 1u) != 0) number[p] = *forest.find_point(*position_point(e.box, p));
+  for (const auto& [a, b] : t.hull_edges) out.edges.push_back(edge_code(number[a], number[b]));
+  add_open_midpoints(e, is_point, out.open);
+}
+
+// Sorted entries with their counts from unsorted entries.
 template <class T>
-void merge_into(std::vector<T>& all, const std::vector<T>& part) {
-  const auto middle = static_cast<std::ptrdiff_t>(all.size());
-  all.insert(all.end(), part.begin(), part.end());
-  std::inplace_merge(all.begin(), all.begin() + middle, all.end());
+std::vector<std::pair<T, std::uint32_t>> counted(std::vector<T> entries) {
+  std::sort(entries.begin(), entries.end());
+  std::vector<std::pair<T, std::uint32_t>> result;
+  for (auto& x : entries)
+    if (!result.empty() && result.back().first == x) ++result.back().second;
+    else result.emplace_back(std::move(x), 1u);
+  return result;
+}
+
+// `table` with the counts of `added` added and those of `removed` taken away (each a sorted, counted
+// list; every removed entry is in the table at least that often).
+template <class T>
+void apply(std::vector<std::pair<T, std::uint32_t>>& table, const std::vector<std::pair<T, std::uint32_t>>& added,
+           const std::vector<std::pair<T, std::uint32_t>>& removed) {
+  std::vector<std::pair<T, std::uint32_t>> merged;
+  merged.reserve(table.size() + added.size());
+  auto r = removed.begin();
+  auto a = added.begin();
+  for (auto t = table.begin(); t != table.end() || a != added.end();) {
+    std::pair<T, std::uint32_t> entry = (t != table.end() && (a == added.end() || t->first <= a->first)) ? *t++ : std::pair{a->first, 0u};
+    if (a != added.end() && a->first == entry.first) entry.second += a++->second;
+    if (r != removed.end() && r->first == entry.first) entry.second -= r++->second;
+    if (entry.second != 0) merged.push_back(std::move(entry));
+  }
+  if (r != removed.end()) throw Internal_error("tessellate: the leaf edge table lost an entry it was to remove");
+  table.swap(merged);
+}
+
+// Every leaf's entries, computed in chunks on threads (each chunk's in order), then gathered in order.
+template <class Entries_of>
+Entries gathered_entries(std::size_t n, unsigned threads, const Entries_of& entries_of) {
+  auto chunks = parallel::parallel_chunks<Entries>(n, threads, [&](std::size_t begin, std::size_t end) {
+    Entries c;
+    for (std::size_t i = begin; i < end; ++i) entries_of(i, c);
+    return c;
+  });
+  Entries all;
+  for (auto& c : chunks) {
+    all.edges.insert(all.edges.end(), c.edges.begin(), c.edges.end());
+    all.open.insert(all.open.end(), c.open.begin(), c.open.end());
+  }
+  return all;
 }
 
 }  // namespace
@@ -62,43 +121,65 @@ Leaf_edge_table::Leaf_edge_table(const Forest& forest, const std::vector<Node_in
                                  const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads)
     : forest_(&forest) {
   // The cache is not thread-safe: its look-ups come first, in one thread (after Algorithm 3's first
-  // pass nearly all are hits); the rest is per leaf and runs in chunks, each chunk's entries in order.
+  // pass nearly all are hits); the rest is per leaf and runs in chunks.
   std::vector<const Leaf_tessellation*> templates;
   templates.reserve(leaves.size());
   for (const auto& key : keys) templates.push_back(&cache.get(key));
-  struct Chunk {
-    std::vector<std::uint64_t> edges;
-    std::vector<Open_midpoint> open;
-  };
-  auto chunks = parallel::parallel_chunks<Chunk>(leaves.size(), threads, [&](std::size_t begin, std::size_t end) {
-    Chunk c;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Element& e = forest.node(leaves[i]).element;
-      std::array<forest::Point_number, leaf_position_count> number{};
-      for (Leaf_position p = 0; p < leaf_position_count; ++p)
-        if ((keys[i].points >> p & 1u) != 0) number[p] = *forest.find_point(*position_point(e.box, p));
-      for (const auto& [a, b] : templates[i]->hull_edges) c.edges.push_back(edge_code(number[a], number[b]));
-      add_open_midpoints(forest, e, c.open);
-    }
-    std::sort(c.edges.begin(), c.edges.end());
-    std::sort(c.open.begin(), c.open.end());
-    return c;
+  const auto is_point = [&](const Lattice_point& m, Leaf_position) { return forest.contains_point(m); };
+  Entries all = gathered_entries(leaves.size(), threads, [&](std::size_t i, Entries& out) {
+    add_entries(forest, forest.node(leaves[i]).element, keys[i], *templates[i], is_point, out);
   });
-  std::vector<Open_midpoint> open;
-  for (auto& c : chunks) {
-    merge_into(edges_, c.edges);
-    merge_into(open, c.open);
+  edges_ = counted(std::move(all.edges));
+  open_ = counted(std::move(all.open));
+  find_crossings();
+}
+
+void Leaf_edge_table::update(const Forest& forest, const std::vector<Node_index>& leaves,
+                             const std::vector<Leaf_key>& keys, Tessellation_cache& cache, unsigned threads) {
+  forest_ = &forest;
+  entered_.resize(forest.node_count());
+  struct Change {
+    Node_index node;
+    Entered entered;
+  };
+  std::vector<Change> gone, come;  // leaves whose entries are to be removed, and to be added
+  for (Node_index n = 0; n < forest.node_count(); ++n)
+    if (entered_[n].tessellation != nullptr && !forest.node(n).is_leaf()) gone.push_back({n, entered_[n]});
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const Entered& was = entered_[leaves[i]];
+    if (was.tessellation != nullptr && was.points == keys[i].points) continue;
+    if (was.tessellation != nullptr) gone.push_back({leaves[i], was});
+    come.push_back({leaves[i], {keys[i].points, &cache.get(keys[i])}});  // the cache in this thread
   }
-  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
-  open.erase(std::unique(open.begin(), open.end()), open.end());
-  for (std::size_t i = 0; i + 1 < open.size(); ++i)
-    if (open[i].midpoint == open[i + 1].midpoint && (crossings_.empty() || crossings_.back() != open[i].midpoint))
-      crossings_.push_back(open[i].midpoint);
+  const auto entries_of = [&](const std::vector<Change>& changes) {
+    return gathered_entries(changes.size(), threads, [&](std::size_t i, Entries& out) {
+      const auto& [node, entered] = changes[i];
+      const auto is_point = [&](const Lattice_point&, Leaf_position p) { return (entered.points >> p & 1u) != 0; };
+      add_entries(forest, forest.node(node).element, Leaf_key{{}, entered.points}, *entered.tessellation, is_point, out);
+    });
+  };
+  Entries removed = entries_of(gone), added = entries_of(come);
+  apply(edges_, counted(std::move(added.edges)), counted(std::move(removed.edges)));
+  apply(open_, counted(std::move(added.open)), counted(std::move(removed.open)));
+  for (const auto& c : gone) entered_[c.node] = {};
+  for (const auto& c : come) entered_[c.node] = c.entered;
+  find_crossings();
 }
 
 bool Leaf_edge_table::contains(const Lattice_point& a, const Lattice_point& b) const {
   const auto i = forest_->find_point(a), j = forest_->find_point(b);
-  return i && j && std::binary_search(edges_.begin(), edges_.end(), edge_code(*i, *j));
+  if (!i || !j) return false;
+  const auto code = edge_code(*i, *j);
+  const auto it = std::lower_bound(edges_.begin(), edges_.end(), code, [](const auto& e, std::uint64_t c) { return e.first < c; });
+  return it != edges_.end() && it->first == code;
+}
+
+void Leaf_edge_table::find_crossings() {
+  crossings_.clear();
+  for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+    if (open_[i].first.midpoint == open_[i + 1].first.midpoint &&
+        (crossings_.empty() || crossings_.back() != open_[i].first.midpoint))
+      crossings_.push_back(open_[i].first.midpoint);
 }
 
 std::vector<std::array<Leaf_position, 2>> Leaf_edge_table::missing_edges(const Forest_node& leaf, const Leaf_key& key,

@@ -413,6 +413,7 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
         tree_depth[root[leaf]] = std::max(tree_depth[root[leaf]], static_cast<int>(level));
   }
   Changed_leaves changed;
+  Leaf_edge_table edges;
   for (;;) {
     if (stats.loops >= options.max_loops)
       throw Limit_error("tessellate: Algorithm 3 did not settle in max_loops = " + std::to_string(options.max_loops) +
@@ -422,7 +423,8 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
     const auto root = roots_of_nodes(forest);
     const auto leaves = forest.leaves();
     const auto keys = leaf_keys(forest, frame, leaves, options.threads);
-    const Leaf_edge_table edges(forest, leaves, keys, cache, options.threads);
+    if (options.incremental) edges.update(forest, leaves, keys, cache, options.threads);
+    else edges = Leaf_edge_table(forest, leaves, keys, cache, options.threads);
     const std::vector<char> decide =
         options.incremental ? changed.to_decide(forest, leaves, keys) : std::vector<char>(leaves.size(), 1);
 

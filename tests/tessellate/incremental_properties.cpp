@@ -8,6 +8,7 @@
 #include "metree/balance.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/tessellate.hpp"
+#include "metree/testing/forest_generators.hpp"
 #include "metree/testing/pipeline_cases.hpp"
 
 namespace metree {
@@ -65,6 +66,39 @@ RC_GTEST_PROP(Smoothing, IncrementalPassesMakeTheReferenceForest, ()) {
   RC_ASSERT(f.balance_splits == r.balance_splits);
   RC_ASSERT(f.leaf_decisions <= r.leaf_decisions);
   if (r.loops > 2) RC_TAG("three passes or more");
+}
+
+// TESS-15: the leaf edge table carried from state to state by update() equals the one built afresh, entry
+// for entry and count for count, over rounds that refine leaves and insert edge midpoints (which change
+// keys without splitting), balanced after each.
+RC_GTEST_PROP(Smoothing, TheCarriedLeafEdgeTableIsTheRebuiltOne, ()) {
+  const Pipeline_case c = *pipeline_case(5);
+  forest::Forest forest(c.shape.roots);
+  apply_steps(forest, c.steps, 3);
+  const Lattice_frame frame = spacing_frame(c.spacing);
+  tessellate::Tessellation_cache cache;
+  tessellate::Leaf_edge_table carried;
+  const int rounds = *rc::gen::inRange(1, 6);
+  const unsigned threads = *rc::gen::inRange(1u, 4u);
+  for (int round = 0; round < rounds; ++round) {
+    if (round > 0) {
+      apply_steps(forest, *random_steps(2), 4);
+      const auto leaves = forest.leaves();
+      for (int i = *rc::gen::inRange(0, 4); i > 0; --i) {
+        const auto& e = forest.node(leaves[*rc::gen::inRange<std::size_t>(0, leaves.size())]).element;
+        const std::uint32_t midpoints = tessellate::edge_midpoint_positions(e.type, e.orientation);
+        const auto p = static_cast<tessellate::Leaf_position>(*rc::gen::inRange(0, tessellate::leaf_position_count));
+        if ((midpoints >> p & 1u) == 0) continue;
+        if (const auto point = tessellate::position_point(e.box, p)) forest.add_point(*point);
+      }
+    }
+    balance::balance_synchronous(forest);
+    const auto leaves = forest.leaves();
+    const auto keys = tessellate::leaf_keys(forest, frame, leaves, 1);
+    carried.update(forest, leaves, keys, cache, threads);
+    RC_ASSERT(carried == tessellate::Leaf_edge_table(forest, leaves, keys, cache));
+  }
+  RC_TAG(rounds > 2 ? "three rounds or more" : "one or two rounds");
 }
 
 // TESS-13: a leaf's extent ratios in 128-bit integers equal the rational computation, on frames with
