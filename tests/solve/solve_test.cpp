@@ -30,14 +30,21 @@ RC_GTEST_PROP(Solve, LinearSolutionAndConductanceAreExact, ()) {
                                                     face_contact("high", c.lines, x.back(), voltage)};
   const solve::Solution s = solve::solve_contacts(c.mesh, c.data, contacts);
   const Rational length = x.back() - x.front();
+  const double potential_tolerance = 1e-12 * (1 + std::abs(voltage));
   for (std::size_t i = 0; i < c.mesh.points.size(); ++i) {
     const double exact = voltage * to_double((c.mesh.points[i][0] - x.front()) / length);
-    RC_ASSERT(std::abs(s.field.potentials[i] - exact) <= 1e-12 * (1 + std::abs(voltage)));
+    RC_ASSERT(std::abs(s.field.potentials[i] - exact) <= potential_tolerance);
   }
-  const double conductance = to_double((y.back() - y.front()) * (z.back() - z.front()) / length);
+  const Rational area = (y.back() - y.front()) * (z.back() - z.front());
+  const double conductance = to_double(area / length);
   RC_ASSERT(s.contacts[0].points.size() == y.size() * z.size());
-  RC_ASSERT(std::abs(s.contacts[1].current - conductance * voltage) <= 1e-12 * std::abs(conductance * voltage) + 1e-300);
-  RC_ASSERT(std::abs(s.contacts[0].current + conductance * voltage) <= 1e-12 * std::abs(conductance * voltage) + 1e-300);
+  // A contact's current flows through the edges to the next grid line, whose couplings add up to
+  // area / step; the potentials there are within potential_tolerance, so the current within that
+  // times the couplings (twice, for the rounding of the sums).
+  const double low_slack = 2 * potential_tolerance * to_double(area / (x[1] - x[0]));
+  const double high_slack = 2 * potential_tolerance * to_double(area / (x[x.size() - 1] - x[x.size() - 2]));
+  RC_ASSERT(std::abs(s.contacts[1].current - conductance * voltage) <= high_slack);
+  RC_ASSERT(std::abs(s.contacts[0].current + conductance * voltage) <= low_slack);
   RC_ASSERT(s.m_matrix.is_m_matrix);
   RC_ASSERT(s.field.residual <= 1e-13);
 }
