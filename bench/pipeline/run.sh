@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The pipeline benchmark (bench/pipeline/README.md): `metree mesh` (its check and box data included) on the
 # bundled box devices at several densities and, in the same run, TetGen -pqA with a matching volume bound on
-# the same device as a .poly; then the octree baseline (--isotropic). Prints a Markdown table of points,
-# cells, seconds per stage, peak MB and the points-per-second ratio metree / TetGen. A benchmark, not a test.
-#   bash bench/pipeline/run.sh            # mosfet at three densities (to about 10^5 points), mct at two, the octree
+# the same device as a .poly; then the octree baselines (--isotropic) of mosfet and of the paper's CMOS.
+# Prints a Markdown table of points, cells, seconds per stage, peak MB and the points-per-second ratio
+# metree / TetGen. A benchmark, not a test.
+#   bash bench/pipeline/run.sh            # mosfet at three densities (to about 10^5 points), mct at two, the octrees
 #   bash bench/pipeline/run.sh --quick    # the two smallest densities of mosfet
 #   bash bench/pipeline/run.sh --huge     # also mosfet at --max-size 0.03 and 0.02 (towards 10^6 points)
 # METREE_BENCH_JOBS sets the build's parallelism (default 2), METREE_BENCH_THREADS metree's threads (default 0: all cores).
@@ -72,4 +73,5 @@ if [ "$mode" != --quick ]; then
   run examples/mct.toml "mct"
   run examples/mct.toml "mct --max-size 1,2,20" --max-size 1,2,20
   run examples/mosfet.toml "mosfet --isotropic (the octree)" --isotropic
+  run examples/paper/cmos.toml "paper/cmos --isotropic (Table 1's octree baseline)" --isotropic
 fi
