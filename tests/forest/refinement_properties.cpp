@@ -270,12 +270,13 @@ RC_GTEST_PROP(Refinement, DopingAlongOneAxisSplitsOnlyAcrossItAndMeetsTheLimit, 
 }
 
 // REF-THREADS: the criteria of a generation run in parallel (doping enclosures first, then the
-// leaves); the forest and every count are those of one thread, with doping, size limits and an
-// indicator (which runs on the calling thread).
+// leaves); the forest and every count are those of one thread, with doping and an indicator (which
+// runs on the calling thread). The size criterion reads nothing shared.
 RC_GTEST_PROP(Refinement, TheForestDoesNotDependOnTheThreadCount, ()) {
   const auto c = *refinement_case();
-  auto input = *size_input();
+  Refinement_input input;
   auto profile = *doping_profile_gen();
+  if (profile.shape == Profile_shape::constant) profile.shape = Profile_shape::erfc, profile.length = Rational(1, 2);
   input.max_asinh_difference = make_rational(*rc::gen::inRange(1, 9), 2);
   for (std::size_t k = 0; k < 3; ++k) input.limits.min_size[k] = make_rational(1, 16);
   Refinement_criteria criteria(c.device, c.grid, input, Doping_field({profile}, input.intrinsic_density, {"r0", "r1"}), {});
