@@ -6,7 +6,8 @@
 # metree / TetGen. A benchmark, not a test.
 #   bash bench/pipeline/run.sh            # mosfet at three densities (to about 10^5 points), mct at two, the octrees
 #   bash bench/pipeline/run.sh --quick    # the two smallest densities of mosfet
-#   bash bench/pipeline/run.sh --huge     # also mosfet at --max-size 0.03 and 0.02 (towards 10^6 points)
+#   bash bench/pipeline/run.sh --huge     # also mosfet at --max-size 0.03, 0.02 and 0.02,0.01,0.02 (10^6 points)
+#   bash bench/pipeline/run.sh --million  # only the last of those
 # METREE_BENCH_JOBS sets the build's parallelism (default 2), METREE_BENCH_THREADS metree's threads (default 0: all cores).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -65,11 +66,13 @@ PY
 
 sizes=(0.25 0.1 0.05)
 [ "$mode" = --quick ] && sizes=(0.25 0.1)
-[ "$mode" = --huge ] && sizes+=(0.03 0.02)
+# 0.02,0.01,0.02: about 1.25 million points before smoothing (0.02 gives 0.63 and 0.015 3.9 million).
+[ "$mode" = --huge ] && sizes+=(0.03 0.02 0.02,0.01,0.02)
+[ "$mode" = --million ] && sizes=(0.02,0.01,0.02)
 for h in "${sizes[@]}"; do
   if [ "$h" = 0.25 ]; then run examples/mosfet.toml "mosfet"; else run examples/mosfet.toml "mosfet --max-size $h" --max-size "$h"; fi
 done
-if [ "$mode" != --quick ]; then
+if [ "$mode" != --quick ] && [ "$mode" != --million ]; then
   run examples/mct.toml "mct"
   run examples/mct.toml "mct --max-size 1,2,20" --max-size 1,2,20
   run examples/mosfet.toml "mosfet --isotropic (the octree)" --isotropic
