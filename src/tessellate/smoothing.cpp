@@ -399,6 +399,39 @@ class Changed_leaves {
   std::vector<char> asked_;                 // by node: whether that decision asked for anything
 };
 
+// The leaf keys of a pass, carried from the pass before: points are never removed, so a leaf's key
+// changes only when the leaf is new or a point appeared in its closed box; only those are keyed again
+// (leaf_key throws for a point strictly inside a leaf, which lies in its box, as before).
+class Carried_keys {
+ public:
+  std::vector<Leaf_key> keys(const Forest& forest, const Lattice_frame& frame, const std::vector<Node_index>& leaves,
+                             unsigned threads) {
+    key_.resize(forest.node_count());
+    known_.resize(forest.node_count(), 0);
+    std::vector<Node_index> meeting;
+    for (auto n = static_cast<forest::Point_number>(points_seen_); n < forest.point_count(); ++n) {
+      const Lattice_point& p = forest.points()[n];
+      forest.leaves_meeting(element::Lattice_box{p, p}, meeting);
+    }
+    for (const Node_index leaf : meeting) known_[leaf] = 0;
+    std::vector<Node_index> stale;
+    for (const Node_index leaf : leaves)
+      if (!known_[leaf]) stale.push_back(leaf);
+    const auto fresh = leaf_keys(forest, frame, stale, threads);
+    for (std::size_t i = 0; i < stale.size(); ++i) key_[stale[i]] = fresh[i], known_[stale[i]] = 1;
+    points_seen_ = forest.point_count();
+    std::vector<Leaf_key> result;
+    result.reserve(leaves.size());
+    for (const Node_index leaf : leaves) result.push_back(key_[leaf]);
+    return result;
+  }
+
+ private:
+  std::vector<Leaf_key> key_;  // by node
+  std::vector<char> known_;    // by node: key_ holds its key on the forest as it is
+  std::size_t points_seen_ = 0;
+};
+
 }  // namespace
 
 Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
@@ -414,6 +447,7 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
   }
   Changed_leaves changed;
   Leaf_edge_table edges;
+  Carried_keys carried_keys;
   for (;;) {
     if (stats.loops >= options.max_loops)
       throw Limit_error("tessellate: Algorithm 3 did not settle in max_loops = " + std::to_string(options.max_loops) +
@@ -422,7 +456,8 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
     stats.balance_splits += balance_synchronous(forest).splits;
     const auto root = roots_of_nodes(forest);
     const auto leaves = forest.leaves();
-    const auto keys = leaf_keys(forest, frame, leaves, options.threads);
+    const auto keys = options.incremental ? carried_keys.keys(forest, frame, leaves, options.threads)
+                                          : leaf_keys(forest, frame, leaves, options.threads);
     if (options.incremental) edges.update(forest, leaves, keys, cache, options.threads);
     else edges = Leaf_edge_table(forest, leaves, keys, cache, options.threads);
     const std::vector<char> decide =
