@@ -153,9 +153,10 @@ void Leaf_edge_table::update(const Forest& forest, const std::vector<Node_index>
   }
   const auto entries_of = [&](const std::vector<Change>& changes) {
     return gathered_entries(changes.size(), threads, [&](std::size_t i, Entries& out) {
-      const auto& [node, entered] = changes[i];
+      const Entered& entered = changes[i].entered;
       const auto is_point = [&](const Lattice_point&, Leaf_position p) { return (entered.points >> p & 1u) != 0; };
-      add_entries(forest, forest.node(node).element, Leaf_key{{}, entered.points}, *entered.tessellation, is_point, out);
+      add_entries(forest, forest.node(changes[i].node).element, Leaf_key{{}, entered.points}, *entered.tessellation,
+                  is_point, out);
     });
   };
   Entries removed = entries_of(gone), added = entries_of(come);
