@@ -225,10 +225,8 @@ void Refinement_criteria::add_doping_enclosures(const Forest& forest, const std:
   }
   // The regions of one doping class have the same profiles, so any of them gives the enclosure.
   std::vector<Enclosure> values(missing.size());
-  parallel::parallel_chunks<char>(missing.size(), threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      values[i] = doping_.asinh_enclosure(physical_point(frame_, missing[i].point), missing[i].region);
-    return char{};
+  parallel::parallel_for(missing.size(), threads, [&](std::size_t i) {
+    values[i] = doping_.asinh_enclosure(physical_point(frame_, missing[i].point), missing[i].region);
   });
   for (std::size_t i = 0; i < missing.size(); ++i)
     cache.asinh_by_class[missing[i].doping_class].emplace(missing[i].point, values[i]);

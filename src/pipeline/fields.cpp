@@ -20,10 +20,8 @@ std::vector<double> net_doping_at_points(const Mesh& mesh, const forest::Doping_
       for (const std::uint32_t v : cell.vertices) region[v] = std::min(region[v], cell.region);
   // Each point's value is a function of the point alone, so the chunks may run in any order.
   std::vector<double> values(mesh.points.size(), 0.0);
-  parallel::parallel_chunks<char>(mesh.points.size(), threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
-    return char{};
+  parallel::parallel_for(mesh.points.size(), threads, [&](std::size_t i) {
+    if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
   });
   return values;
 }

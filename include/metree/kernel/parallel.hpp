@@ -79,4 +79,13 @@ std::vector<T> parallel_concatenation(std::size_t n, unsigned threads, const Per
   }));
 }
 
+/// per_item(i) for every i in [0, n), on `threads` threads; per_item must touch only what belongs to i.
+template <class Per_item>
+void parallel_for(std::size_t n, unsigned threads, const Per_item& per_item) {
+  parallel_chunks<char>(n, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) per_item(i);
+    return char{};
+  });
+}
+
 }  // namespace metree::parallel
