@@ -5,6 +5,7 @@
 #include <map>
 #include <unordered_set>
 
+#include "metree/kernel/elementary_enclosures.hpp"
 #include "metree/kernel/errors.hpp"
 #include "metree/kernel/parallel.hpp"
 #include "metree/kernel/vector.hpp"
@@ -22,6 +23,32 @@ namespace {
 
 Rational_point physical_point(const Lattice_frame& frame, const Lattice_point& p) {
   return {frame.physical(0, p[0]), frame.physical(1, p[1]), frame.physical(2, p[2])};
+}
+
+// A box of doubles around physical_point(frame, p): X[i] + (X[i+1] - X[i]) r / 2^D with the grid lines
+// enclosed and r / 2^D exact (r < 2^D <= 2^46); nothing when a line is beyond the doubles.
+std::optional<Enclosed_point> physical_enclosure(const Lattice_frame& frame, const Lattice_point& p) {
+  using enclosures::Interval;
+  const Lattice_coordinate unit = Lattice_coordinate{1} << frame.max_depth();
+  Enclosed_point box;
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto k = static_cast<std::size_t>(axis);
+    const auto& lines = frame.lines(axis);
+    const auto index = static_cast<std::size_t>(p[k] / unit);
+    const Lattice_coordinate offset = p[k] % unit;
+    const auto line = enclosures::enclosure(lines.at(index));
+    if (!line) return std::nullopt;
+    if (offset == 0) {
+      box[k] = {line->inf(), line->sup()};
+      continue;
+    }
+    const auto next = enclosures::enclosure(lines.at(index + 1));
+    if (!next) return std::nullopt;
+    const CGAL::Protect_FPU_rounding<true> upward;
+    const Interval x = *line + (*next - *line) * std::ldexp(static_cast<double>(offset), -frame.max_depth());
+    box[k] = {x.inf(), x.sup()};
+  }
+  return box;
 }
 
 std::uint32_t region_index(const Device& device, const std::string& name) {
@@ -226,7 +253,11 @@ void Refinement_criteria::add_doping_enclosures(const Forest& forest, const std:
   // The regions of one doping class have the same profiles, so any of them gives the enclosure.
   std::vector<Enclosure> values(missing.size());
   parallel::parallel_for(missing.size(), threads, [&](std::size_t i) {
-    values[i] = doping_.asinh_enclosure(physical_point(frame_, missing[i].point), missing[i].region);
+    // Doubles first; MPFR where they cannot bound the value. Either is an enclosure, and every
+    // decision on them is exact (Doping_field::asinh_difference_exceeds), so the forest is the same.
+    const auto box = physical_enclosure(frame_, missing[i].point);
+    const auto in_doubles = box ? doping_.asinh_enclosure_in_doubles(*box, missing[i].region) : std::nullopt;
+    values[i] = in_doubles ? *in_doubles : doping_.asinh_enclosure(physical_point(frame_, missing[i].point), missing[i].region);
   });
   for (std::size_t i = 0; i < missing.size(); ++i)
     cache.asinh_by_class[missing[i].doping_class].emplace(missing[i].point, values[i]);

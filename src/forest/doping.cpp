@@ -196,6 +196,13 @@ Doping_field::Doping_field(std::vector<Doping_profile> profiles, Rational intrin
     class_of_region_.push_back(static_cast<std::uint32_t>(it - profiles_of_class_.begin()));
     if (it == profiles_of_class_.end()) profiles_of_class_.push_back(std::move(applying));
   }
+  for (const auto& applying : profiles_of_class_) {
+    std::vector<Profile_in_doubles> doubles;
+    for (const auto* p : applying)
+      if (const auto d = in_doubles(*p)) doubles.push_back(*d);
+    doubles_of_class_.push_back(doubles.size() == applying.size() ? std::optional(std::move(doubles)) : std::nullopt);
+  }
+  twice_intrinsic_density_ = enclosure_in_doubles(2 * intrinsic_density_);
 }
 
 std::uint32_t Doping_field::doping_class(std::uint32_t region) const {
@@ -214,6 +221,14 @@ Enclosure Doping_field::net_doping_enclosure(const Rational_point& p, std::uint3
 }
 
 double Doping_field::net_doping(const Rational_point& p, std::uint32_t region) const {
+  Enclosed_point box;
+  bool in_doubles = true;
+  for (std::size_t k = 0; k < 3 && in_doubles; ++k) {
+    const auto e = enclosure_in_doubles(p[k]);
+    if (e) box[k] = *e;
+    in_doubles = e.has_value();
+  }
+  if (const auto e = in_doubles ? net_doping_enclosure_in_doubles(box, region) : std::nullopt) return e->lo / 2 + e->hi / 2;
   Interval n(128);
   net_doping_of(n, profiles_of(region), p, 128);
   // The reported double: the midpoint of a 128-bit enclosure, rounded once more (reports only).

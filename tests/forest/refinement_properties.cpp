@@ -233,6 +233,32 @@ RC_GTEST_PROP(Doping, EnclosureHoldsTheValueAndIsTight, ()) {
   RC_ASSERT(std::fabs(static_cast<long double>(a.lo + a.hi) / 2 - expected_asinh) <= 1e-9L + 1e-12L * std::fabs(expected_asinh));
 }
 
+// DOP-DOUBLES: the enclosure in doubles, where there is one, holds the 256-bit MPFR enclosure and is
+// at most 1e-12 (1 + |A|) wide, plus what cancelling profiles leave; there is one unless a profile is
+// erfc or abrupt at a window.
+RC_GTEST_PROP(Doping, TheEnclosureInDoublesHoldsTheValueAndIsTight, ()) {
+  const auto profiles = *rc::gen::container<std::vector<Doping_profile>>(*rc::gen::inRange<std::size_t>(1, 4), doping_profile_gen());
+  const Rational_point x{*small_length() * 3, *small_length() * 3, *small_length() * 3};
+  const Doping_field field(profiles, Rational(10'000'000'000), {"r0"});
+  Enclosed_point box;
+  for (std::size_t k = 0; k < 3; ++k) box[k] = *enclosure_in_doubles(x[k]);
+  const auto a = field.asinh_enclosure_in_doubles(box, 0);
+  const bool expected = std::all_of(profiles.begin(), profiles.end(), [](const Doping_profile& p) {
+    return p.shape != Profile_shape::erfc && (!p.window_min || sgn(p.lateral_std_dev) > 0);
+  });
+  if (expected) RC_ASSERT(a.has_value());
+  RC_TAG(a ? "in doubles" : "MPFR only");
+  if (!a) return;
+  const Enclosure exact = field.asinh_enclosure(x, 0, 256);
+  RC_ASSERT(a->lo <= exact.lo);
+  RC_ASSERT(exact.hi <= a->hi);
+  // Donors and acceptors may cancel: the net doping is then known to a few ulps of the profiles' sum,
+  // and asinh's slope is at most 1.
+  double scale = 0;
+  for (const auto& p : profiles) scale += p.concentration.get_d();
+  RC_ASSERT(a->hi - a->lo <= 1e-12 * (1 + std::fabs(a->lo)) + 1e-14 * scale / 2e10);
+}
+
 // DOP-AXIS and DOP-LIMIT: a profile that varies along one axis only never splits across another (on
 // bricks), and after refinement every edge meets the limit unless min_size stopped it.
 RC_GTEST_PROP(Refinement, DopingAlongOneAxisSplitsOnlyAcrossItAndMeetsTheLimit, ()) {

@@ -10,6 +10,7 @@
 // even 4096 bits do not decide (|A(p) - A(q)| agrees with the limit to some 1200 digits, in practice
 // when it equals the limit) is the outcome "not exceeded" by convention, and counted.
 // Results are therefore identical on every platform, unlike libm's exp.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -24,6 +25,10 @@ namespace metree::forest {
 struct Enclosure {
   double lo = 0, hi = 0;
 };
+/// A box of doubles that certainly contains a point: an enclosure per axis.
+using Enclosed_point = std::array<Enclosure, 3>;
+/// The doubles next to q on both sides (q itself when it is one); nothing when |q| is beyond them.
+std::optional<Enclosure> enclosure_in_doubles(const Rational& q);
 
 class Doping_field {
  public:
@@ -40,12 +45,21 @@ class Doping_field {
   /// point and the class (callers key caches by both). 0 for a region with no profile.
   std::uint32_t doping_class(std::uint32_t region) const;
 
-  /// The net doping at p in region `region`, in cm^-3, to the nearest double (from a 128-bit enclosure).
+  /// The net doping at p in region `region`, in cm^-3, for reports: the midpoint of the enclosure in
+  /// doubles (a few ulps of the profiles' sum from the exact value), or where there is none, of a
+  /// 128-bit enclosure. The same on every machine.
   double net_doping(const Rational_point& p, std::uint32_t region) const;
   /// An enclosure of the net doping at p computed with `bits` bits of precision.
   Enclosure net_doping_enclosure(const Rational_point& p, std::uint32_t region, int bits = 64) const;
   /// An enclosure of A(p) = asinh(N(p) / (2 n_i)) computed with `bits` bits.
   Enclosure asinh_enclosure(const Rational_point& p, std::uint32_t region, int bits = 64) const;
+  /// An enclosure of A at every point of the box p, in double interval arithmetic
+  /// (kernel/elementary_enclosures.hpp: IEEE operations rounded outwards only, so the same on every
+  /// machine), a few ulps wide; nothing where doubles cannot bound it (an erfc profile, a constant or
+  /// a value beyond their range, the edge of an abrupt window inside the box): take asinh_enclosure then.
+  std::optional<Enclosure> asinh_enclosure_in_doubles(const Enclosed_point& p, std::uint32_t region) const;
+  /// The same for the net doping N.
+  std::optional<Enclosure> net_doping_enclosure_in_doubles(const Enclosed_point& p, std::uint32_t region) const;
 
   /// Whether |A(p) - A(q)| > limit (limit > 0), decided from the two enclosures alone (in doubles, then
   /// at 64 bits), or nothing when they do not decide: the usual case needs neither point.
@@ -63,6 +77,22 @@ class Doping_field {
   Rational intrinsic_density_{1};
   std::vector<std::uint32_t> class_of_region_;
   std::vector<std::vector<const geometry::Doping_profile*>> profiles_of_class_;  // class 0: none
+
+  /// A profile's constants as enclosures, for asinh_enclosure_in_doubles (doping_in_doubles.cpp).
+  struct Profile_in_doubles {
+    bool acceptor = false;
+    geometry::Profile_shape shape = geometry::Profile_shape::constant;
+    int axis = 2;
+    Enclosure concentration, position;
+    Enclosure shape_rate;    // exp(-rate s^2): 1 / (2 std_dev^2), or ln(concentration / value) / depth^2
+    Enclosure lateral_rate;  // 1 / (2 lateral_std_dev^2); unused when abrupt
+    bool abrupt = false;     // lateral_std_dev = 0
+    std::array<std::optional<Enclosure>, 3> window_min, window_max;
+  };
+  static std::optional<Profile_in_doubles> in_doubles(const geometry::Doping_profile& profile);
+  /// Per class, its profiles in doubles; nothing when one of them cannot be (then MPFR only).
+  std::vector<std::optional<std::vector<Profile_in_doubles>>> doubles_of_class_;
+  std::optional<Enclosure> twice_intrinsic_density_;
 };
 
 }  // namespace metree::forest
