@@ -301,8 +301,9 @@ struct Tessellation_counts {
 /// The final mesh: the forest's points (physical, exact, in point-number order) and every leaf's cells
 /// (leaves in depth-first order), each with its leaf's region. \throws Internal_error when a point of
 /// the table is in no leaf's point set or a leaf is not splittable (run make_leaves_splittable first).
+/// The leaves are placed on `threads` threads (0: one per core); the mesh does not depend on their number.
 Mesh assemble_mesh(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
-                   std::vector<std::string> region_names, Tessellation_counts* counts = nullptr);
+                   std::vector<std::string> region_names, Tessellation_counts* counts = nullptr, unsigned threads = 1);
 
 /// --tets-only (docs/tessellate.md, "Tetrahedra only"): every pyramid, prism and hexahedron of a mesh
 /// cut into tetrahedra by a rule that depends only on the global vertex numbers, so that two cells

@@ -23,9 +23,17 @@ namespace metree::tessellate::detail {
 std::vector<forest::Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh,
                                                                       const std::vector<forest::Node_index>& cell_leaf);
 
-/// assemble_mesh, also giving the leaf of every cell.
+/// The forest's leaves with their keys and edge table, as the caller has them for the forest as it is.
+struct Known_leaves {
+  const std::vector<forest::Node_index>& leaves;  // forest.leaves()
+  const std::vector<Leaf_key>& keys;              // leaf_keys(forest, frame, leaves)
+  const Leaf_edge_table& edges;                   // of those leaves and keys
+};
+
+/// assemble_mesh on what the caller knows already, also giving the leaf of every cell; `threads` as
+/// assemble_mesh's.
 Mesh assemble_leaves(const forest::Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
-                     std::vector<std::string> region_names, Tessellation_counts* counts,
-                     std::vector<forest::Node_index>* cell_leaf);
+                     const Known_leaves& known, std::vector<std::string> region_names, Tessellation_counts* counts,
+                     std::vector<forest::Node_index>* cell_leaf, unsigned threads);
 
 }  // namespace metree::tessellate::detail

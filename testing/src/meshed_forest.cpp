@@ -10,6 +10,7 @@ Meshed_case mesh_forest_case(forest::Forest forest, const Lattice_frame& frame, 
   options.max_smoothing_loops = case_limits.max_loops;
   options.check = pipeline::Check_policy::never;
   options.box_data = false;
+  options.threads = case_limits.threads;
   pipeline::Forest_limits limits;
   limits.max_points = case_limits.max_points;
   Meshed_case r;

@@ -114,15 +114,19 @@ RC_GTEST_PROP(Tessellation, SmoothingCountsAddUp, ()) {
 }
 
 // TESS-6: a rational translation of the device translates the mesh and changes nothing else; the same
-// input gives the same mesh.
+// input gives the same mesh, on one thread as on three (Algorithm 3's per-leaf work and the assembly,
+// whose chunks of leaves are concatenated in leaf order).
 RC_GTEST_PROP(Tessellation, TranslationInvariantAndDeterministic, ()) {
   const Pipeline_case c = *pipeline_case(shallow_steps);
   const Rational shift = make_rational(*rc::gen::inRange(-50, 50), *rc::gen::inRange(1, 9));
   // A case that reaches Algorithm 3's limits is the slowest kind (up to 20,000 points): discard it
   // before the second and third runs (one CI run spent 474 s here when all three came first).
-  const Meshed_case a = mesh_case(c);
+  Case_limits one_thread, three_threads;
+  one_thread.threads = 1;
+  three_threads.threads = 3;
+  const Meshed_case a = mesh_case(c, 0, three_threads);
   RC_PRE(!a.limit_reached);
-  const Meshed_case b = mesh_case(c, shift), again = mesh_case(c);
+  const Meshed_case b = mesh_case(c, shift), again = mesh_case(c, 0, one_thread);
   RC_ASSERT(b.limit_reached == a.limit_reached);
   RC_ASSERT(a.mesh == again.mesh);
   RC_ASSERT(a.mesh.cells == b.mesh.cells);

@@ -25,6 +25,7 @@ struct Meshed_case {
 struct Case_limits {
   std::size_t max_loops = 40;
   std::uint64_t max_points = 20'000;
+  unsigned threads = 0;  ///< of every stage (0: one per core)
 };
 
 /// The pipeline after refinement (pipeline::mesh_forest) within `limits`. No checks and no box data:

@@ -27,10 +27,10 @@ inline rc::Gen<Pipeline_case> pipeline_case(int max_steps = 8) {
 
 /// The case's roots refined by its steps (at most 3 levels per axis) on its spacing frame shifted by
 /// `shift`, through mesh_forest_case.
-inline Meshed_case mesh_case(const Pipeline_case& c, const Rational& shift = 0) {
+inline Meshed_case mesh_case(const Pipeline_case& c, const Rational& shift = 0, const Case_limits& limits = {}) {
   forest::Forest forest(c.shape.roots);
   apply_steps(forest, c.steps, 3);
-  return mesh_forest_case(std::move(forest), spacing_frame(c.spacing, shift));
+  return mesh_forest_case(std::move(forest), spacing_frame(c.spacing, shift), {"r0", "r1"}, limits);
 }
 
 }  // namespace metree::testing
