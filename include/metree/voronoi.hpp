@@ -41,6 +41,7 @@ namespace metree::voronoi {
 /// admissible, which is for the checkers to report.
 /// \throws Input_error when a cell's vertex index is out of range, its vertex count is wrong for its type,
 ///         its vertices span no tetrahedron or do not lie on one sphere (the formulas need a circumcentre).
-Box_data assemble_voronoi_surfaces(const Mesh& mesh);
+/// The cells' pieces are summed on `threads` threads (0: one per core); the data does not depend on it.
+Box_data assemble_voronoi_surfaces(const Mesh& mesh, unsigned threads = 1);
 
 }  // namespace metree::voronoi

@@ -19,6 +19,7 @@
 #include "cell_lattice.hpp"
 #include "key_index.hpp"
 #include "lattice_points.hpp"
+#include "metree/kernel/parallel.hpp"
 #include "metree/voronoi/reference.hpp"
 
 namespace metree::voronoi {
@@ -154,9 +155,11 @@ bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_ind
 
 /// The couplings of every edge of `edges` times the lattice denominator (lattice units), or nothing
 /// when some cell or face has no circumcentre. Each cell takes the narrowest integers its bits allow.
-std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges) {
+std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, std::size_t begin, std::size_t end,
+                                                       const Lattice_points& points, const Edge_index& edges) {
   std::vector<Rational> sums(edges.keys().size());
-  for (const Cell& cell : mesh.cells) {
+  for (std::size_t c = begin; c < end; ++c) {
+    const Cell& cell = mesh.cells[c];
     const Scaled_cell scaled = scaled_cell(cell, points);
     if (scaled.scale == 0) return std::nullopt;
     const bool added = scaled.bits <= max_bits_int128      ? add_cell_pieces<Int128, Int128>(cell, scaled, edges, sums)
@@ -164,6 +167,23 @@ std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const L
                                                            : add_cell_pieces<Int512, Int512>(cell, scaled, edges, sums);
     if (!added) return std::nullopt;
   }
+  return sums;
+}
+
+/// lattice_couplings of all cells on `threads` threads: each sums a contiguous range of cells into its
+/// own vector, and the vectors are added. The sums are exact, so they do not depend on the split.
+std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges,
+                                                       unsigned threads) {
+  const std::size_t parts = parallel::thread_count(threads), n = mesh.cells.size();
+  auto partial = parallel::parallel_chunks<std::optional<std::vector<Rational>>>(parts, threads, [&](std::size_t begin, std::size_t end) {
+    return lattice_couplings(mesh, n * begin / parts, n * end / parts, points, edges);
+  });
+  for (const auto& part : partial)
+    if (!part) return std::nullopt;
+  std::vector<Rational> sums = std::move(*partial.front());
+  for (std::size_t k = 1; k < partial.size(); ++k)
+    for (std::size_t e = 0; e < sums.size(); ++e)
+      if (sgn((*partial[k])[e]) != 0) sums[e] += (*partial[k])[e];
   return sums;
 }
 
@@ -205,20 +225,20 @@ Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_ind
   return data;
 }
 
-std::optional<Box_data> lattice_box_data(const Mesh& mesh, const Lattice_points& points) {
+std::optional<Box_data> lattice_box_data(const Mesh& mesh, const Lattice_points& points, unsigned threads) {
   const Edge_index edges = edge_index(mesh);
-  const auto sums = lattice_couplings(mesh, points, edges);
+  const auto sums = lattice_couplings(mesh, points, edges, threads);
   if (!sums) return std::nullopt;
   return box_data(mesh, points, edges, *sums);
 }
 
 }  // namespace
 
-Box_data assemble_voronoi_surfaces(const Mesh& mesh) {
+Box_data assemble_voronoi_surfaces(const Mesh& mesh, unsigned threads) {
   if (!is_well_formed(mesh)) return reference::assemble_voronoi_surfaces(mesh);
   const auto points = detail::lattice_points(mesh.points, max_lattice_bits);
   if (!points) return reference::assemble_voronoi_surfaces(mesh);
-  auto data = lattice_box_data(mesh, *points);
+  auto data = lattice_box_data(mesh, *points, threads);
   if (!data) return reference::assemble_voronoi_surfaces(mesh);
   return std::move(*data);
 }

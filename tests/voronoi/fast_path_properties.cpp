@@ -34,9 +34,12 @@ Outcome outcome(const Assemble& assemble, const Mesh& mesh) {
   }
 }
 
-/// VOR-FAST-1: the fast path's outcome is the reference's.
+/// VOR-FAST-1: the fast path's outcome is the reference's, on one thread and on three (each sums its
+/// own range of cells).
 void check_fast_is_reference(const Mesh& mesh) {
   const Outcome fast = outcome([](const Mesh& m) { return voronoi::assemble_voronoi_surfaces(m); }, mesh);
+  const Outcome threaded = outcome([](const Mesh& m) { return voronoi::assemble_voronoi_surfaces(m, 3); }, mesh);
+  RC_ASSERT(threaded == fast);
   const Outcome reference = outcome([](const Mesh& m) { return voronoi::reference::assemble_voronoi_surfaces(m); }, mesh);
   RC_CLASSIFY(std::holds_alternative<std::string>(reference), "refused");
   RC_ASSERT(fast == reference);
