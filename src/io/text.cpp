@@ -195,21 +195,37 @@ std::vector<std::string> Region_numbering::assign(std::vector<Cell>& cells, cons
   return names;
 }
 
-std::string to_double_text(const Rational& value) {
-  // The nearest double (GMP's mpq_get_d truncates: 9/10 would print as 0.89999999999999991).
+namespace {
+
+// The nearest double (GMP's mpq_get_d truncates: 9/10 would print as 0.89999999999999991). A numerator
+// and denominator below 2^53 are doubles exactly, and IEEE division rounds their quotient to nearest
+// (the rounding mode here is the default), as MPFR does.
+double nearest_double(const Rational& value) {
+  const mpz_class& num = value.get_num();
+  const mpz_class& den = value.get_den();
+  if (mpz_sizeinbase(num.get_mpz_t(), 2) <= 53 && mpz_sizeinbase(den.get_mpz_t(), 2) <= 53)
+    return static_cast<double>(num.get_si()) / static_cast<double>(den.get_si());
   mpfr_t nearest;
   mpfr_init2(nearest, 53);
   mpfr_set_q(nearest, value.get_mpq_t(), MPFR_RNDN);
   const double d = mpfr_get_d(nearest, MPFR_RNDN);
   mpfr_clear(nearest);
+  return d;
+}
+
+}  // namespace
+
+std::string to_double_text(const Rational& value) {
+  const double d = nearest_double(value);
   if (!std::isfinite(d)) throw Input_error("the value " + to_exact_string(value).substr(0, 40) + "... cannot be written as a double: beyond its range");
   return to_double_text(d);
 }
 
 std::string to_double_text(double value) {
+  // std::to_chars with a precision is printf's %.17g in the C locale, without the locale and the stream.
   char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
+  return std::string(buffer, result.ptr);
 }
 
 }  // namespace metree::io::detail

@@ -2,8 +2,12 @@
 // and summary.json.
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <functional>
+
 #include "detail.hpp"
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/parallel.hpp"
 #include "metree/version.hpp"
 
 namespace metree::pipeline {
@@ -87,6 +91,7 @@ Json run_summary(const Stage_seconds& s, double files_seconds) {
             {"tets_only", s.tets_only},
             {"check", s.check},
             {"voronoi", s.voronoi},
+            {"fields", s.fields},
             {"files", files_seconds}}},
           {"peak_memory_bytes", detail::peak_memory_bytes()},
           {"peak_memory_bytes_after",
@@ -98,7 +103,8 @@ Json run_summary(const Stage_seconds& s, double files_seconds) {
             {"tessellate", s.peak_bytes.tessellate},
             {"tets_only", s.peak_bytes.tets_only},
             {"check", s.peak_bytes.check},
-            {"voronoi", s.peak_bytes.voronoi}}}};
+            {"voronoi", s.peak_bytes.voronoi},
+            {"fields", s.peak_bytes.fields}}}};
 }
 
 /// summary.json: Table 1's counts, the checkers' verdicts, the input's SHA-256 and the files.
@@ -129,12 +135,19 @@ std::map<std::string, std::string> mesh_files(const Pipeline_result& result, con
     throw Internal_error("mesh_files needs a mesh and its box data (Mesh_options::smoothing and box_data)");
   const Mesh& mesh = *result.meshed.mesh;
   const Box_data& box_data = *result.meshed.box_data;
+  // The files are independent texts: each is written on a thread of its own (the largest first).
+  constexpr std::size_t file_count = 5;
+  const std::array<std::pair<const char*, std::function<std::string()>>, file_count> writers{{
+      {"mesh.msh", [&] { return io::write_msh(mesh, options.msh_version); }},
+      {"edges.csv", [&] { return io::write_edges_csv(mesh, box_data); }},
+      {"mesh.vtu", [&] { return io::write_vtu(mesh, result.point_fields); }},
+      {"points.csv", [&] { return io::write_points_csv(mesh); }},
+      {"volumes.csv", [&] { return io::write_volumes_csv(mesh, box_data); }},
+  }};
+  std::array<std::string, file_count> texts;
+  parallel::parallel_for(file_count, result.options.mesh.threads, [&](std::size_t i) { texts[i] = writers[i].second(); });
   std::map<std::string, std::string> files;
-  files["mesh.msh"] = io::write_msh(mesh, options.msh_version);
-  files["mesh.vtu"] = io::write_vtu(mesh, result.point_fields);
-  files["points.csv"] = io::write_points_csv(mesh);
-  files["edges.csv"] = io::write_edges_csv(mesh, box_data);
-  files["volumes.csv"] = io::write_volumes_csv(mesh, box_data);
+  for (std::size_t i = 0; i < file_count; ++i) files[writers[i].first] = std::move(texts[i]);
   files["summary.json"] = summary_text(result, options, files);
   return files;
 }

@@ -101,7 +101,7 @@ void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& lim
 void assemble(Mesh_result& r, const Lattice_frame& frame, std::vector<std::string> region_names, const Mesh_options& options,
               const Progress& progress) {
   detail::Stopwatch clock;
-  Mesh mesh = tessellate::assemble_mesh(r.forest, frame, r.templates, std::move(region_names), &r.cells);
+  Mesh mesh = tessellate::assemble_mesh(r.forest, frame, r.templates, std::move(region_names), &r.cells, options.threads);
   r.seconds.tessellate = clock.lap();
   r.seconds.peak_bytes.tessellate = detail::peak_memory_bytes();
   report_done(progress, Stage::tessellate, "tessellate: " + count(mesh.cells.size(), "cells") + ", " + count(mesh.points.size(), "points"),
@@ -112,7 +112,6 @@ void assemble(Mesh_result& r, const Lattice_frame& frame, std::vector<std::strin
     mesh = tessellate::cut_into_tetrahedra(mesh);
     r.seconds.tets_only = clock.lap();
     r.seconds.peak_bytes.tets_only = detail::peak_memory_bytes();
-  r.seconds.peak_bytes.tets_only = detail::peak_memory_bytes();
     report_done(progress, Stage::tets_only, "tets-only: " + count(mesh.cells.size(), "tetrahedra"), r.seconds.tets_only);
   }
   r.mesh = std::move(mesh);
@@ -139,9 +138,9 @@ void check(Mesh_result& r, const Lattice_frame& frame, const Mesh_options& optio
   report_done(progress, Stage::check, "check: " + verdict_text(*r.report), r.seconds.check);
 }
 
-void assemble_box_data(Mesh_result& r, const Progress& progress) {
+void assemble_box_data(Mesh_result& r, unsigned threads, const Progress& progress) {
   detail::Stopwatch clock;
-  r.box_data = voronoi::assemble_voronoi_surfaces(*r.mesh);
+  r.box_data = voronoi::assemble_voronoi_surfaces(*r.mesh, threads);
   r.seconds.voronoi = clock.lap();
   r.seconds.peak_bytes.voronoi = detail::peak_memory_bytes();
   report_done(progress, Stage::voronoi,
@@ -205,7 +204,7 @@ Mesh_result mesh_forest(forest::Forest forest, const Lattice_frame& frame, std::
   if (!options.smoothing) return r;
   assemble(r, frame, std::move(region_names), options, progress);
   check(r, frame, options, progress);
-  if (options.box_data) assemble_box_data(r, progress);
+  if (options.box_data) assemble_box_data(r, options.threads, progress);
   return r;
 }
 

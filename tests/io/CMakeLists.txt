@@ -3,6 +3,10 @@ metree_stage_tests(io ${metree_io_test_sources})
 target_compile_definitions(metree_io_tests PRIVATE METREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(ZLIB REQUIRED)
 target_link_libraries(metree_io_tests PRIVATE ZLIB::ZLIB)  # binary_writers.hpp compresses
+find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)  # IO-6's nearest doubles
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+target_include_directories(metree_io_tests SYSTEM PRIVATE ${MPFR_INCLUDE_DIR})
+target_link_libraries(metree_io_tests PRIVATE ${MPFR_LIBRARY})
 
 # The real clients (docs/io.md, "Tests"): the sample mesh written by metree, read by meshio and gmsh.
 add_executable(metree_io_write_samples write_samples.cpp)

@@ -5,12 +5,16 @@
 // IO-4  binary MSH 4.1 and 2.2 in either byte order read back as the mesh (tests/io/binary_writers.hpp)
 // IO-5  VTU in every encoding (inline base64, appended raw or base64, zlib, UInt32 or UInt64 headers,
 //       either byte order) reads back as the mesh
+// IO-6  points.csv's doubles are printf's %.17g of MPFR's nearest double, for rationals of any width
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <mpfr.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "binary_writers.hpp"
 #include "metree/io.hpp"
@@ -65,6 +69,49 @@ RC_GTEST_PROP(IoProperties, PointsCsvMakesAnyRationalExact, ()) {  // IO-3
   std::filesystem::remove_all(dir);
   RC_ASSERT(msh == mesh);
   RC_ASSERT(vtu == mesh);
+}
+
+/// A random rational whose numerator and denominator have up to `bits` bits.
+Rational wide_rational(int bits) {
+  const auto part = [bits](bool positive) {
+    mpz_class z = 0;
+    const int width = *rc::gen::inRange(1, bits + 1);
+    for (int b = 0; b < width; b += 30) z = (z << 30) + *rc::gen::inRange(0, 1 << 30);
+    z >>= (width + 29) / 30 * 30 - width;
+    return positive ? z + 1 : z;
+  };
+  Rational q(part(false), part(true));
+  q.canonicalize();
+  return *rc::gen::arbitrary<bool>() ? -q : q;
+}
+
+std::string nearest_double_text(const Rational& q) {
+  mpfr_t nearest;
+  mpfr_init2(nearest, 53);
+  mpfr_set_q(nearest, q.get_mpq_t(), MPFR_RNDN);
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", mpfr_get_d(nearest, MPFR_RNDN));
+  mpfr_clear(nearest);
+  return buffer;
+}
+
+RC_GTEST_PROP(IoProperties, CsvDoublesAreTheNearestOnes, ()) {  // IO-6
+  Mesh mesh;
+  const int bits = *rc::gen::elementOf(std::vector<int>{20, 53, 54, 120});
+  for (int i = 0; i < 8; ++i) mesh.points.push_back({wide_rational(bits), wide_rational(bits), wide_rational(bits)});
+  std::istringstream csv(write_points_csv(mesh));
+  std::string line;
+  std::getline(csv, line);  // the header
+  for (const Rational_point& p : mesh.points) {
+    std::getline(csv, line);
+    std::istringstream row(line);
+    std::string field;
+    std::getline(row, field, ',');  // i
+    for (const Rational& x : p) {
+      std::getline(row, field, ',');
+      RC_ASSERT(field == nearest_double_text(x));
+    }
+  }
 }
 
 RC_GTEST_PROP(IoProperties, BinaryMshRoundTrips, ()) {  // IO-4
