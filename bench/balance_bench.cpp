@@ -28,16 +28,19 @@ struct Options {
   Random_octree_options octree;
   std::size_t reference_leaves = 100'000;  // balance_reference is one full pass per round: quick size only
   bool isotropic = true;                   // the leaf-for-leaf comparison with p4est
+  bool balance_only = false;               // metree::balance and p4est only (for perf record)
 };
 
 [[noreturn]] void usage(const char* program, int status) {
   std::fprintf(status == 0 ? stdout : stderr,
-               "usage: %s [--leaves N] [--quick] [--seed S] [--reference-leaves N] [--no-isotropic]\n"
+               "usage: %s [--leaves N] [--quick] [--seed S] [--reference-leaves N] [--no-isotropic] [--balance-only]\n"
                "  --leaves N            leaves of the random octree before balance (default 1000000)\n"
                "  --quick               --leaves 100000\n"
                "  --seed S              seed of the random refinement (default 20261213)\n"
                "  --reference-leaves N  size for balance_reference (default 100000; 0 skips it)\n"
-               "  --no-isotropic        skip the isotropic Algorithm 2 compared leaf by leaf with p4est\n",
+               "  --no-isotropic        skip the isotropic Algorithm 2 compared leaf by leaf with p4est\n"
+               "  --balance-only        metree::balance and p4est's balance, with the ratio; no checker, no\n"
+               "                        agreement, no other balances (to profile: perf record ... --balance-only)\n",
                program);
   std::exit(status);  // without MPI_Finalize: OpenMPI 4.1 prints nothing when a singleton exits so (seen here)
 }
@@ -63,6 +66,8 @@ Options parse(int argc, char** argv) {
       options.reference_leaves = number();
     else if (arg == "--no-isotropic")
       options.isotropic = false;
+    else if (arg == "--balance-only")
+      options.balance_only = true;
     else if (arg == "--help" || arg == "-h")
       usage(argv[0], 0);
     else
@@ -139,14 +144,17 @@ int main(int argc, char** argv) {
               counts.points);
   std::printf("  peak RSS %.1f MB, %.0f bytes per balanced leaf (the forest, grown in place, and balance's work list)\n",
               metree_peak, metree_peak * 1024 * 1024 / static_cast<double>(counts.leaves));
-  const Stopwatch check_watch;
-  const std::size_t overrefined = overrefined_leaves(forest).size();
-  std::printf("  1-irregular by the checker overrefined_leaves: %s (%zu over-refined leaves, cpu %.3f s)\n",
-              overrefined == 0 ? "yes" : "NO", overrefined, check_watch.elapsed().cpu);
   std::size_t non_cubes = 0;
-  const std::vector<Octant_key> metree_cubes = leaf_keys(forest, non_cubes);
-  std::printf("  leaves that are not cubes (split across one or two axes only): %zu of %zu\n", non_cubes,
-              counts.leaves);
+  std::vector<Octant_key> metree_cubes;
+  if (!options.balance_only) {
+    const Stopwatch check_watch;
+    const std::size_t overrefined = overrefined_leaves(forest).size();
+    std::printf("  1-irregular by the checker overrefined_leaves: %s (%zu over-refined leaves, cpu %.3f s)\n",
+                overrefined == 0 ? "yes" : "NO", overrefined, check_watch.elapsed().cpu);
+    metree_cubes = leaf_keys(forest, non_cubes);
+    std::printf("  leaves that are not cubes (split across one or two axes only): %zu of %zu\n", non_cubes,
+                counts.leaves);
+  }
 
   // 2. The same octree in p4est: metree's nodes before balance are nodes 0 .. nodes_before - 1.
   // balance only appends nodes, so those nodes still describe the tree as it was.
@@ -166,6 +174,7 @@ int main(int argc, char** argv) {
   std::printf("  ratio per balanced leaf (metree s/leaf over p4est s/leaf, cpu): %.1f\n",
               (metree_seconds.cpu / static_cast<double>(counts.leaves)) /
                   (p4.balance.cpu / static_cast<double>(p4.leaves_after)));
+  if (options.balance_only) return 0;
 
   // 3. Do the two agree? metree splits an over-refined leaf only across the axes of its offending edges,
   // p4est always into eight; on an octree both must agree once metree splits into eight too.
