@@ -82,16 +82,21 @@ struct Probe_tables {
   }
 };
 
-// The quarter positions of one leaf's box: per axis the five coordinates and which of them are lattice
-// points. Unsigned arithmetic: the extent of a box may exceed the signed range, its quarters do not.
+// The quarter positions of one leaf's box: per axis the five coordinates, which of them are lattice
+// points, and their terms of point_table_hash, so that a probe's hash is two xors and the finaliser.
+// Unsigned arithmetic: the extent of a box may exceed the signed range, its quarters do not.
 class Quarter_grid {
  public:
   explicit Quarter_grid(const Lattice_box& box) {
     for (int axis = 0; axis < 3; ++axis) {
       const auto min = static_cast<std::uint64_t>(box.min[axis]);
       const std::uint64_t extent = static_cast<std::uint64_t>(box.max[axis]) - min;
-      auto& c = coordinate_[static_cast<std::size_t>(axis)];
-      c = {min, min + extent / 4, min + extent / 2, min + extent / 4 * 3, static_cast<std::uint64_t>(box.max[axis])};
+      const std::array<std::uint64_t, 5> c = {min, min + extent / 4, min + extent / 2, min + extent / 4 * 3,
+                                              static_cast<std::uint64_t>(box.max[axis])};
+      for (std::size_t k = 0; k < 5; ++k) {
+        coordinate_[static_cast<std::size_t>(axis)][k] = static_cast<Lattice_coordinate>(c[k]);
+        term_[static_cast<std::size_t>(axis)][k] = forest::point_table_hash_term(axis, static_cast<Lattice_coordinate>(c[k]));
+      }
       // Bit c: quarter c is a lattice coordinate. The ends always are, the middle when the extent is
       // even, the quarters when it is divisible by 4.
       lattice_[static_cast<std::size_t>(axis)] = static_cast<std::uint8_t>(
@@ -99,47 +104,46 @@ class Quarter_grid {
     }
   }
 
-  /// The lattice point at a position, if it is one.
-  bool point(const Position& position, Lattice_point& p) const {
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-      const unsigned c = position[axis];
-      if (((lattice_[axis] >> c) & 1u) == 0) return false;
-      p[static_cast<int>(axis)] = static_cast<Lattice_coordinate>(coordinate_[axis][c]);
-    }
-    return true;
+  bool is_lattice(const Position& position) const {
+    return ((lattice_[0] >> position[0]) & (lattice_[1] >> position[1]) & (lattice_[2] >> position[2]) & 1u) != 0;
+  }
+  Lattice_point point(const Position& position) const {
+    return {{coordinate_[0][position[0]], coordinate_[1][position[1]], coordinate_[2][position[2]]}};
+  }
+  std::uint64_t hash(const Position& position) const {
+    return forest::point_table_hash_finish(term_[0][position[0]] ^ term_[1][position[1]] ^ term_[2][position[2]]);
   }
 
  private:
-  std::array<std::array<std::uint64_t, 5>, 3> coordinate_;
+  std::array<std::array<Lattice_coordinate, 5>, 3> coordinate_;
+  std::array<std::array<std::uint64_t, 5>, 3> term_;
   std::array<std::uint8_t, 3> lattice_;
 };
 
-// A point the check asks about, its hash computed and its slot requested ahead of the look-up.
-struct Probe {
-  Lattice_point point;
-  std::uint64_t hash;
-  bool is_lattice;
-};
-
+// Points the check asks about, each hashed and its slot requested ahead of the look-up. Kept in
+// parallel arrays and written field by field: a probe assembled in a struct and copied as a whole was
+// read back with wider loads than it was written with, which stalls on store forwarding.
+template <std::size_t N>
 class Probes {
  public:
-  Probes(const forest::Point_table& table, const Lattice_box& box) : table_(table), grid_(box) {}
+  Probes(const forest::Point_table& table, const Quarter_grid& grid) : table_(table), grid_(grid) {}
 
-  Probe request(const Position& position) const {
-    Probe probe;
-    probe.hash = 0;
-    probe.is_lattice = grid_.point(position, probe.point);
-    if (probe.is_lattice) {
-      probe.hash = forest::point_table_hash(probe.point);
-      table_.prefetch(probe.hash);
-    }
-    return probe;
+  /// Requests position k; returns whether it is a lattice point (otherwise it is never in the table).
+  bool request(std::size_t k, const Position& position) {
+    if (!grid_.is_lattice(position)) return false;
+    position_[k] = position;
+    hash_[k] = grid_.hash(position);
+    table_.prefetch(hash_[k]);
+    return true;
   }
-  bool is_point(const Probe& probe) const { return probe.is_lattice && table_.contains(probe.point, probe.hash); }
+  /// Whether the point requested as k is in the table.
+  bool is_point(std::size_t k) const { return table_.contains(grid_.point(position_[k]), hash_[k]); }
 
  private:
   const forest::Point_table& table_;
-  Quarter_grid grid_;
+  const Quarter_grid& grid_;
+  std::array<Position, N> position_;
+  std::array<std::uint64_t, N> hash_;
 };
 
 }  // namespace
@@ -151,37 +155,44 @@ Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf) {
   static const Probe_tables tables;
   const Element& element = forest.node(leaf).element;
   const Probe_set& set = tables.sets[static_cast<std::size_t>(element.type)][element.orientation];
-  const Probes probes(forest.point_table(), element.box);
-  std::array<Probe, 12> midpoints;
-  std::array<std::array<Probe, 8>, 6> face_points;
+  const Quarter_grid grid(element.box);
+  const auto& table = forest.point_table();
+  // Probe k < 12 is edge k's midpoint, 12 + 8 f + j face f's position j, 60 + 2 k + i edge k's quarter i.
+  constexpr std::size_t face_base = 12, quarter_base = 60;
+  Probes<84> probes(table, grid);
+  unsigned midpoints = 0;  // the edges whose midpoint is a lattice point
   for (int k = 0; k < set.edge_count; ++k)
-    midpoints[static_cast<std::size_t>(k)] = probes.request(set.edges[static_cast<std::size_t>(k)].midpoint);
+    if (probes.request(static_cast<std::size_t>(k), set.edges[static_cast<std::size_t>(k)].midpoint)) midpoints |= 1u << k;
+  std::array<std::uint8_t, 6> face_lattice{};  // per face, its positions that are lattice points
   for (int f = 0; f < set.face_count; ++f) {
     const Face_probe& face = set.faces[static_cast<std::size_t>(f)];
-    for (int k = 0; k < face.count; ++k)
-      face_points[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)] =
-          probes.request(face.positions[static_cast<std::size_t>(k)]);
+    for (int j = 0; j < face.count; ++j)
+      if (probes.request(face_base + 8 * static_cast<std::size_t>(f) + static_cast<std::size_t>(j),
+                         face.positions[static_cast<std::size_t>(j)]))
+        face_lattice[static_cast<std::size_t>(f)] |= static_cast<std::uint8_t>(1u << j);
   }
-  std::array<std::array<Probe, 2>, 12> quarters;
-  unsigned bisected = 0;  // the edges whose midpoint exists
+  unsigned quarters = 0;  // bit 2 k + i: quarter i of edge k is a lattice point on a bisected edge
   for (int k = 0; k < set.edge_count; ++k) {
+    if (((midpoints >> k) & 1u) == 0 || !probes.is_point(static_cast<std::size_t>(k))) continue;
     const Edge_probe& e = set.edges[static_cast<std::size_t>(k)];
-    if (!probes.is_point(midpoints[static_cast<std::size_t>(k)])) continue;
-    bisected |= 1u << k;
-    quarters[static_cast<std::size_t>(k)] = {probes.request(e.first_quarter), probes.request(e.second_quarter)};
+    const auto q = quarter_base + 2 * static_cast<std::size_t>(k);
+    if (probes.request(q, e.first_quarter)) quarters |= 1u << (2 * k);
+    if (probes.request(q + 1, e.second_quarter)) quarters |= 2u << (2 * k);
   }
   unsigned bits = 0;
   for (int k = 0; k < set.edge_count; ++k) {
+    const unsigned asked = (quarters >> (2 * k)) & 3u;
+    if (asked == 0) continue;
     const auto axes = set.edges[static_cast<std::size_t>(k)].axes;
-    const auto& q = quarters[static_cast<std::size_t>(k)];
-    if (((bisected >> k) & 1u) != 0 && (bits & axes) != axes && (probes.is_point(q[0]) || probes.is_point(q[1])))
-      bits |= axes;
+    if ((bits & axes) == axes) continue;
+    const auto q = quarter_base + 2 * static_cast<std::size_t>(k);
+    if (((asked & 1u) != 0 && probes.is_point(q)) || ((asked & 2u) != 0 && probes.is_point(q + 1))) bits |= axes;
   }
   for (int f = 0; f < set.face_count; ++f) {
     const Face_probe& face = set.faces[static_cast<std::size_t>(f)];
     if ((bits & face.axes) == face.axes) continue;
-    for (int k = 0; k < face.count; ++k)
-      if (probes.is_point(face_points[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)])) {
+    for (unsigned asked = face_lattice[static_cast<std::size_t>(f)]; asked != 0; asked &= asked - 1)
+      if (probes.is_point(face_base + 8 * static_cast<std::size_t>(f) + static_cast<std::size_t>(__builtin_ctz(asked)))) {
         bits |= face.axes;
         break;
       }

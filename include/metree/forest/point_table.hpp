@@ -17,19 +17,29 @@ namespace metree::forest {
 
 using Point_number = std::uint32_t;
 
-/// A cheap, well-mixed 64-bit hash of a lattice point (a multiply per coordinate, then a xorshift-
-/// multiply finaliser, so that coordinates that are multiples of large powers of two still spread).
-/// Inline: balance computes one for every point it asks about.
-inline std::uint64_t point_table_hash(const Lattice_point& p) {
-  // Odd multipliers from splitmix64 and xxHash; the finaliser moves the mixed high bits down, where the
-  // 32-bit tag is taken, and the top bits (the slot index) depend on every coordinate bit.
-  std::uint64_t h = static_cast<std::uint64_t>(p[0]) * 0x9e3779b97f4a7c15ULL;
-  h ^= static_cast<std::uint64_t>(p[1]) * 0xc2b2ae3d27d4eb4fULL;
-  h ^= static_cast<std::uint64_t>(p[2]) * 0x165667b19e3779f9ULL;
+/// point_table_hash in two steps, for callers that hash many points sharing coordinates (a leaf check
+/// asks about up to 84 points on a 5 x 5 x 5 grid of 15 coordinates): the contribution of one coordinate,
+/// and the finaliser applied to the xor of the three contributions.
+inline std::uint64_t point_table_hash_term(int axis, Lattice_coordinate c) {
+  // Odd multipliers from splitmix64 and xxHash.
+  constexpr std::uint64_t multipliers[3] = {0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL};
+  return static_cast<std::uint64_t>(c) * multipliers[axis];
+}
+inline std::uint64_t point_table_hash_finish(std::uint64_t h) {
+  // Moves the mixed high bits down, where the 32-bit tag is taken; the top bits (the slot index) then
+  // depend on every coordinate bit.
   h ^= h >> 29;
   h *= 0xbf58476d1ce4e5b9ULL;
   h ^= h >> 32;
   return h;
+}
+
+/// A cheap, well-mixed 64-bit hash of a lattice point (a multiply per coordinate, then a xorshift-
+/// multiply finaliser, so that coordinates that are multiples of large powers of two still spread).
+/// Inline: balance computes one for every point it asks about.
+inline std::uint64_t point_table_hash(const Lattice_point& p) {
+  return point_table_hash_finish(point_table_hash_term(0, p[0]) ^ point_table_hash_term(1, p[1]) ^
+                                 point_table_hash_term(2, p[2]));
 }
 
 class Point_table {
