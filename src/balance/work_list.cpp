@@ -28,8 +28,27 @@ bool box_holds(const Lattice_box& box, const Lattice_point& p) {
   return true;
 }
 
+bool box_holds_inside(const Lattice_box& outer, const Lattice_box& inner) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (inner.min[axis] <= outer.min[axis] || outer.max[axis] <= inner.max[axis]) return false;
+  return true;
+}
+
+bool boxes_meet(const Lattice_box& a, const Lattice_box& b) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (a.max[axis] < b.min[axis] || b.max[axis] < a.min[axis]) return false;
+  return true;
+}
+
 // The leaves whose verdict the points [first_point, end_point) can have changed, all of them lying in
 // the split leaf `split`: the leaves meeting its box that hold one of the points.
+//
+// They are looked for below the lowest brick ancestor A of the split whose box holds the split's
+// closed box in its interior, and among all leaves (Forest::leaves_meeting) when there is none. A leaf
+// X whose element holds a point p of the split's box is below A: p is interior to A's element (a brick
+// is its box), so X's interior meets A's, and nodes of a forest are nested or interior-disjoint. Below
+// A the same leaves are found as by leaves_meeting, in another order, which the work lists do not
+// depend on (they sort or heap what they queue). The descent from A is shorter than from the roots.
 class Touched_leaves {
  public:
   const std::vector<Node_index>& find(const Forest& forest, Node_index split, std::size_t first_point,
@@ -37,12 +56,22 @@ class Touched_leaves {
     touched_.clear();
     if (first_point == end_point) return touched_;
     nearby_.clear();
-    forest.leaves_meeting(forest.node(split).element.box, nearby_);
+    const Lattice_box& box = forest.node(split).element.box;
+    Node_index ancestor = forest.node(split).parent;
+    while (ancestor != forest::no_node) {
+      const auto& node = forest.node(ancestor);
+      if (node.element.type == element::Element_type::brick && box_holds_inside(node.element.box, box)) break;
+      ancestor = node.parent;
+    }
+    if (ancestor == forest::no_node)
+      forest.leaves_meeting(box, nearby_);
+    else
+      collect_leaves_meeting(forest, box, ancestor);
     const auto& points = forest.points();
     for (const Node_index leaf : nearby_) {
-      const Lattice_box& box = forest.node(leaf).element.box;
+      const Lattice_box& leaf_box = forest.node(leaf).element.box;
       for (std::size_t k = first_point; k < end_point; ++k)
-        if (box_holds(box, points[k])) {
+        if (box_holds(leaf_box, points[k])) {
           touched_.push_back(leaf);
           break;
         }
@@ -51,6 +80,18 @@ class Touched_leaves {
   }
 
  private:
+  // The leaves below n (n included) whose boxes meet the box, by a descent pruned as leaves_meeting's.
+  void collect_leaves_meeting(const Forest& forest, const Lattice_box& box, Node_index n) {
+    const auto& node = forest.node(n);
+    if (!boxes_meet(node.element.box, box)) return;
+    if (node.is_leaf()) {
+      nearby_.push_back(n);
+      return;
+    }
+    for (Node_index child = node.first_child; child < node.first_child + node.child_count; ++child)
+      collect_leaves_meeting(forest, box, child);
+  }
+
   std::vector<Node_index> nearby_, touched_;
 };
 
