@@ -34,12 +34,6 @@ bool box_holds_inside(const Lattice_box& outer, const Lattice_box& inner) {
   return true;
 }
 
-bool boxes_meet(const Lattice_box& a, const Lattice_box& b) {
-  for (int axis = 0; axis < 3; ++axis)
-    if (a.max[axis] < b.min[axis] || b.max[axis] < a.min[axis]) return false;
-  return true;
-}
-
 // The leaves whose verdict the points [first_point, end_point) can have changed, all of them lying in
 // the split leaf `split`: the leaves meeting its box that hold one of the points.
 //
@@ -66,7 +60,7 @@ class Touched_leaves {
     if (ancestor == forest::no_node)
       forest.leaves_meeting(box, nearby_);
     else
-      collect_leaves_meeting(forest, box, ancestor);
+      forest.leaves_meeting(box, ancestor, nearby_);
     const auto& points = forest.points();
     for (const Node_index leaf : nearby_) {
       const Lattice_box& leaf_box = forest.node(leaf).element.box;
@@ -80,18 +74,6 @@ class Touched_leaves {
   }
 
  private:
-  // The leaves below n (n included) whose boxes meet the box, by a descent pruned as leaves_meeting's.
-  void collect_leaves_meeting(const Forest& forest, const Lattice_box& box, Node_index n) {
-    const auto& node = forest.node(n);
-    if (!boxes_meet(node.element.box, box)) return;
-    if (node.is_leaf()) {
-      nearby_.push_back(n);
-      return;
-    }
-    for (Node_index child = node.first_child; child < node.first_child + node.child_count; ++child)
-      collect_leaves_meeting(forest, box, child);
-  }
-
   std::vector<Node_index> nearby_, touched_;
 };
 

@@ -63,7 +63,7 @@ void Forest::collect_roots_meeting(const Lattice_box& box, std::size_t cluster, 
                                    std::vector<Node_index>& out) const {
   if (!boxes_meet(root_clusters_[cluster], box)) return;
   if (end - begin <= roots_per_cluster) {
-    for (std::size_t k = begin; k < end; ++k) collect_leaves_meeting(box, root_order_[k], out);
+    for (std::size_t k = begin; k < end; ++k) leaves_meeting(box, root_order_[k], out);
     return;
   }
   const std::size_t middle = begin + (end - begin) / 2;
@@ -71,7 +71,7 @@ void Forest::collect_roots_meeting(const Lattice_box& box, std::size_t cluster, 
   collect_roots_meeting(box, 2 * cluster + 2, middle, end, out);
 }
 
-void Forest::collect_leaves_meeting(const Lattice_box& box, Node_index n, std::vector<Node_index>& out) const {
+void Forest::leaves_meeting(const Lattice_box& box, Node_index n, std::vector<Node_index>& out) const {
   const Forest_node& node = nodes_[n];
   if (!boxes_meet(node.element.box, box)) return;
   if (node.is_leaf()) {
@@ -79,7 +79,7 @@ void Forest::collect_leaves_meeting(const Lattice_box& box, Node_index n, std::v
     return;
   }
   for (Node_index child = node.first_child; child < node.first_child + node.child_count; ++child)
-    collect_leaves_meeting(box, child, out);
+    leaves_meeting(box, child, out);
 }
 
 }  // namespace metree::forest

@@ -122,6 +122,8 @@ class Forest {
   /// whose closed element meets it), in no particular order. Balance uses it to find the leaves a split
   /// can have put new points on. Roots are found through a bounding-box tree built by the constructor.
   void leaves_meeting(const element::Lattice_box& box, std::vector<Node_index>& out) const;
+  /// The same below node n (n included): the leaves of n's subtree whose closed boxes meet `box`.
+  void leaves_meeting(const element::Lattice_box& box, Node_index n, std::vector<Node_index>& out) const;
 
   /// Depth-first order of two leaves (or of any two nodes neither of which is an ancestor of the other).
   bool precedes(Node_index a, Node_index b) const;
@@ -132,7 +134,6 @@ class Forest {
   void build_root_clusters(std::size_t cluster, std::size_t begin, std::size_t end);
   void collect_roots_meeting(const element::Lattice_box& box, std::size_t cluster, std::size_t begin,
                              std::size_t end, std::vector<Node_index>& out) const;
-  void collect_leaves_meeting(const element::Lattice_box& box, Node_index n, std::vector<Node_index>& out) const;
 
   std::vector<Forest_node> nodes_;
   std::size_t root_count_ = 0;
