@@ -24,8 +24,8 @@ trap 'rm -rf "$work"' EXIT
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(free -g | awk '/Mem:/ {print $2}') GiB; $(g++ --version | head -1); TetGen $(dpkg-query -W -f='${Version}' tetgen)"
 echo
-echo "| run | points | cells | refine s | balance s | smoothing s | tessellate s | check s | voronoi s | files s | total s | peak MB | B/point after refine / smoothing / check / voronoi | points/s | TetGen points | TetGen s | TetGen MB | TetGen points/s | metree/TetGen |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| run | points | cells | refine s | balance s | smoothing s | tessellate s | check s | voronoi s | fields s | files s | total s | peak MB | B/point after refine / smoothing / check / voronoi | points/s | TetGen points | TetGen s | TetGen MB | TetGen points/s | metree/TetGen |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 
 # metree mesh DEVICE ARGS..., then TetGen with the volume bound that gives about as many points.
 run() {
@@ -58,7 +58,7 @@ tetgen_mb = int(r.stderr.strip().splitlines()[-1]) / 1e3
 tetgen_points = int(open(f"{work}/{name}.1.node").readline().split()[0])
 rate, tetgen_rate = points / wall, tetgen_points / tetgen_s
 print(f"| {label} | {points:,} | {cells:,} | {s['refine']:.2f} | {s['balance']:.2f} | {s['smoothing']:.2f} | "
-      f"{s['tessellate']:.2f} | {s['check']:.2f} | {s['voronoi']:.2f} | {s['files']:.2f} | {wall:.2f} | {peak:.0f} | "
+      f"{s['tessellate']:.2f} | {s['check']:.2f} | {s['voronoi']:.2f} | {s.get('fields', 0):.2f} | {s['files']:.2f} | {wall:.2f} | {peak:.0f} | "
       f"{per_point} | {rate:,.0f} | {tetgen_points:,} | {tetgen_s:.2f} | {tetgen_mb:.0f} | {tetgen_rate:,.0f} | "
       f"{rate / tetgen_rate:.3f} |")
 PY

@@ -228,7 +228,10 @@ double Doping_field::net_doping(const Rational_point& p, std::uint32_t region) c
     if (e) box[k] = *e;
     in_doubles = e.has_value();
   }
-  if (const auto e = in_doubles ? net_doping_enclosure_in_doubles(box, region) : std::nullopt) return e->lo / 2 + e->hi / 2;
+  // The midpoint is within half the enclosure's width of the value: used where that is at most 2^-49
+  // of the value, that is, not where donors and acceptors nearly cancel.
+  if (const auto e = in_doubles ? net_doping_enclosure_in_doubles(box, region) : std::nullopt)
+    if (e->hi - e->lo <= 0x1p-48 * std::max(std::fabs(e->lo), std::fabs(e->hi))) return e->lo / 2 + e->hi / 2;
   Interval n(128);
   net_doping_of(n, profiles_of(region), p, 128);
   // The reported double: the midpoint of a 128-bit enclosure, rounded once more (reports only).

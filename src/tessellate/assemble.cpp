@@ -42,7 +42,10 @@ void place_leaf(const Forest& forest, Node_index leaf, const Leaf_key& key, cons
 Mesh detail::assemble_leaves(const Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
                              const Known_leaves& known, std::vector<std::string> region_names, Tessellation_counts* counts,
                              std::vector<Node_index>* cell_leaf, unsigned threads) {
-  const auto& [leaves, keys, edges] = known;
+  // Named references, not a structured binding: clang 14 refuses bindings captured by a lambda.
+  const std::vector<Node_index>& leaves = known.leaves;
+  const std::vector<Leaf_key>& keys = known.keys;
+  const Leaf_edge_table& edges = known.edges;
   if (!edges.crossings().empty())
     throw Internal_error("tessellate: the leaf edges cross at " + to_string(edges.crossings().front()) +
                          ", which is no point (Algorithm 3 did not run?)");

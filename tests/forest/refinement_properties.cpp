@@ -235,13 +235,21 @@ RC_GTEST_PROP(Doping, EnclosureHoldsTheValueAndIsTight, ()) {
 
 // DOP-DOUBLES: the enclosure in doubles, where there is one, holds the 256-bit MPFR enclosure and is
 // at most 1e-12 (1 + |A|) wide, plus what cancelling profiles leave; there is one unless a profile is
-// erfc or abrupt at a window.
+// erfc or abrupt at a window. The reported net doping is within 2^-48 of the value's magnitude, or of
+// the 128-bit MPFR enclosure where profiles cancel.
 RC_GTEST_PROP(Doping, TheEnclosureInDoublesHoldsTheValueAndIsTight, ()) {
   const auto profiles = *rc::gen::container<std::vector<Doping_profile>>(*rc::gen::inRange<std::size_t>(1, 4), doping_profile_gen());
   const Rational_point x{*small_length() * 3, *small_length() * 3, *small_length() * 3};
   const Doping_field field(profiles, Rational(10'000'000'000), {"r0"});
   Enclosed_point box;
   for (std::size_t k = 0; k < 3; ++k) box[k] = *enclosure_in_doubles(x[k]);
+  // The reported net doping: within 2^-48 of the value's magnitude, or, where profiles cancel, within
+  // the 128-bit enclosure's width (2^-120 of the profiles' sum).
+  double scale = 0;
+  for (const auto& p : profiles) scale += p.concentration.get_d();
+  const Enclosure n = field.net_doping_enclosure(x, 0, 256);
+  const double reported = field.net_doping(x, 0);
+  RC_ASSERT(std::fabs(reported - (n.lo / 2 + n.hi / 2)) <= 0x1p-48 * std::max(std::fabs(n.lo), std::fabs(n.hi)) + 0x1p-120 * scale);
   const auto a = field.asinh_enclosure_in_doubles(box, 0);
   const bool expected = std::all_of(profiles.begin(), profiles.end(), [](const Doping_profile& p) {
     return p.shape != Profile_shape::erfc && (!p.window_min || sgn(p.lateral_std_dev) > 0);
@@ -254,8 +262,6 @@ RC_GTEST_PROP(Doping, TheEnclosureInDoublesHoldsTheValueAndIsTight, ()) {
   RC_ASSERT(exact.hi <= a->hi);
   // Donors and acceptors may cancel: the net doping is then known to a few ulps of the profiles' sum,
   // and asinh's slope is at most 1.
-  double scale = 0;
-  for (const auto& p : profiles) scale += p.concentration.get_d();
   RC_ASSERT(a->hi - a->lo <= 1e-12 * (1 + std::fabs(a->lo)) + 1e-14 * scale / 2e10);
 }
 

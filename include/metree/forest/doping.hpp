@@ -46,8 +46,8 @@ class Doping_field {
   std::uint32_t doping_class(std::uint32_t region) const;
 
   /// The net doping at p in region `region`, in cm^-3, for reports: the midpoint of the enclosure in
-  /// doubles (a few ulps of the profiles' sum from the exact value), or where there is none, of a
-  /// 128-bit enclosure. The same on every machine.
+  /// doubles where that is at most 2^-48 of the value wide, else (donors and acceptors nearly cancel, or
+  /// doubles cannot bound it) of a 128-bit enclosure. The same on every machine.
   double net_doping(const Rational_point& p, std::uint32_t region) const;
   /// An enclosure of the net doping at p computed with `bits` bits of precision.
   Enclosure net_doping_enclosure(const Rational_point& p, std::uint32_t region, int bits = 64) const;
