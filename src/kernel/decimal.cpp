@@ -1,6 +1,9 @@
 #include "metree/kernel/decimal.hpp"
 
 #include <cctype>
+#include <cstdint>
+#include <numeric>
+#include <optional>
 #include <string>
 
 #include "metree/kernel/errors.hpp"
@@ -55,6 +58,26 @@ void check_value_limits(std::string_view text, const Rational& value) {
   if (magnitude.get_num().get_str().size() > max_value_digits || magnitude.get_den().get_str().size() > max_value_digits)
     refuse(text, "the numerator or denominator in lowest terms has more than " + std::to_string(max_value_digits) +
                      " digits");
+}
+
+/// mantissa 10^exponent in lowest terms by 64-bit arithmetic, when the mantissa has at most 19 digits and
+/// the denominator 10^-exponent at most 10^19 (every coordinate a mesh generator prints): one gcd instead
+/// of GMP's. Such a value lies between 10^-19 and 10^19 and has at most 20 digits above and below, well
+/// inside the limits, so it needs no check.
+static_assert(sizeof(unsigned long) == sizeof(std::uint64_t), "mpz_set_ui takes the 64-bit values");
+
+std::optional<Rational> small_decimal(std::string_view mantissa, long exponent) {
+  if (mantissa.size() > 19 || exponent > 0 || exponent < -19) return std::nullopt;
+  std::uint64_t m = 0;
+  for (const char c : mantissa) m = m * 10 + static_cast<std::uint64_t>(c - '0');
+  std::uint64_t d = 1;
+  for (long i = 0; i < -exponent; ++i) d *= 10;
+  Rational value;
+  if (m == 0) return value;
+  const std::uint64_t g = std::gcd(m, d);
+  mpz_set_ui(value.get_num_mpz_t(), m / g);
+  mpz_set_ui(value.get_den_mpz_t(), d / g);
+  return value;
 }
 
 }  // namespace
@@ -118,6 +141,8 @@ Rational parse_rational(std::string_view text) {
   }
   if (pos != text.size()) refuse(text, "unexpected " + describe_character(text[pos]) + " after the number");
 
+  if (!huge_exponent)
+    if (const auto small = small_decimal(mantissa, exponent)) return negative ? Rational(-*small) : *small;
   mpz_class m(mantissa, 10);
   if (m != 0) {
     if (huge_exponent) refuse(text, magnitude_reason());

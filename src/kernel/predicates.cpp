@@ -42,6 +42,7 @@ Vec<NT> plus(const Vec<NT>& a, const Vec<NT>& b) {
 
 /// det(q - p, r - p, s - p): CGAL's orientationC3.
 struct Orientation_formula {
+  static constexpr int int128_bits = 40;  // below 2^(3b+6)
   template <class NT>
   std::array<NT, 1> operator()(const std::array<Vec<NT>, 4>& x) const {
     return {det3(minus(x[1], x[0]), minus(x[2], x[0]), minus(x[3], x[0]))};
@@ -50,6 +51,7 @@ struct Orientation_formula {
 
 /// (b - a) x (c - a): all zero iff collinear.
 struct Collinear_formula {
+  static constexpr int int128_bits = 61;  // below 2^(2b+3)
   template <class NT>
   std::array<NT, 3> operator()(const std::array<Vec<NT>, 3>& x) const {
     return cross(minus(x[1], x[0]), minus(x[2], x[0]));
@@ -59,6 +61,7 @@ struct Collinear_formula {
 /// One component of (b - a) x (c - a).
 struct Projected_orientation_formula {
   std::size_t axis;
+  static constexpr int int128_bits = 61;  // below 2^(2b+3)
   template <class NT>
   std::array<NT, 1> operator()(const std::array<Vec<NT>, 3>& x) const {
     const std::size_t u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -69,6 +72,7 @@ struct Projected_orientation_formula {
 /// The lifted 4 x 4 determinant of CGAL's side_of_oriented_sphereC3: rows p - t, r - t, q - t, s - t
 /// (note the order) with the squared norms as the last column.
 struct In_sphere_formula {
+  static constexpr int int128_bits = 22;  // below 2^(5b+12)
   template <class NT>
   std::array<NT, 1> operator()(const std::array<Vec<NT>, 5>& x) const {
     const std::array<Vec<NT>, 4> rows{minus(x[0], x[4]), minus(x[2], x[4]), minus(x[1], x[4]), minus(x[3], x[4])};
@@ -87,6 +91,7 @@ struct In_sphere_formula {
 /// circumcentre of a, b, c is a + T / (2 |n|^2)): e is inside the diametral sphere iff
 /// |w|^2 |n|^2 - w . T < 0.
 struct Diametral_formula {
+  static constexpr int int128_bits = 18;  // below 2^(6b+14)
   template <class NT>
   static Vec<NT> twice_centre_numerator(const Vec<NT>& u, const Vec<NT>& v, const Vec<NT>& n) {
     return plus(scaled(dot(u, u), cross(v, n)), scaled(dot(v, v), cross(n, u)));
@@ -103,6 +108,7 @@ struct Diametral_formula {
 /// N = |u|^2 (v x w) + |v|^2 (w x u) + |w|^2 (u x v). Then orientation(p, q, r, centre) has the sign of
 /// det(q - p, r - p, 2 D (a - p) + N) times that of D.
 struct Circumcentre_orientation_formula {
+  static constexpr int int128_bits = 18;  // below 2^(6b+15)
   template <class NT>
   static Vec<NT> centre_numerator(const Vec<NT>& u, const Vec<NT>& v, const Vec<NT>& w) {
     return plus(plus(scaled(dot(u, u), cross(v, w)), scaled(dot(v, v), cross(w, u))), scaled(dot(w, w), cross(u, v)));
@@ -130,6 +136,7 @@ template <class Int>
 int sign_of(const Int& x) {
   return x.sign();
 }
+int sign_of(Lattice_int x) { return (x > 0) - (x < 0); }
 int sign_of(const Rational& x) { return sgn(x); }
 
 /// Interval arithmetic wants upward rounding; this restores the caller's mode on every exit.
@@ -213,14 +220,33 @@ Point_set::Point_set(std::span<const Rational_point> points) : points_(points) {
 
 namespace {
 
-/// The exact signs of a formula's numbers at the points `indices` of `set`: the interval filter first,
-/// then the set's exact path. Lattice coordinates are passed in as the integer type's values.
+/// The exact signs of a formula's numbers at the points `indices` of `set`. Where every intermediate of
+/// the formula fits 128 bits on the set's lattice (`Formula::int128_bits`, docs/kernel.md), the lattice
+/// integers decide at once: that is cheaper than the interval filter, which fails on every coplanar or
+/// cospherical tuple, the normal case in meshes of bricks. Otherwise the interval filter comes first, then
+/// the set's exact path. Lattice coordinates are passed in as the integer type's values.
 template <class Formula, std::size_t N>
 auto exact_signs(const Formula& formula, const std::array<std::uint32_t, N>& indices, std::span<const Box> enclosures,
-                 std::span<const std::array<Lattice_int, 3>> lattice, std::span<const Rational_point> points, Exact_path path) {
+                 std::span<const std::array<Lattice_int, 3>> lattice, std::span<const Rational_point> points, Exact_path path,
+                 int bits) {
   using Intervals = std::array<Vec<Interval>, N>;
   constexpr std::size_t count = std::tuple_size_v<decltype(formula(std::declval<Intervals>()))>;
   std::array<int, count> signs{};
+  const auto evaluate = [&](auto number) {
+    using NT = decltype(number);
+    std::array<Vec<NT>, N> x;
+    for (std::size_t k = 0; k < N; ++k)
+      for (std::size_t i = 0; i < 3; ++i) {
+        if constexpr (std::is_same_v<NT, Rational>) x[k][i] = points[indices[k]][i];
+        else x[k][i] = NT(lattice[indices[k]][i]);
+      }
+    const auto values = formula(x);
+    for (std::size_t k = 0; k < count; ++k) signs[k] = sign_of(values[k]);
+  };
+  if (path != Exact_path::rational && bits <= Formula::int128_bits) {
+    evaluate(Lattice_int());
+    return signs;
+  }
   {
     const Upward_rounding guard;
     Intervals x;
@@ -234,17 +260,6 @@ auto exact_signs(const Formula& formula, const std::array<std::uint32_t, N>& ind
     }
     if (certain) return signs;
   }
-  const auto evaluate = [&](auto number) {
-    using NT = decltype(number);
-    std::array<Vec<NT>, N> x;
-    for (std::size_t k = 0; k < N; ++k)
-      for (std::size_t i = 0; i < 3; ++i) {
-        if constexpr (std::is_same_v<NT, Rational>) x[k][i] = points[indices[k]][i];
-        else x[k][i] = NT(lattice[indices[k]][i]);
-      }
-    const auto values = formula(x);
-    for (std::size_t k = 0; k < count; ++k) signs[k] = sign_of(values[k]);
-  };
   switch (path) {
     case Exact_path::lattice_256: evaluate(Int256()); break;
     case Exact_path::lattice_512: evaluate(Int512()); break;
@@ -274,40 +289,40 @@ bool Point_set::equal(std::uint32_t a, std::uint32_t b) const {
 
 bool Point_set::collinear(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
   if (a == b || b == c || a == c) return true;
-  const auto s = exact_signs(Collinear_formula{}, std::array<std::uint32_t, 3>{a, b, c}, enclosures_, lattice_, points_, path_);
+  const auto s = exact_signs(Collinear_formula{}, std::array<std::uint32_t, 3>{a, b, c}, enclosures_, lattice_, points_, path_, bits_);
   return s[0] == 0 && s[1] == 0 && s[2] == 0;
 }
 
 CGAL::Orientation Point_set::projected_orientation(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::size_t axis) const {
   if (a == b || b == c || a == c) return CGAL::COLLINEAR;
   return CGAL::Orientation(
-      exact_signs(Projected_orientation_formula{axis}, std::array<std::uint32_t, 3>{a, b, c}, enclosures_, lattice_, points_, path_)[0]);
+      exact_signs(Projected_orientation_formula{axis}, std::array<std::uint32_t, 3>{a, b, c}, enclosures_, lattice_, points_, path_, bits_)[0]);
 }
 
 CGAL::Orientation Point_set::orientation(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
   // A repeated point makes the determinant zero; the filter cannot see that on inexact enclosures.
   if (a == b || a == c || a == d || b == c || b == d || c == d) return CGAL::COPLANAR;
   return CGAL::Orientation(
-      exact_signs(Orientation_formula{}, std::array<std::uint32_t, 4>{a, b, c, d}, enclosures_, lattice_, points_, path_)[0]);
+      exact_signs(Orientation_formula{}, std::array<std::uint32_t, 4>{a, b, c, d}, enclosures_, lattice_, points_, path_, bits_)[0]);
 }
 
 CGAL::Oriented_side Point_set::side_of_oriented_sphere(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                                                        std::uint32_t e) const {
   if (e == a || e == b || e == c || e == d) return CGAL::ON_ORIENTED_BOUNDARY;
   return CGAL::Oriented_side(
-      exact_signs(In_sphere_formula{}, std::array<std::uint32_t, 5>{a, b, c, d, e}, enclosures_, lattice_, points_, path_)[0]);
+      exact_signs(In_sphere_formula{}, std::array<std::uint32_t, 5>{a, b, c, d, e}, enclosures_, lattice_, points_, path_, bits_)[0]);
 }
 
 CGAL::Bounded_side Point_set::side_of_diametral_sphere(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t e) const {
   if (e == a || e == b || e == c) return CGAL::ON_BOUNDARY;
   return CGAL::Bounded_side(
-      -exact_signs(Diametral_formula{}, std::array<std::uint32_t, 4>{a, b, c, e}, enclosures_, lattice_, points_, path_)[0]);
+      -exact_signs(Diametral_formula{}, std::array<std::uint32_t, 4>{a, b, c, e}, enclosures_, lattice_, points_, path_, bits_)[0]);
 }
 
 CGAL::Orientation Point_set::orientation_of_circumcentre(std::uint32_t p, std::uint32_t q, std::uint32_t r,
                                                          const std::array<std::uint32_t, 4>& t) const {
   const auto s = exact_signs(Circumcentre_orientation_formula{}, std::array<std::uint32_t, 7>{p, q, r, t[0], t[1], t[2], t[3]},
-                             enclosures_, lattice_, points_, path_);
+                             enclosures_, lattice_, points_, path_, bits_);
   return CGAL::Orientation(s[0] * s[1]);
 }
 

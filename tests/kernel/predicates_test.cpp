@@ -26,7 +26,7 @@ Rational power_of_two(int exponent) {
 }
 
 /// The families of point sets; each is small, so that random index tuples often repeat configurations.
-enum class Family { small_lattice, decimals, ulp_off_sphere, bit_bound, extreme_exponents, random_rationals };
+enum class Family { small_lattice, decimals, ulp_off_sphere, bit_bound, bound_extremes, extreme_exponents, random_rationals };
 
 Rational coordinate(Family family, int bits) {
   switch (family) {
@@ -48,6 +48,12 @@ Rational coordinate(Family family, int bits) {
       const Rational offset = power_of_two(bits - 1) - power_of_two(bits - 2) + 5;
       return offset + step * *rc::gen::inRange(-2, 3);
     }
+    case Family::bound_extremes: {
+      // Integers of at most `bits` bits as far apart as they can be: differences near 2^(bits + 1), the
+      // worst case each formula's 128-bit bound allows for.
+      const Rational largest = power_of_two(bits) - 1, half = power_of_two(bits - 1);
+      return *rc::gen::element(Rational(-largest), Rational(-half), Rational(0), half, largest);
+    }
     case Family::extreme_exponents: return Rational(*rc::gen::inRange(-2, 3)) * power_of_two(*rc::gen::element(-300, 0, 300));
     case Family::random_rationals: return make_rational(*rc::gen::inRange(-50, 51), *rc::gen::inRange(1, 12));
   }
@@ -55,7 +61,9 @@ Rational coordinate(Family family, int bits) {
 }
 
 std::vector<Rational_point> point_family(Family family) {
-  const int bits = *rc::gen::element(20, 39, 40, 41, 42, 81, 82, 83, 84);
+  // Each side of every bound: 18 and 22 (128 bits for the degree 6 and degree 5 formulas), 40 (128 bits for
+  // orientation, 256 for all), 61 (128 bits for the degree 2 ones), 82 (512 bits).
+  const int bits = *rc::gen::element(17, 18, 19, 20, 22, 23, 24, 39, 40, 41, 42, 60, 61, 62, 63, 81, 82, 83, 84);
   const auto count = *rc::gen::inRange<std::size_t>(5, 12);
   std::vector<Rational_point> points;
   for (std::size_t i = 0; i < count; ++i) points.push_back({coordinate(family, bits), coordinate(family, bits), coordinate(family, bits)});
@@ -64,7 +72,7 @@ std::vector<Rational_point> point_family(Family family) {
 
 Family any_family() {
   return *rc::gen::element(Family::small_lattice, Family::decimals, Family::ulp_off_sphere, Family::bit_bound,
-                           Family::extreme_exponents, Family::random_rationals);
+                           Family::bound_extremes, Family::extreme_exponents, Family::random_rationals);
 }
 
 std::array<std::uint32_t, 7> any_indices(std::size_t size) {
@@ -127,6 +135,23 @@ RC_GTEST_PROP(Predicates, AgreeWithTheRationalReference, ()) { expect_predicates
 // KER-PRED-2: the same with the filter defeated as often as possible: many points on one sphere and plane.
 RC_GTEST_PROP(Predicates, AgreeOnCosphericalLatticePoints, ()) {
   expect_predicates_agree(point_family(*rc::gen::element(Family::small_lattice, Family::decimals, Family::ulp_off_sphere)));
+}
+
+// KER-PRED-5: at and just above each formula's bound for 128-bit integers (Formula::int128_bits), on
+// the corners of the cube [-M, M]^3 with M = 2^b - 1, its centre and other points as far apart: their
+// differences make determinants near the largest the bound allows, so a bound set too high overflows.
+RC_GTEST_PROP(Predicates, AgreeAtTheBoundsOfTheFixedWidthPaths, ()) {
+  for (const int bits : {18, 19, 20, 21, 22, 23, 24, 25, 40, 41, 42, 61, 62, 63, 64}) {
+    const Rational m = power_of_two(bits) - 1;
+    std::vector<Rational_point> points;
+    for (int i = 0; i < 8; ++i) points.push_back({i & 1 ? m : Rational(-m), i & 2 ? m : Rational(-m), i & 4 ? m : Rational(-m)});
+    points.push_back({0, 0, 0});  // the corners' centre: as far inside their sphere as a point can be
+    const auto extra = *rc::gen::inRange(0, 5);
+    for (int i = 0; i < extra; ++i)
+      points.push_back({coordinate(Family::bound_extremes, bits), coordinate(Family::bound_extremes, bits),
+                        coordinate(Family::bound_extremes, bits)});
+    expect_predicates_agree(points);
+  }
 }
 
 // KER-PRED-3: exact volume sums.
