@@ -197,9 +197,10 @@ Balance_statistics balance(Forest& forest) { return Work_list(forest).run(); }
 // Each pass decides on the leaves that can have changed their minds since the previous pass (all of
 // them in the first), then splits the decided leaves in depth-first order, the order in which the
 // reference's traversal meets them, so that nodes and points get the reference's numbers.
-Balance_statistics balance_synchronous(Forest& forest) {
+Balance_statistics balance_synchronous(Forest& forest) { return balance_synchronous(forest, forest.leaves()); }
+
+Balance_statistics balance_synchronous(Forest& forest, std::vector<Node_index> candidates) {
   Balance_statistics statistics;
-  std::vector<Node_index> candidates = forest.leaves();
   std::vector<std::pair<Node_index, Axis_set>> decisions;
   struct Split {
     Node_index leaf;

@@ -1,35 +1,73 @@
 // Boundary and interface faces (docs/io.md): the faces that the MSH writer tags as physical surfaces.
 #include <algorithm>
-#include <map>
+#include <array>
+#include <string>
 
 #include "metree/io.hpp"
+#include "metree/kernel/errors.hpp"
 
 namespace metree::io {
 
-std::vector<Tagged_face> tagged_faces(const Mesh& mesh) {
-  // Faces are identified by their vertex sets, as the checkers identify them (docs/check.md).
-  std::map<std::vector<std::uint32_t>, std::vector<Face_ref>> sharing;
-  std::vector<std::vector<std::uint32_t>> order;
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c)
-    for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
-      std::vector<std::uint32_t> key = face_vertices(mesh, {c, f});
-      std::sort(key.begin(), key.end());
-      auto& cells = sharing[key];
-      if (cells.empty()) order.push_back(key);
-      cells.push_back({c, f});
-    }
-  std::vector<Tagged_face> faces;
-  for (const auto& key : order) {
-    const auto& refs = sharing.at(key);
-    if (refs.size() == 1) {
-      faces.push_back({refs[0], Face_kind::boundary, mesh.cells[refs[0].cell].region, 0});
-    } else if (refs.size() == 2) {
-      const std::uint32_t a = mesh.cells[refs[0].cell].region, b = mesh.cells[refs[1].cell].region;
-      if (a == b) continue;
-      const Face_ref lower = a < b ? refs[0] : refs[1];
-      faces.push_back({lower, Face_kind::interface, std::min(a, b), std::max(a, b)});
+namespace {
+
+// A face as its vertex count and sorted vertices (zero-padded): faces are identified by their vertex
+// sets, as the checkers identify them (docs/check.md). `appearance` numbers the faces in the order of the
+// cells and their local faces.
+struct Face_entry {
+  std::array<std::uint32_t, 5> key;
+  std::size_t appearance;
+  Face_ref face;
+};
+
+std::vector<Face_entry> face_entries(const Mesh& mesh) {
+  std::vector<Face_entry> entries;
+  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
+    const Cell& cell = mesh.cells[c];
+    if (cell.vertices.size() != vertex_count(cell.type))
+      throw Input_error("cell " + std::to_string(c) + " has the wrong number of vertices for its type");
+    const auto faces = cell_faces(cell.type);
+    for (std::uint8_t f = 0; f < faces.size(); ++f) {
+      std::array<std::uint32_t, 5> key{faces[f].size, 0, 0, 0, 0};
+      // Insertion sort of at most four vertices into key[1..size].
+      for (std::size_t i = 0; i < faces[f].size; ++i) {
+        const std::uint32_t v = cell.vertices[faces[f].vertices[i]];
+        std::size_t j = i + 1;
+        for (; j > 1 && key[j - 1] > v; --j) key[j] = key[j - 1];
+        key[j] = v;
+      }
+      entries.push_back({key, entries.size(), {c, f}});
     }
   }
+  return entries;
+}
+
+}  // namespace
+
+std::vector<Tagged_face> tagged_faces(const Mesh& mesh) {
+  std::vector<Face_entry> entries = face_entries(mesh);
+  std::sort(entries.begin(), entries.end(),
+            [](const Face_entry& a, const Face_entry& b) { return std::tie(a.key, a.appearance) < std::tie(b.key, b.appearance); });
+  // Each vertex set once, by the appearance of its first face; a set of more than two faces is tagged
+  // nowhere (the mesh does not conform there, which the checkers report).
+  std::vector<std::pair<std::size_t, Tagged_face>> found;
+  for (std::size_t first = 0, end = 0; first < entries.size(); first = end) {
+    end = first + 1;
+    while (end < entries.size() && entries[end].key == entries[first].key) ++end;
+    const Face_ref a = entries[first].face;
+    if (end - first == 1) {
+      found.emplace_back(entries[first].appearance, Tagged_face{a, Face_kind::boundary, mesh.cells[a.cell].region, 0});
+    } else if (end - first == 2) {
+      const Face_ref b = entries[first + 1].face;
+      const std::uint32_t ra = mesh.cells[a.cell].region, rb = mesh.cells[b.cell].region;
+      if (ra == rb) continue;
+      found.emplace_back(entries[first].appearance,
+                         Tagged_face{ra < rb ? a : b, Face_kind::interface, std::min(ra, rb), std::max(ra, rb)});
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<Tagged_face> faces;
+  faces.reserve(found.size());
+  for (const auto& [appearance, face] : found) faces.push_back(face);
   return faces;
 }
 

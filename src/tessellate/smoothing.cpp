@@ -432,6 +432,21 @@ class Carried_keys {
   std::size_t points_seen_ = 0;
 };
 
+// The leaves that the changes since a balance can have made over-refined: the new ones (nodes from
+// `first_node` on) and those whose closed box holds a new point (from `first_point` on), each once. A
+// leaf's verdict depends only on the points on its own boundary, so every other leaf still passes.
+std::vector<Node_index> leaves_changed_since(const Forest& forest, std::size_t first_node, std::size_t first_point) {
+  std::vector<Node_index> result;
+  for (auto n = static_cast<Node_index>(first_node); n < forest.node_count(); ++n)
+    if (forest.node(n).is_leaf()) result.push_back(n);
+  const auto& points = forest.points();
+  for (std::size_t k = first_point; k < points.size(); ++k)
+    forest.leaves_meeting(element::Lattice_box{points[k], points[k]}, result);
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  return result;
+}
+
 }  // namespace
 
 Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame& frame, Tessellation_cache& cache,
@@ -448,12 +463,17 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
   Changed_leaves changed;
   Leaf_edge_table edges;
   Carried_keys carried_keys;
+  std::size_t balanced_nodes = 0, balanced_points = 0;  // the forest's size after the last balance
   for (;;) {
     if (stats.loops >= options.max_loops)
       throw Limit_error("tessellate: Algorithm 3 did not settle in max_loops = " + std::to_string(options.max_loops) +
                         " passes (raise it with --max-smoothing-loops)");
     ++stats.loops;
-    stats.balance_splits += balance_synchronous(forest).splits;
+    stats.balance_splits += options.incremental && stats.loops > 1
+                                ? balance_synchronous(forest, leaves_changed_since(forest, balanced_nodes, balanced_points)).splits
+                                : balance_synchronous(forest).splits;
+    balanced_nodes = forest.node_count();
+    balanced_points = forest.point_count();
     const auto root = roots_of_nodes(forest);
     const auto leaves = forest.leaves();
     const auto keys = options.incremental ? carried_keys.keys(forest, frame, leaves, options.threads)

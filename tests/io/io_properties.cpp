@@ -6,6 +6,7 @@
 // IO-5  VTU in every encoding (inline base64, appended raw or base64, zlib, UInt32 or UInt64 headers,
 //       either byte order) reads back as the mesh
 // IO-6  points.csv's doubles are printf's %.17g of MPFR's nearest double, for rationals of any width
+// IO-7  tagged_faces (sorted flat keys) equals its reference (a map from vertex sets), face for face
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -14,6 +15,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "binary_writers.hpp"
@@ -46,6 +48,50 @@ rc::Gen<Mesh> random_mesh(bool dyadic) {
     }
     return mesh;
   });
+}
+
+/// tagged_faces as first written: a map from each sorted vertex set to its faces, in order of appearance.
+std::vector<Tagged_face> tagged_faces_reference(const Mesh& mesh) {
+  std::map<std::vector<std::uint32_t>, std::vector<Face_ref>> sharing;
+  std::vector<std::vector<std::uint32_t>> order;
+  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c)
+    for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
+      std::vector<std::uint32_t> key = face_vertices(mesh, {c, f});
+      std::sort(key.begin(), key.end());
+      auto& cells = sharing[key];
+      if (cells.empty()) order.push_back(key);
+      cells.push_back({c, f});
+    }
+  std::vector<Tagged_face> faces;
+  for (const auto& key : order) {
+    const auto& refs = sharing.at(key);
+    if (refs.size() == 1) {
+      faces.push_back({refs[0], Face_kind::boundary, mesh.cells[refs[0].cell].region, 0});
+    } else if (refs.size() == 2) {
+      const std::uint32_t a = mesh.cells[refs[0].cell].region, b = mesh.cells[refs[1].cell].region;
+      if (a == b) continue;
+      faces.push_back({a < b ? refs[0] : refs[1], Face_kind::interface, std::min(a, b), std::max(a, b)});
+    }
+  }
+  return faces;
+}
+
+bool same_faces(const std::vector<Tagged_face>& a, const std::vector<Tagged_face>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Tagged_face& x, const Tagged_face& y) {
+    return x.face == y.face && x.kind == y.kind && x.region == y.region && x.other_region == y.other_region;
+  });
+}
+
+RC_GTEST_PROP(IoProperties, TaggedFacesEqualTheReference, ()) {  // IO-7
+  Mesh mesh = *random_mesh(true);
+  // Cells over the first few points only, so that faces are often shared by two cells or more.
+  const auto few = *rc::gen::inRange<std::uint32_t>(4, 7);
+  for (Cell& c : mesh.cells)
+    for (auto& v : c.vertices) v %= few;
+  const auto faces = tagged_faces(mesh);
+  RC_CLASSIFY(std::any_of(faces.begin(), faces.end(), [](const Tagged_face& f) { return f.kind == Face_kind::interface; }),
+              "has an interface face");
+  RC_ASSERT(same_faces(faces, tagged_faces_reference(mesh)));
 }
 
 RC_GTEST_PROP(IoProperties, MshRoundTrips, ()) {  // IO-1
