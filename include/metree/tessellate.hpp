@@ -237,6 +237,10 @@ struct Smoothing_options {
   /// not depend on it.
   unsigned threads = 0;
   std::function<void(const struct Smoothing_statistics&)> progress;
+  /// When set, receives the mesh that the last pass assembles to look for encroachment across the
+  /// boundary, with its counts: assemble_mesh's on the final forest without region names, so that the
+  /// caller need not assemble it again.
+  struct Assembled_mesh* final_mesh = nullptr;
 };
 
 struct Smoothing_statistics {
@@ -296,6 +300,13 @@ struct Tessellation_counts {
   std::array<std::size_t, 4> cells_by_type{};  // indexed by Cell_type
   std::size_t leaves = 0;
   std::size_t leaves_not_well_shaped = 0;
+  friend bool operator==(const Tessellation_counts&, const Tessellation_counts&) = default;
+};
+
+/// A mesh with the counts assemble_mesh reports for it (Smoothing_options::final_mesh).
+struct Assembled_mesh {
+  Mesh mesh;
+  Tessellation_counts counts;
 };
 
 /// The final mesh: the forest's points (physical, exact, in point-number order) and every leaf's cells

@@ -91,6 +91,7 @@ void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& lim
   };
   if (progress.update)
     smoothing.progress = [&](const tessellate::Smoothing_statistics& s) { progress.update(line(s, "loop " + std::to_string(s.loops))); };
+  smoothing.final_mesh = &r.smoothed_mesh;
   detail::Stopwatch clock;
   r.smoothed = tessellate::make_leaves_splittable(r.forest, frame, r.templates, smoothing);
   r.seconds.smoothing = clock.lap();
@@ -101,7 +102,16 @@ void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& lim
 void assemble(Mesh_result& r, const Lattice_frame& frame, std::vector<std::string> region_names, const Mesh_options& options,
               const Progress& progress) {
   detail::Stopwatch clock;
-  Mesh mesh = tessellate::assemble_mesh(r.forest, frame, r.templates, std::move(region_names), &r.cells, options.threads);
+  // After smoothing, its last pass has assembled the mesh of the final forest already.
+  Mesh mesh;
+  if (options.smoothing) {
+    mesh = std::move(r.smoothed_mesh.mesh);
+    mesh.region_names = std::move(region_names);
+    r.cells = r.smoothed_mesh.counts;
+    r.smoothed_mesh = {};
+  } else {
+    mesh = tessellate::assemble_mesh(r.forest, frame, r.templates, std::move(region_names), &r.cells, options.threads);
+  }
   r.seconds.tessellate = clock.lap();
   r.seconds.peak_bytes.tessellate = detail::peak_memory_bytes();
   report_done(progress, Stage::tessellate, "tessellate: " + count(mesh.cells.size(), "cells") + ", " + count(mesh.points.size(), "points"),

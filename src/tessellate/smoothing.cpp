@@ -495,14 +495,18 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
     auto& refinements = pass.refinements;
     if (insertions.empty() && refinements.empty()) {
       std::vector<Node_index> cell_leaf;
-      const Mesh mesh = detail::assemble_leaves(forest, frame, cache, {leaves, keys, edges}, {}, nullptr, &cell_leaf, options.threads);
+      Tessellation_counts counts;
+      Mesh mesh = detail::assemble_leaves(forest, frame, cache, {leaves, keys, edges}, {}, &counts, &cell_leaf, options.threads);
       for (const auto leaf : detail::leaves_encroached_across_the_boundary(mesh, cell_leaf)) {
         refinements.emplace_back(leaf, longest_axes(forest.node(leaf), leaf_key(forest, frame, leaf), tree_depth[root[leaf]],
                                                     options.max_depth, stats,
                                                     " has a sphere that holds another leaf's point across the boundary"));
         ++stats.boundary_refinements;
       }
-      if (refinements.empty()) break;
+      if (refinements.empty()) {
+        if (options.final_mesh != nullptr) *options.final_mesh = {std::move(mesh), counts};
+        break;
+      }
     }
 
     const auto before = forest.point_count();

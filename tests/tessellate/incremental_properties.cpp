@@ -68,6 +68,31 @@ RC_GTEST_PROP(Smoothing, IncrementalPassesMakeTheReferenceForest, ()) {
   if (r.loops > 2) RC_TAG("three passes or more");
 }
 
+// TESS-16: the mesh that Algorithm 3's last pass assembles (Smoothing_options::final_mesh, which the
+// pipeline takes instead of assembling again) is assemble_mesh's on the final forest, counts included.
+RC_GTEST_PROP(Smoothing, TheLastPassesMeshIsTheAssembledOne, ()) {
+  const Pipeline_case c = *pipeline_case(5);
+  forest::Forest forest(c.shape.roots);
+  apply_steps(forest, c.steps, 3);
+  const Lattice_frame frame = spacing_frame(c.spacing);
+  Smoothing_options options;
+  options.max_loops = 40;
+  options.max_points = 20'000;
+  options.threads = *rc::gen::inRange(1u, 4u);
+  tessellate::Assembled_mesh kept;
+  options.final_mesh = &kept;
+  tessellate::Tessellation_cache cache;
+  try {
+    tessellate::make_leaves_splittable(forest, frame, cache, options);
+  } catch (const Limit_error&) {
+    RC_DISCARD("Algorithm 3 reached its limit");
+  }
+  tessellate::Tessellation_counts counts;
+  tessellate::Tessellation_cache fresh;
+  RC_ASSERT(kept.mesh == tessellate::assemble_mesh(forest, frame, fresh, {}, &counts, 1));
+  RC_ASSERT(kept.counts == counts);
+}
+
 // TESS-15: the leaf edge table carried from state to state by update() equals the one built afresh, entry
 // for entry and count for count, over rounds that refine leaves and insert edge midpoints (which change
 // keys without splitting), balanced after each.
