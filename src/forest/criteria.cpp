@@ -190,6 +190,37 @@ Leaf_view Refinement_criteria::view(const Forest_node& node) const {
   return v;
 }
 
+Leaf_view Refinement_criteria::view(const Forest_node& node, const Criteria_cache& cache) const {
+  const auto physical = [&](const Lattice_point& p) -> Rational_point {
+    return {cache.physical_coordinates[0].at(p[0]), cache.physical_coordinates[1].at(p[1]), cache.physical_coordinates[2].at(p[2])};
+  };
+  Leaf_view v{node, physical(node.element.box.min), physical(node.element.box.max), {}};
+  for (std::size_t k = 0; k < 3; ++k) v.extent[k] = v.max[k] - v.min[k];
+  return v;
+}
+
+void Refinement_criteria::add_physical_coordinates(const Forest& forest, const std::vector<Node_index>& leaves,
+                                                   Criteria_cache& cache, unsigned threads) const {
+  struct Missing {
+    int axis;
+    Lattice_coordinate coordinate;
+  };
+  std::vector<Missing> missing;
+  std::array<std::unordered_set<Lattice_coordinate>, 3> listed;
+  for (const Node_index leaf : leaves) {
+    const element::Lattice_box& box = forest.node(leaf).element.box;
+    for (int axis = 0; axis < 3; ++axis)
+      for (const Lattice_coordinate c : {box.min[axis], box.max[axis]})
+        if (!cache.physical_coordinates[static_cast<std::size_t>(axis)].contains(c) &&
+            listed[static_cast<std::size_t>(axis)].insert(c).second)
+          missing.push_back({axis, c});
+  }
+  std::vector<Rational> values(missing.size());
+  parallel::parallel_for(missing.size(), threads, [&](std::size_t i) { values[i] = frame_.physical(missing[i].axis, missing[i].coordinate); });
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    cache.physical_coordinates[static_cast<std::size_t>(missing[i].axis)].emplace(missing[i].coordinate, std::move(values[i]));
+}
+
 Size_limits Refinement_criteria::limits(const Leaf_view& leaf) const {
   Size_limits l = input_.limits;
   for (std::size_t i = 0; i < input_.boxes.size(); ++i) {
@@ -325,7 +356,7 @@ Axis_set Refinement_criteria::field_request(const Forest_node& node, Criteria_ca
 
 Axis_request Refinement_criteria::built_in_request(const Forest_node& node, const Criteria_cache& cache,
                                                   std::size_t& ties) const {
-  const Leaf_view v = view(node);
+  const Leaf_view v = view(node, cache);
   Axis_request r;
   r.size = size_request(v);
   r.doping = doping_request(node, cache, ties);
@@ -340,6 +371,7 @@ Axis_request Refinement_criteria::requested(const Forest& forest, Node_index lea
 std::vector<Axis_request> Refinement_criteria::requested(const Forest& forest, const std::vector<Node_index>& leaves,
                                                          Criteria_cache& cache, unsigned threads) const {
   add_doping_enclosures(forest, leaves, cache, threads);
+  add_physical_coordinates(forest, leaves, cache, threads);
   struct Chunk {
     std::vector<Axis_request> requests;
     std::size_t ties = 0;
@@ -359,7 +391,7 @@ std::vector<Axis_request> Refinement_criteria::requested(const Forest& forest, c
     const Forest_node& node = forest.node(leaves[i]);
     requests[i].field = field_request(node, cache);
     if (indicators_.empty()) continue;
-    const Leaf_view v = view(node);
+    const Leaf_view v = view(node, cache);
     for (const auto& indicator : indicators_) requests[i].custom = requests[i].custom | indicator(v);
   }
   return requests;

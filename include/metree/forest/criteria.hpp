@@ -42,6 +42,9 @@ struct Criteria_cache {
   std::vector<std::unordered_map<Lattice_point, Enclosure, Lattice_point_hash>> asinh_by_class;
   /// The value of each [[refinement.field]] per point.
   std::vector<std::unordered_map<Lattice_point, Rational, Lattice_point_hash>> field_values;
+  /// Lattice_frame::physical per axis and lattice coordinate, for the leaves' boxes: a refinement meets
+  /// far fewer distinct coordinates than leaves, and each costs rational arithmetic.
+  std::array<std::unordered_map<Lattice_coordinate, Rational>, 3> physical_coordinates;
   std::size_t doping_ties = 0;
 };
 
@@ -68,6 +71,8 @@ class Refinement_criteria {
   const std::vector<std::vector<Interface_face>>& interface_faces() const { return interface_faces_; }
 
   Leaf_view view(const Forest_node& node) const;
+  /// view() with the box's physical coordinates from `cache` (add_physical_coordinates put them there).
+  Leaf_view view(const Forest_node& node, const Criteria_cache& cache) const;
 
   /// The axes the criteria ask for (before closure and min_size).
   Axis_request requested(const Forest& forest, Node_index leaf, Criteria_cache& cache) const;
@@ -93,6 +98,9 @@ class Refinement_criteria {
   /// The corners of `leaves` whose doping enclosure `cache` lacks, computed on `threads` threads.
   void add_doping_enclosures(const Forest& forest, const std::vector<Node_index>& leaves, Criteria_cache& cache,
                              unsigned threads) const;
+  /// The physical coordinates of the boxes of `leaves` that `cache` lacks, computed on `threads` threads.
+  void add_physical_coordinates(const Forest& forest, const std::vector<Node_index>& leaves, Criteria_cache& cache,
+                                unsigned threads) const;
   element::Axis_set interface_request(const Leaf_view& leaf) const;
   element::Axis_set field_request(const Forest_node& node, Criteria_cache& cache) const;
 
