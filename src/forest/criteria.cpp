@@ -102,6 +102,19 @@ bool boxes_meet(const Rational_point& lo, const Rational_point& hi, const Ration
   return true;
 }
 
+// Four distinct vertices, each at a corner of the bounding box in the face's plane (normal to one
+// axis): then they are the rectangle's four corners, and the convex face is its bounding box.
+bool is_its_bounding_box(const Interface_face& face) {
+  if (face.vertices.size() != 4 || face.normal_axes.size() != 1) return false;
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t k = 0; k < 3; ++k)
+      if (face.vertices[i][k] != face.lo[k] && face.vertices[i][k] != face.hi[k]) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (face.vertices[i] == face.vertices[j]) return false;
+  }
+  return true;
+}
+
 Interface_face interface_face(const Lattice_frame& frame, const std::vector<Lattice_point>& vertices) {
   Interface_face face;
   for (const auto& v : vertices) face.vertices.push_back(physical_point(frame, v));
@@ -114,6 +127,7 @@ Interface_face interface_face(const Lattice_frame& frame, const std::vector<Latt
   const auto normal = polygon_normal(face.vertices);
   for (int k = 0; k < 3; ++k)
     if (sgn(normal[static_cast<std::size_t>(k)]) != 0) face.normal_axes = face.normal_axes | Axis_set::of(k);
+  face.is_its_bounding_box = is_its_bounding_box(face);
   return face;
 }
 
@@ -328,7 +342,8 @@ Axis_set Refinement_criteria::interface_request(const Leaf_view& leaf) const {
     for (const auto& face : interface_faces_[i]) {
       const Axis_set normal_wanted(face.normal_axes.bits() & wanted.bits());
       if (normal_wanted.is_empty() || axes.includes(normal_wanted)) continue;
-      if (boxes_meet(lo, hi, face.lo, face.hi) && box_meets_polygon(lo, hi, face.vertices)) axes = axes | normal_wanted;
+      if (boxes_meet(lo, hi, face.lo, face.hi) && (face.is_its_bounding_box || box_meets_polygon(lo, hi, face.vertices)))
+        axes = axes | normal_wanted;
     }
   }
   return axes;

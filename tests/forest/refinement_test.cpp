@@ -409,6 +409,7 @@ TEST(Refinement, InterfaceRefinesAcrossItsNormalNearIt) {
   input.interfaces.push_back({{}, {"r0", "r1"}, make_rational(1, 8), make_rational(1, 8)});
   const Refinement_criteria criteria(c.device, c.grid, input, Doping_field(), {});
   ASSERT_EQ(criteria.interface_faces()[0].size(), 1u);
+  EXPECT_TRUE(criteria.interface_faces()[0][0].is_its_bounding_box);  // the unit square at x = 1
   Forest forest = forest_of(c);
   refine_forest(forest, criteria);
   for (const Node_index n : forest.leaves()) {
@@ -475,6 +476,7 @@ TEST(Refinement, InterfaceOfNestedFacesIsTheHalf) {
   const auto& face = criteria.interface_faces()[0][0];
   EXPECT_EQ(face.vertices.size(), 3u);
   EXPECT_EQ(face.normal_axes, Axis_set::of(0));
+  EXPECT_FALSE(face.is_its_bounding_box);  // a triangle: the separating axis test decides
   for (const auto& v : face.vertices) EXPECT_EQ(v[0], Rational(1));
 }
 

@@ -53,6 +53,9 @@ struct Interface_face {
   std::vector<Rational_point> vertices;  // physical, in order around the face
   Rational_point lo, hi;                 // its bounding box
   element::Axis_set normal_axes;                  // the axes in which its normal has a non-zero component
+  /// A rectangle normal to an axis, whose four vertices are its bounding box's corners: a closed box meets
+  /// the face exactly when it meets the bounding box, so the separating axis test has nothing to add.
+  bool is_its_bounding_box = false;
 };
 
 class Refinement_criteria {
