@@ -279,18 +279,24 @@ std::vector<Leaf_position> fewest_settling_insertions(const element::Element& el
                                                       Tessellation_cache& cache);
 
 /// What Algorithm 3 inserts into a leaf that is not splittable (smoothing.cpp's rules, which decide by
-/// this): rule 1 (one point settles it), else rule 3 (fewest_settling_insertions), else rule 4 (all
-/// missing edge midpoints, or those and all face centres). Rule 2 - refining across one axis whose
-/// children are then all splittable - comes between rules 1 and 3 and depends on the leaf's tree and its
-/// neighbours' points, which a key does not hold: `rule_2` is asked when rule 1 fails, and when it
-/// says true the answer is rule 2 with no points (no `rule_2`: never). Rule 0 with no points: no
-/// insertion settles the leaf, and Algorithm 3 refines it (rules 5 and 6).
+/// this): rule 1 (one point settles it), else rule 3 (the fewest, two or three, that do together), else
+/// rule 4 (all missing edge midpoints, or those and all face centres). These are tried in two rounds:
+/// first with the candidates in the leaf's occupied mid-planes only (a mid-plane is the plane halfway
+/// across one axis, positions with offset 1 along it; occupied when a point of the key lies in it),
+/// then with all candidates (rule 3 of the second round is fewest_settling_insertions). Rule 2 -
+/// refining across one axis whose children are then all splittable - comes between rules 1 and 3 of
+/// each round and depends on the leaf's tree and its neighbours' points, which a key does not hold:
+/// `rule_2` is asked when rule 1 of a round fails, with whether the refinement may put new corners into
+/// a mid-plane that is not occupied (false in the first round), and when it says true the answer is
+/// rule 2 with no points (no `rule_2`: never). Rule 0 with no points: no insertion settles the leaf,
+/// and Algorithm 3 refines it (rules 5 and 6).
 struct Leaf_insertion {
   int rule = 0;
   std::vector<Leaf_position> points;  // increasing
+  bool opens_mid_planes = false;      // decided in the second round
 };
 Leaf_insertion settling_insertion(const element::Element& element, const Leaf_key& key, Tessellation_cache& cache,
-                                  const std::function<bool()>& rule_2 = {});
+                                  const std::function<bool(bool may_open_mid_planes)>& rule_2 = {});
 
 struct Tessellation_counts {
   std::array<std::size_t, 4> cells_by_type{};  // indexed by Cell_type

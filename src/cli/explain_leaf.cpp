@@ -165,8 +165,13 @@ Json algorithm3_json(const element::Element& element, const Leaf_key& key, tesse
             {"inserted", Json::array()}};
   // Rule 2 refines by the leaf's neighbours' points and its tree's depth, which a key does not hold.
   const auto insertion = tessellate::settling_insertion(element, key, cache);
+  std::string says = what[insertion.rule];
+  if (insertion.rule != 0)
+    says += insertion.opens_mid_planes ? "; nothing in the leaf's occupied mid-planes does, so these open one"
+                                       : "; all in mid-planes that hold points of the leaf already";
   Json out{{"rule", insertion.rule},
-           {"what", what[insertion.rule]},
+           {"what", says},
+           {"opens_mid_planes", insertion.opens_mid_planes},
            {"not_tried", "rule 2 (before rule 3: refine across one axis if all children are then splittable) needs the leaf's tree"},
            {"inserted", points_json(key, 0)}};
   if (insertion.points.empty()) return out;

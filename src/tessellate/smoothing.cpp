@@ -4,12 +4,19 @@
 // Each pass first makes the forest 1-irregular, then decides for every leaf on the forest as it is at
 // that moment, and only then applies the decisions (a Jacobi sweep), so that neither the order of the
 // leaves nor a symmetry of the device changes the result. The rules for a leaf that is not well-shaped
-// are invariant sets, never "the first of several" (splittable: well-shaped and cut face to face):
+// are invariant sets, never "the first of several" (splittable: well-shaped and cut face to face).
+// Rules 1 to 4 are tried in two rounds: first only with points in the leaf's occupied mid-planes (a
+// mid-plane is the plane halfway across one axis; it is occupied when a point of the key lies in it),
+// then with all. A point that opens a mid-plane lies on the faces of the neighbours across the two
+// other axes, and where those are thin across one of them, each must take the plane's points too and
+// passes them on: a front through the whole layer. A point in an occupied plane completes a plane its
+// neighbours have, or will need, anyway.
 //   1. the edge midpoints and face centres whose insertion alone makes it splittable: insert those on the
 //      longest edges (a face centre counts with its face's diagonal);
 //   2. else the refinement across one axis (closed) whose children are all splittable at once, within the
 //      depth the tree had before smoothing ("refinement across the problematic direction"): it adds only
-//      the children's corners, where rule 4 would put a point on every edge and so into every neighbour;
+//      the children's corners, where rule 4 would put a point on every edge and so into every neighbour
+//      (in the first round only a refinement whose new corners lie in occupied mid-planes);
 //   3. else the fewest candidates, two or three, whose insertion together makes it splittable (Figure 16
 //      (c) inserts two): of those sets, the ones of least total squared edge length, their union;
 //   4. else, if inserting all its missing edge midpoints makes it splittable, insert them all; else the
@@ -54,6 +61,23 @@ std::int64_t squared_edge_length(const Leaf_key& key, Leaf_position midpoint) {
   return sum;
 }
 
+// The positions of the mid-plane across axis a: offset 1 along a.
+constexpr std::uint32_t mid_plane_positions(int a) {
+  std::uint32_t m = 0;
+  for (Leaf_position p = 0; p < leaf_position_count; ++p)
+    if (leaf_position_offsets(p)[static_cast<std::size_t>(a)] == 1) m |= 1u << p;
+  return m;
+}
+
+// Whether some of these positions lie in a mid-plane of the leaf that holds no point of its key.
+bool opens_mid_plane(const Leaf_key& key, std::uint32_t positions) {
+  for (int a = 0; a < 3; ++a) {
+    const std::uint32_t plane = mid_plane_positions(a);
+    if ((key.points & plane) == 0 && (positions & plane) != 0) return true;
+  }
+  return false;
+}
+
 // The edge midpoints (Figure 16) and quadrilateral face centres a leaf could get: the missing ones that
 // are lattice points.
 struct Insertion_candidates {
@@ -72,6 +96,19 @@ Insertion_candidates insertion_candidates(const Element& element, const Leaf_key
       c.positions.push_back(p);
       c.with_all |= 1u << p;
       if ((edge_midpoints >> p & 1u) != 0) c.with_edge_midpoints |= 1u << p;
+    }
+  return c;
+}
+
+// The candidates that open no mid-plane (the first round of rules 1 to 4).
+Insertion_candidates in_occupied_mid_planes(const Insertion_candidates& all, const Leaf_key& key) {
+  Insertion_candidates c;
+  c.with_edge_midpoints = c.with_all = key.points;
+  for (const auto p : all.positions)
+    if (!opens_mid_plane(key, 1u << p)) {
+      c.positions.push_back(p);
+      c.with_all |= 1u << p;
+      c.with_edge_midpoints |= all.with_edge_midpoints & 1u << p;
     }
   return c;
 }
@@ -196,12 +233,22 @@ std::vector<Leaf_position> full_insertions(const Insertion_candidates& c, const 
 }  // namespace
 
 Leaf_insertion settling_insertion(const Element& element, const Leaf_key& key, Tessellation_cache& cache,
-                                  const std::function<bool()>& rule_2) {
-  const auto candidates = insertion_candidates(element, key);
-  if (auto points = single_insertions(candidates, key, cache); !points.empty()) return {1, std::move(points)};
-  if (rule_2 && rule_2()) return {2, {}};
-  if (auto points = fewest_insertions(candidates, key, cache); !points.empty()) return {3, std::move(points)};
-  if (auto points = full_insertions(candidates, key, cache); !points.empty()) return {4, std::move(points)};
+                                  const std::function<bool(bool may_open_mid_planes)>& rule_2) {
+  const auto all = insertion_candidates(element, key);
+  const auto occupied = in_occupied_mid_planes(all, key);
+  for (const bool opening : {false, true}) {
+    const auto& candidates = opening ? all : occupied;
+    // Every candidate in an occupied plane: the insertions of the second round are those of the first.
+    const bool tried = opening && all.positions.size() == occupied.positions.size();
+    if (!tried) {
+      auto points = single_insertions(candidates, key, cache);
+      if (!points.empty()) return {1, std::move(points), opening};
+    }
+    if (rule_2 && rule_2(opening)) return {2, {}, opening};
+    if (tried) continue;
+    if (auto points = fewest_insertions(candidates, key, cache); !points.empty()) return {3, std::move(points), opening};
+    if (auto points = full_insertions(candidates, key, cache); !points.empty()) return {4, std::move(points), opening};
+  }
   return {};
 }
 
@@ -278,12 +325,30 @@ std::optional<std::size_t> splittable_children(const Forest& forest, const Latti
   return children.size();
 }
 
+// The positions of the corners a split across these axes gives its children that are no corners of the
+// leaf: offset 1 along some of the axes, 0 or 2 along the others.
+std::uint32_t new_corner_positions(Axis_set axes) {
+  std::uint32_t m = 0;
+  for (Leaf_position p = 0; p < leaf_position_count; ++p) {
+    const auto o = leaf_position_offsets(p);
+    bool halfway_across_a_split = false, at_an_end_of_the_others = true;
+    for (int a = 0; a < 3; ++a)
+      if (o[static_cast<std::size_t>(a)] == 1) {
+        if (axes.contains(a)) halfway_across_a_split = true;
+        else at_an_end_of_the_others = false;
+      }
+    if (halfway_across_a_split && at_an_end_of_the_others) m |= 1u << p;
+  }
+  return m;
+}
+
 // Rule 2: the refinement whose children are all splittable at once ("refinement across the problematic
 // direction", Section 4.4.2): of the closed splits across one axis that do so within the tree's depth,
 // those with the fewest children, then across the longest axis. Several left (equal extents): their
-// union, if it does so too. None: {}.
+// union, if it does so too. None: {}. Unless `may_open_mid_planes`, only splits whose new corners lie in
+// occupied mid-planes of the leaf are looked at.
 Axis_set settling_refinement(const Forest& forest, const Lattice_frame& frame, const Forest_node& node,
-                             const Leaf_key& key, int limit, Tessellation_cache& cache) {
+                             const Leaf_key& key, int limit, bool may_open_mid_planes, Tessellation_cache& cache) {
   struct Candidate {
     Axis_set axes;
     std::size_t children;
@@ -293,6 +358,7 @@ Axis_set settling_refinement(const Forest& forest, const Lattice_frame& frame, c
   for (int a = 0; a < 3; ++a) {
     const Axis_set axes = smallest_closed_superset(node.element, Axis_set::of(a));
     if (!fits_depth(node, axes, limit)) continue;
+    if (!may_open_mid_planes && opens_mid_plane(key, new_corner_positions(axes))) continue;
     if (std::any_of(working.begin(), working.end(), [&](const Candidate& c) { return c.axes == axes; })) continue;
     const auto children = splittable_children(forest, frame, node.element, axes, cache);
     if (!children) continue;
@@ -343,8 +409,8 @@ bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_ed
     for (const auto p : centres) out.insertions.insert(*position_point(node.element.box, p));
     if (!centres.empty()) return true;
   } else {
-    const auto insertion = settling_insertion(node.element, key, cache, [&] {
-      const Axis_set axes = settling_refinement(forest, frame, node, key, tree_depth, cache);
+    const auto insertion = settling_insertion(node.element, key, cache, [&](bool may_open_mid_planes) {
+      const Axis_set axes = settling_refinement(forest, frame, node, key, tree_depth, may_open_mid_planes, cache);
       if (axes.is_empty()) return false;
       out.refinements.emplace_back(leaf, axes);
       ++stats.settling_refinements;

@@ -19,6 +19,14 @@ add_test(NAME cli.limit.smoothing_loops
                  "-DARGS=refine|${PROJECT_SOURCE_DIR}/examples/mct.toml|--max-smoothing-loops|2"
                  -DEXPECT_STATUS=4 "-DEXPECT_OUTPUT=max_loops = 2" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake)
 set_tests_properties(cli.limit.smoothing_loops PROPERTIES LABELS cli)
+# CMOS with Omega_me (examples/paper/cmos.toml) settles within 60 loops, admissible, with fewer than
+# 10,000 points: 8,934 now, the issue's goal 0.2 of Omega_oct's 62,064 (12,412). Without the first round of
+# occupied mid-planes (docs/tessellate.md) it passed 200 loops; with that round's rule 2 allowed to open
+# planes it settled with 11,871 points.
+add_test(NAME cli.refine.cmos_me_settles
+         COMMAND metree_cli refine ${PROJECT_SOURCE_DIR}/examples/paper/cmos.toml --max-smoothing-loops 60 --json --quiet)
+set_tests_properties(cli.refine.cmos_me_settles PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+  "\"points\":[0-9]?[0-9]?[0-9]?[0-9],.*\"check\":{\"admissible\":true")
 # The Figure 12 loop: refused by the closure's pass limit (exit 4, both feeding regions named), and with
 # the pass limit raised past the line limit, by the line limit as before.
 set(cascade ${PROJECT_SOURCE_DIR}/tests/data/limits/figure-12-cascade.toml)

@@ -63,15 +63,15 @@ TEST(Smoothing, TheFewestPointsThatSettleALeafAreInsertedTogether) {
 }
 
 // settling_insertion keeps the rules' order: rule 1 before the caller's rule 2, rule 2 before rule 3. The
-// brick 2 x 8 x 4 of docs/table1.md ("CMOS with Omega_me does not settle") is settled by its fourth
-// y-edge midpoint (2, 4, 4) alone, so rule 2 is never asked; the slab above needs two points, so rule 2
-// is asked, and when it refines, nothing is inserted.
+// brick 2 x 8 x 4 of docs/table1.md (the CMOS leaf) is settled by its fourth y-edge midpoint (2, 4, 4)
+// alone, so rule 2 is never asked; the slab above needs two points, so rule 2 is asked, and when it
+// refines, nothing is inserted. (All in the first round: the points lie in mid-planes the keys occupy.)
 TEST(Smoothing, TheInsertionRulesComeInTheirOrderAroundRule2) {
   Tessellation_cache cache;
   const Element thin{Element_type::brick, 0, Lattice_box{{{0, 0, 0}}, {{2, 8, 4}}}};
   const Leaf_key thin_key{{1, 4, 2}, points_of("#.##.##.#.........#.##..#.#")};
   int asked = 0;
-  const auto refines = [&] {
+  const auto refines = [&](bool) {
     ++asked;
     return true;
   };
@@ -86,10 +86,49 @@ TEST(Smoothing, TheInsertionRulesComeInTheirOrderAroundRule2) {
   EXPECT_EQ(refined.rule, 2);
   EXPECT_TRUE(refined.points.empty());
   EXPECT_EQ(asked, 1);
-  const Leaf_insertion two = settling_insertion(slab, slab_key, cache, [] { return false; });
+  const Leaf_insertion two = settling_insertion(slab, slab_key, cache, [](bool) { return false; });
   EXPECT_EQ(two.rule, 3);
   EXPECT_EQ(two.points, (std::vector<Leaf_position>{9, 15}));
   EXPECT_EQ(settling_insertion(slab, slab_key, cache).points, two.points);
+}
+
+// Rules 1 to 4 look first at the points in the leaf's occupied mid-planes. A cube with the midpoints of
+// three of its four z-edges (from neighbours split across z) is settled by the fourth, (0, 0, 1), in the
+// plane z = 1 that its points occupy, and by each of its six face centres too, which are on its longest
+// "edges" (a face centre counts with its face's diagonal). Rule 1 took those six, before the first round:
+// each opens the mid-plane across x or y, which lies on the faces of the neighbours across the two other
+// axes, and where those are thin, each passes the plane on to the next (docs/table1.md, CMOS).
+TEST(Smoothing, PointsInTheLeafsOccupiedMidPlanesComeFirst) {
+  Tessellation_cache cache;
+  const Element cube{Element_type::brick, 0, Lattice_box{{{0, 0, 0}}, {{2, 2, 2}}}};
+  const Leaf_key key{{1, 1, 1}, points_of("#.#...#.#..#...#.##.#...#.#")};
+  ASSERT_FALSE(cache.get(key).splittable());
+  for (const Leaf_position centre : {4, 10, 12, 14, 16, 22})
+    EXPECT_TRUE(cache.get(Leaf_key{key.half_extents, key.points | 1u << centre}).splittable()) << "centre " << centre;
+  const Leaf_insertion insertion = settling_insertion(cube, key, cache);
+  EXPECT_EQ(insertion.rule, 1);
+  EXPECT_EQ(insertion.points, (std::vector<Leaf_position>{9}));
+  EXPECT_FALSE(insertion.opens_mid_planes);
+}
+
+// Where nothing in the occupied mid-planes settles the leaf, the second round looks at every candidate,
+// and rule 2 is asked in both rounds: first for a refinement whose new corners open no mid-plane, then
+// for any. Figure 16 (c)'s flat prism (docs/tessellate.md): its one point (2, 0, 0) occupies the plane
+// across x; there the only candidate is the top midpoint (2, 0, 2), which does not settle it, and the
+// two hypotenuse midpoints that do open the plane across y.
+TEST(Smoothing, TheSecondRoundOpensMidPlanesAndAsksRule2Again) {
+  Tessellation_cache cache;
+  const Element prism{Element_type::prism, 0, Lattice_box{{{0, 0, 0}}, {{4, 4, 2}}}};
+  const Leaf_key key{{2, 2, 1}, points_of("###.....#.........#.#.....#")};
+  std::vector<bool> asked;
+  const Leaf_insertion insertion = settling_insertion(prism, key, cache, [&](bool may_open_mid_planes) {
+    asked.push_back(may_open_mid_planes);
+    return false;
+  });
+  EXPECT_EQ(asked, (std::vector<bool>{false, true}));
+  EXPECT_EQ(insertion.rule, 3);
+  EXPECT_EQ(insertion.points, (std::vector<Leaf_position>{4, 22}));
+  EXPECT_TRUE(insertion.opens_mid_planes);
 }
 
 // Of the sets that settle a leaf, the rule takes those of least total squared edge length: on this brick
