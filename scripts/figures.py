@@ -6,8 +6,8 @@ Each figure is made by running `metree mesh` on a device and reading the mesh.vt
   patterns.png        the refinement of one brick, one prism and one pyramid across chosen axes (Figs. 5 to 7)
   <device>.png        a cut through the device's mesh, whole and zoomed: regions coloured, then the net
                       doping shaded (Figs. 18 to 20), for examples/mosfet.toml and examples/paper/
-  oct-me-mosfet.png   Omega_oct beside Omega_me on mosfet (Fig. 21 is CMOS, on which Algorithm 3 does not
-                      settle yet: docs/table1.md)
+  oct-me-cmos.png     Omega_oct beside Omega_me on examples/paper/cmos.toml, the same input (Fig. 21)
+  oct-me-mosfet.png   the same on examples/mosfet.toml
   algorithm3.png      one prism leaf before and after Algorithm 3's insertion (Fig. 16), from `metree explain
                       leaf`: tall, one point settles it; flat, the same pattern needs two
 
@@ -42,7 +42,9 @@ DEVICES = {
     "ecl": ("examples/paper/ecl.toml", 1, 0.5, ((2.5, 5.5), (-1.5, 0.5))),
     "locos": ("examples/paper/locos.toml", 1, 0.5, ((0.5, 2.5), (-0.6, 0.3))),
     "mct": ("examples/paper/mct.toml", 1, 0.5, ((0, 10), (-8, 0.6))),
+    "cmos": ("examples/paper/cmos.toml", 1, 0.5, ((0.5, 3.5), (-1.5, 0.5))),
 }
+OCT_ME = ("cmos", "mosfet")  # the devices of the oct-me figures
 EDGES = {  # VTK's vertex order
     "tetra": [(0, 1), (1, 2), (2, 0), (0, 3), (1, 3), (2, 3)],
     "pyramid": [(0, 1), (1, 2), (2, 3), (3, 0), (0, 4), (1, 4), (2, 4), (3, 4)],
@@ -159,8 +161,8 @@ def device_figure(metree, name, work, out, size):
     plt.close(fig)
 
 
-def oct_me_figure(metree, work, out):
-    file, axis, fraction, window = DEVICES["mosfet"]
+def oct_me_figure(metree, name, work, out):
+    file, axis, fraction, window = DEVICES[name]
     fig, grid = plt.subplots(1, 2, figsize=(10, 4.5), dpi=DPI)
     for ax, (label, options) in zip(grid, (("Omega_oct (--isotropic)", ["--isotropic"]), ("Omega_me", []))):
         mesh = run_mesh(metree, SOURCE / file, options, work)
@@ -169,7 +171,7 @@ def oct_me_figure(metree, work, out):
         ax.set_title(f"{label}: {len(mesh.points):,} points", fontsize=9)
     fig.suptitle(f"{file}, the same input, zoomed at the gate (cf. Fig. 21)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(out / "oct-me-mosfet.png")
+    fig.savefig(out / f"oct-me-{name}.png")
     plt.close(fig)
 
 
@@ -340,14 +342,17 @@ def main():
             if name == "patterns":
                 patterns_figure(a.metree, work, out)
             elif name == "oct-me":
-                oct_me_figure(a.metree, work, out)
+                for device in OCT_ME:
+                    oct_me_figure(a.metree, device, work, out)
+                    print(f"figures: wrote {out / f'oct-me-{device}.png'}")
+                continue
             elif name == "algorithm3":
                 algorithm3_figure(a.metree, out)
             elif name in DEVICES:
                 device_figure(a.metree, name, work, out, a.size)
             else:
                 sys.exit(f"figures: no figure '{name}' (patterns, oct-me, algorithm3, {', '.join(DEVICES)})")
-            print(f"figures: wrote {out / (name if name != 'oct-me' else 'oct-me-mosfet')}.png")
+            print(f"figures: wrote {out / name}.png")
 
 
 if __name__ == "__main__":
