@@ -167,8 +167,6 @@ struct Mesh_result {
   /// The final mesh (after tets_only when asked); absent without smoothing.
   std::optional<Mesh> mesh;
   tessellate::Tessellation_counts cells;  ///< of the tessellation, before tets_only
-  /// The mesh that smoothing's last pass assembled, until the tessellate stage takes it.
-  tessellate::Assembled_mesh smoothed_mesh;
   /// The leaf templates the tessellation used (its misses are the distinct templates).
   tessellate::Tessellation_cache templates;
   double leaves_per_second = 0;  ///< leaf decisions of Algorithm 3 and the tessellation, per second

@@ -198,19 +198,25 @@ Refinement_criteria::Refinement_criteria(const Device& device, const Macro_grid&
     interface_faces_.push_back(interface_faces_of(grid, region_index(device, f.regions[0]), region_index(device, f.regions[1])));
 }
 
-Leaf_view Refinement_criteria::view(const Forest_node& node) const {
-  Leaf_view v{node, physical_point(frame_, node.element.box.min), physical_point(frame_, node.element.box.max), {}};
+namespace {
+
+Leaf_view leaf_view(const Forest_node& node, Rational_point min, Rational_point max) {
+  Leaf_view v{node, std::move(min), std::move(max), {}};
   for (std::size_t k = 0; k < 3; ++k) v.extent[k] = v.max[k] - v.min[k];
   return v;
+}
+
+}  // namespace
+
+Leaf_view Refinement_criteria::view(const Forest_node& node) const {
+  return leaf_view(node, physical_point(frame_, node.element.box.min), physical_point(frame_, node.element.box.max));
 }
 
 Leaf_view Refinement_criteria::view(const Forest_node& node, const Criteria_cache& cache) const {
   const auto physical = [&](const Lattice_point& p) -> Rational_point {
     return {cache.physical_coordinates[0].at(p[0]), cache.physical_coordinates[1].at(p[1]), cache.physical_coordinates[2].at(p[2])};
   };
-  Leaf_view v{node, physical(node.element.box.min), physical(node.element.box.max), {}};
-  for (std::size_t k = 0; k < 3; ++k) v.extent[k] = v.max[k] - v.min[k];
-  return v;
+  return leaf_view(node, physical(node.element.box.min), physical(node.element.box.max));
 }
 
 void Refinement_criteria::add_physical_coordinates(const Forest& forest, const std::vector<Node_index>& leaves,

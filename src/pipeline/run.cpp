@@ -78,8 +78,9 @@ balance::Balance_statistics balance_forest(forest::Forest& forest, Balance_varia
   return variant == Balance_variant::algorithm_2 ? balance::balance(forest) : balance::balance_synchronous(forest);
 }
 
-void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& limits, const Mesh_options& options,
-            const Progress& progress) {
+// Algorithm 3; returns the mesh its last pass assembled (the tessellate stage takes it).
+tessellate::Assembled_mesh smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& limits,
+                                  const Mesh_options& options, const Progress& progress) {
   tessellate::Smoothing_options smoothing;
   smoothing.max_loops = options.max_smoothing_loops;
   smoothing.max_depth = limits.max_depth;
@@ -91,27 +92,23 @@ void smooth(Mesh_result& r, const Lattice_frame& frame, const Forest_limits& lim
   };
   if (progress.update)
     smoothing.progress = [&](const tessellate::Smoothing_statistics& s) { progress.update(line(s, "loop " + std::to_string(s.loops))); };
-  smoothing.final_mesh = &r.smoothed_mesh;
+  tessellate::Assembled_mesh assembled;
+  smoothing.final_mesh = &assembled;
   detail::Stopwatch clock;
   r.smoothed = tessellate::make_leaves_splittable(r.forest, frame, r.templates, smoothing);
   r.seconds.smoothing = clock.lap();
   r.seconds.peak_bytes.smoothing = detail::peak_memory_bytes();
   report_done(progress, Stage::smoothing, line(r.smoothed, count(r.smoothed.loops, "loops")), r.seconds.smoothing);
+  return assembled;
 }
 
-void assemble(Mesh_result& r, const Lattice_frame& frame, std::vector<std::string> region_names, const Mesh_options& options,
-              const Progress& progress) {
+// The tessellate stage: the mesh of smoothing's last pass, named (assemble_mesh's on the final forest).
+void assemble(Mesh_result& r, tessellate::Assembled_mesh assembled, std::vector<std::string> region_names,
+              const Mesh_options& options, const Progress& progress) {
   detail::Stopwatch clock;
-  // After smoothing, its last pass has assembled the mesh of the final forest already.
-  Mesh mesh;
-  if (options.smoothing) {
-    mesh = std::move(r.smoothed_mesh.mesh);
-    mesh.region_names = std::move(region_names);
-    r.cells = r.smoothed_mesh.counts;
-    r.smoothed_mesh = {};
-  } else {
-    mesh = tessellate::assemble_mesh(r.forest, frame, r.templates, std::move(region_names), &r.cells, options.threads);
-  }
+  Mesh mesh = std::move(assembled.mesh);
+  mesh.region_names = std::move(region_names);
+  r.cells = assembled.counts;
   r.seconds.tessellate = clock.lap();
   r.seconds.peak_bytes.tessellate = detail::peak_memory_bytes();
   report_done(progress, Stage::tessellate, "tessellate: " + count(mesh.cells.size(), "cells") + ", " + count(mesh.points.size(), "points"),
@@ -209,10 +206,13 @@ Mesh_result mesh_forest(forest::Forest forest, const Lattice_frame& frame, std::
   r.seconds.peak_bytes.balance = detail::peak_memory_bytes();
   report_done(progress, Stage::balance, "balance: " + count(r.balanced.passes, "passes") + ", " + count(r.balanced.splits, "splits"),
               r.seconds.balance);
-  if (options.smoothing) smooth(r, frame, limits, options, progress);
+  if (!options.smoothing) {
+    r.counts = r.forest.counts();
+    return r;
+  }
+  tessellate::Assembled_mesh assembled = smooth(r, frame, limits, options, progress);
   r.counts = r.forest.counts();
-  if (!options.smoothing) return r;
-  assemble(r, frame, std::move(region_names), options, progress);
+  assemble(r, std::move(assembled), std::move(region_names), options, progress);
   check(r, frame, options, progress);
   if (options.box_data) assemble_box_data(r, options.threads, progress);
   return r;
