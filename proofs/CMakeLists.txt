@@ -1,5 +1,7 @@
 # Exhaustive proof programs: each prints "proved ID: ..." / "refuted ID: ..." lines and exits non-zero
 # when anything is refuted. Run them with `ctest -L proof` (add -V to see the claims).
+# Each source file of a proof keeps its own small algebra (Vec, sub, dot): one translation unit per file.
+set(CMAKE_UNITY_BUILD OFF)
 
 # The first-principles shapes and symmetries (closure_derivation), shared by the proofs and never by
 # the library.

@@ -6,3 +6,5 @@ find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 target_include_directories(metree_forest SYSTEM PRIVATE ${MPFR_INCLUDE_DIR})
 target_link_libraries(metree_forest PRIVATE ${MPFR_LIBRARY})
+# The doping in doubles names its interval arithmetic as doping.cpp names MPFR's.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/doping_in_doubles.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

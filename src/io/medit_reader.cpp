@@ -11,7 +11,7 @@ namespace {
 
 using detail::Token_scanner;
 
-constexpr std::uint64_t max_count = 0xffffffffu;
+using detail::max_count;
 
 /// A keyword's record: its integers (or reals) per entry, and the cell type it holds, if any.
 struct Record {

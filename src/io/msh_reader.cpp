@@ -16,7 +16,7 @@ namespace {
 
 using detail::Token_scanner;
 
-constexpr std::uint64_t max_count = 0xffffffffu;
+using detail::max_count;
 
 /// Node count of Gmsh element types: the volume types metree reads, and the lower-dimensional and
 /// higher-order ones it skips (nothing: an unknown type, E1007).

@@ -11,9 +11,8 @@ namespace {
 /// The rows of a .face file: `<face> <a> <b> <c> [marker] [adjacent tetrahedron x 2]` under the header
 /// `<faces> <marker flag>`. The point numbers are those of the .node file (from `first`).
 void read_faces(std::string_view text, const std::string& file, std::int64_t first, std::uint64_t points, Mesh& mesh) {
-  constexpr std::uint64_t max_count = 0xffffffffu;
   detail::Token_scanner faces(text, file, true);
-  const std::uint64_t n = faces.unsigned_integer("the number of faces", max_count);
+  const std::uint64_t n = faces.unsigned_integer("the number of faces", detail::max_count);
   const std::uint64_t markers = faces.unsigned_integer("the boundary marker flag (0 or 1)", 1);
   for (std::uint64_t i = 0; i < n; ++i) {
     faces.integer("a face number");
@@ -44,10 +43,9 @@ void read_faces(std::string_view text, const std::string& file, std::int64_t fir
 
 Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::string_view ele_text, const std::string& ele_file,
                  std::string_view face_text, const std::string& face_file) {
-  constexpr std::uint64_t max_count = 0xffffffffu;
   Mesh mesh;
   detail::Token_scanner nodes(node_text, node_file, true);
-  const std::uint64_t n = nodes.unsigned_integer("the number of points", max_count);
+  const std::uint64_t n = nodes.unsigned_integer("the number of points", detail::max_count);
   if (nodes.unsigned_integer("the dimension", 3) != 3) nodes.fail("E1013", "the dimension must be 3");
   const std::uint64_t point_attributes = nodes.unsigned_integer("the number of point attributes", 1024);
   const std::uint64_t markers = nodes.unsigned_integer("the boundary marker flag (0 or 1)", 1);
@@ -69,7 +67,7 @@ Mesh read_tetgen(std::string_view node_text, const std::string& node_file, std::
   }
 
   detail::Token_scanner elements(ele_text, ele_file, true);
-  const std::uint64_t m = elements.unsigned_integer("the number of tetrahedra", max_count);
+  const std::uint64_t m = elements.unsigned_integer("the number of tetrahedra", detail::max_count);
   const std::uint64_t corners = elements.unsigned_integer("the nodes per tetrahedron", 10);
   if (corners != 4 && corners != 10) elements.fail("E1013", "nodes per tetrahedron must be 4 or 10, not " + std::to_string(corners));
   const std::uint64_t attributes = elements.unsigned_integer("the number of attributes", 1024);

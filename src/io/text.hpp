@@ -11,6 +11,10 @@
 
 namespace metree::io::detail {
 
+/// The most entries of one kind (points, cells, names) a reader takes from a file: 2^32 - 1, as many as
+/// a point number holds.
+constexpr std::uint64_t max_count = 0xffffffffu;
+
 /// Throws Input_error `file:line: error[code]: message`.
 [[noreturn]] void fail(const std::string& file, int line, const char* code, const std::string& message);
 

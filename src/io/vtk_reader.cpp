@@ -15,7 +15,7 @@ namespace {
 
 using detail::Token_scanner;
 
-constexpr std::uint64_t max_count = 0xffffffffu;
+using detail::max_count;
 
 /// A legacy data type's width, and whether it holds integers; nullopt for those metree does not read.
 struct Legacy_type {

@@ -200,7 +200,7 @@ class Vtu_reader {
 
   std::uint64_t count_attribute(const Xml_element& e, std::string_view name) const {
     std::uint64_t value = 0;
-    if (!detail::parse_unsigned(attribute(e, name), value, 0xffffffffu))
+    if (!detail::parse_unsigned(attribute(e, name), value, detail::max_count))
       detail::fail(file_, e.line, "E1002", "<Piece> needs " + std::string(name) + " (an integer up to 2^32 - 1)");
     return value;
   }

@@ -12,21 +12,21 @@ using namespace metree::forest;
 namespace metree {
 namespace {
 
-constexpr Lattice_coordinate side = Lattice_coordinate{1} << 10;
+constexpr Lattice_coordinate root_side = Lattice_coordinate{1} << 10;
 
 Element cube_element(Element_type type, int orientation) {
   return Element{type, static_cast<std::uint8_t>(orientation),
-                 Lattice_box{Lattice_point{{0, 0, 0}}, Lattice_point{{side, side, side}}}};
+                 Lattice_box{Lattice_point{{0, 0, 0}}, Lattice_point{{root_side, root_side, root_side}}}};
 }
 
 TEST(Forest, RootsEnterTheirCornersOnce) {
   // Two bricks side by side along x share four corners: 12 points.
   const Forest forest({{cube_element(Element_type::brick, 0), 0},
-                       {Element{Element_type::brick, 0, Lattice_box{Lattice_point{{side, 0, 0}}, Lattice_point{{2 * side, side, side}}}}, 1}});
+                       {Element{Element_type::brick, 0, Lattice_box{Lattice_point{{root_side, 0, 0}}, Lattice_point{{2 * root_side, root_side, root_side}}}}, 1}});
   EXPECT_EQ(forest.point_count(), 12u);
   EXPECT_EQ(forest.leaves(), (std::vector<Node_index>{0, 1}));
   EXPECT_EQ(forest.find_point(Lattice_point{{0, 0, 0}}), Point_number{0});
-  EXPECT_FALSE(forest.contains_point(Lattice_point{{side / 2, 0, 0}}));
+  EXPECT_FALSE(forest.contains_point(Lattice_point{{root_side / 2, 0, 0}}));
 }
 
 TEST(Forest, BrickAcrossAllAxesGivesEightLeavesAnd27Points) {
@@ -44,7 +44,7 @@ TEST(Forest, BrickAcrossAllAxesGivesEightLeavesAnd27Points) {
     EXPECT_EQ(forest.node(n).region, 3u);
     EXPECT_EQ(forest.node(n).level, (std::array<std::uint8_t, 3>{1, 1, 1}));
   }
-  EXPECT_TRUE(forest.contains_point(Lattice_point{{side / 2, side / 2, side / 2}}));
+  EXPECT_TRUE(forest.contains_point(Lattice_point{{root_side / 2, root_side / 2, root_side / 2}}));
 }
 
 // Closure (Section 3.3): a prism asked for one triangle axis splits across both, a pyramid across all.
@@ -86,7 +86,7 @@ TEST(Forest, TheLatticeResolutionLimitsTheDepth) {
 
 TEST(Forest, LeavesAreInDepthFirstOrder) {
   Forest forest({{cube_element(Element_type::brick, 0), 0},
-                 {Element{Element_type::brick, 0, Lattice_box{Lattice_point{{side, 0, 0}}, Lattice_point{{2 * side, side, side}}}}, 0}});
+                 {Element{Element_type::brick, 0, Lattice_box{Lattice_point{{root_side, 0, 0}}, Lattice_point{{2 * root_side, root_side, root_side}}}}, 0}});
   forest.refine(1, Axis_set::of(0));  // nodes 2, 3
   forest.refine(0, Axis_set::of(1));  // nodes 4, 5
   forest.refine(2, Axis_set::of(2));  // nodes 6, 7

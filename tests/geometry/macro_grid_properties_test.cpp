@@ -40,27 +40,27 @@ void check_random(const rc::Gen<Device>& devices, Oracle&& oracle) {
   if (const auto violation = oracle(d, *g)) RC_FAIL(*violation);
 }
 
-auto inside = [](const Device& d, const Macro_grid& g) { return testing::inside_violation(d, g); };
-auto faces = [](const Device& d, const Macro_grid& g) { return testing::boundary_faces_violation(d, g); };
-auto conform = [](const Device&, const Macro_grid& g) { return testing::face_to_face_violation(g); };
-auto nested = [](const Device&, const Macro_grid& g) { return testing::nested_faces_violation(g); };
+auto inside_oracle = [](const Device& d, const Macro_grid& g) { return testing::inside_violation(d, g); };
+auto faces_oracle = [](const Device& d, const Macro_grid& g) { return testing::boundary_faces_violation(d, g); };
+auto conform_oracle = [](const Device&, const Macro_grid& g) { return testing::face_to_face_violation(g); };
+auto nested_oracle = [](const Device&, const Macro_grid& g) { return testing::nested_faces_violation(g); };
 
 // FIT-INSIDE
-RC_GTEST_PROP(MacroGrid, BoxesTileTheirRegions, ()) { check_random(testing::box_device(), inside); }
-RC_GTEST_PROP(MacroGrid, SlantedExtrusionsTileTheirRegions, ()) { check_random(testing::slanted_extrusion_device(), inside); }
-RC_GTEST_PROP(MacroGrid, PyramidsTileTheirRegions, ()) { check_random(testing::pyramid_device(), inside); }
+RC_GTEST_PROP(MacroGrid, BoxesTileTheirRegions, ()) { check_random(testing::box_device(), inside_oracle); }
+RC_GTEST_PROP(MacroGrid, SlantedExtrusionsTileTheirRegions, ()) { check_random(testing::slanted_extrusion_device(), inside_oracle); }
+RC_GTEST_PROP(MacroGrid, PyramidsTileTheirRegions, ()) { check_random(testing::pyramid_device(), inside_oracle); }
 
 // FIT-FACES
-RC_GTEST_PROP(MacroGrid, BoxFacesAreUnionsOfElementFaces, ()) { check_random(testing::box_device(), faces); }
-RC_GTEST_PROP(MacroGrid, SlantedExtrusionFacesAreUnionsOfElementFaces, ()) { check_random(testing::slanted_extrusion_device(), faces); }
-RC_GTEST_PROP(MacroGrid, PyramidFacesAreUnionsOfElementFaces, ()) { check_random(testing::pyramid_device(), faces); }
+RC_GTEST_PROP(MacroGrid, BoxFacesAreUnionsOfElementFaces, ()) { check_random(testing::box_device(), faces_oracle); }
+RC_GTEST_PROP(MacroGrid, SlantedExtrusionFacesAreUnionsOfElementFaces, ()) { check_random(testing::slanted_extrusion_device(), faces_oracle); }
+RC_GTEST_PROP(MacroGrid, PyramidFacesAreUnionsOfElementFaces, ()) { check_random(testing::pyramid_device(), faces_oracle); }
 
 // FIT-CONFORM (after the diagonal cuts, docs/geometry.md "Face to face") and FIT-NESTED for all three.
-RC_GTEST_PROP(MacroGrid, BoxesAreFaceToFace, ()) { check_random(testing::box_device(), conform); }
-RC_GTEST_PROP(MacroGrid, SlantedExtrusionsAreFaceToFace, ()) { check_random(testing::slanted_extrusion_device(), conform); }
-RC_GTEST_PROP(MacroGrid, PyramidsAreFaceToFace, ()) { check_random(testing::pyramid_device(), conform); }
-RC_GTEST_PROP(MacroGrid, SlantedExtrusionFacesAreNested, ()) { check_random(testing::slanted_extrusion_device(), nested); }
-RC_GTEST_PROP(MacroGrid, PyramidFacesAreNested, ()) { check_random(testing::pyramid_device(), nested); }
+RC_GTEST_PROP(MacroGrid, BoxesAreFaceToFace, ()) { check_random(testing::box_device(), conform_oracle); }
+RC_GTEST_PROP(MacroGrid, SlantedExtrusionsAreFaceToFace, ()) { check_random(testing::slanted_extrusion_device(), conform_oracle); }
+RC_GTEST_PROP(MacroGrid, PyramidsAreFaceToFace, ()) { check_random(testing::pyramid_device(), conform_oracle); }
+RC_GTEST_PROP(MacroGrid, SlantedExtrusionFacesAreNested, ()) { check_random(testing::slanted_extrusion_device(), nested_oracle); }
+RC_GTEST_PROP(MacroGrid, PyramidFacesAreNested, ()) { check_random(testing::pyramid_device(), nested_oracle); }
 
 // The shrunk counterexample of FIT-CONFORM for slanted extrusions before the diagonal cuts: an oxide
 // extruded along x over [0, 1] whose (y, z) polygon has the slanted side (2, 0) - (1, 1), and a box beyond

@@ -13,6 +13,7 @@
 #include "metree/geometry/device_reader.hpp"
 #include "metree/geometry/fit.hpp"
 #include "metree/geometry/poly_reader.hpp"
+#include "metree/testing/files.hpp"
 #include "metree/testing/generators.hpp"
 #include "metree/testing/macro_grid_oracles.hpp"
 
@@ -26,18 +27,13 @@ namespace fs = std::filesystem;
 
 const fs::path source_dir = fs::path(__FILE__).parent_path().parent_path().parent_path();
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 // The fit as a sorted list of (region index, type, sorted physical vertices).
-using Fingerprint = std::vector<std::tuple<std::uint32_t, int, std::vector<Rational_point>>>;
+using Fit_by_region_index = std::vector<std::tuple<std::uint32_t, int, std::vector<Rational_point>>>;
 
-Fingerprint fingerprint(const Macro_grid& g) {
-  Fingerprint f;
+Fit_by_region_index fingerprint(const Macro_grid& g) {
+  Fit_by_region_index f;
   for (const auto& m : g.elements) {
     std::vector<Rational_point> v;
     for (const auto& p : vertices(m.element)) v.push_back(testing::physical_point(g.frame, p));

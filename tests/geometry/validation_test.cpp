@@ -13,6 +13,7 @@
 #include "metree/geometry/refinement_input.hpp"
 #include "metree/geometry/validation.hpp"
 #include "metree/kernel/decimal.hpp"
+#include "metree/testing/files.hpp"
 #include "metree/testing/generators.hpp"
 
 using namespace metree::geometry;
@@ -33,12 +34,7 @@ std::vector<fs::path> toml_files(const fs::path& dir) {
   return files;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 // The codes whose diagnostics always carry a line (all but E0110, file errors).
 bool has_line(const std::string& code) { return code != "E0110"; }
@@ -92,7 +88,7 @@ TEST(Catalogue, EveryGoodFileReadsWithoutError) {
 
 // ---- Devices built in code ------------------------------------------------------------------------
 
-Region box_region(const std::string& name, Rational_point lo, Rational_point hi) {
+Region located_box_region(const std::string& name, Rational_point lo, Rational_point hi) {
   return Region{name, "Silicon", Box_shape{lo, hi}, {"code", 1, 1}};
 }
 
@@ -105,10 +101,10 @@ std::vector<std::string> codes(const std::vector<Diagnostic>& ds) {
 }
 
 TEST(Validation, TouchingAlongAFaceAnEdgeOrAPointIsAllowed) {
-  const auto a = box_region("a", {0, 0, 0}, {1, 1, 1});
-  EXPECT_TRUE(validate_device(device_of({a, box_region("face", {1, 0, 0}, {2, 1, 1})})).empty());
-  EXPECT_TRUE(validate_device(device_of({a, box_region("edge", {1, 1, 0}, {2, 2, 1})})).empty());
-  EXPECT_TRUE(validate_device(device_of({a, box_region("point", {1, 1, 1}, {2, 2, 2})})).empty());
+  const auto a = located_box_region("a", {0, 0, 0}, {1, 1, 1});
+  EXPECT_TRUE(validate_device(device_of({a, located_box_region("face", {1, 0, 0}, {2, 1, 1})})).empty());
+  EXPECT_TRUE(validate_device(device_of({a, located_box_region("edge", {1, 1, 0}, {2, 2, 1})})).empty());
+  EXPECT_TRUE(validate_device(device_of({a, located_box_region("point", {1, 1, 1}, {2, 2, 2})})).empty());
 }
 
 // An L-shaped extrusion (non-convex) and a box in its notch: they touch, never overlap; a box that
@@ -123,8 +119,8 @@ TEST(Validation, TouchingAlongAFaceAnEdgeOrAPointIsAllowed) {
 //     0   1   2
 TEST(Validation, NonConvexRegionsOverlapOnlyWhenTheirInteriorsMeet) {
   Region l{"l", "Oxide", Extrusion_shape{2, 0, 1, {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}, {"code", 1, 1}};
-  EXPECT_TRUE(validate_device(device_of({l, box_region("notch", {1, 1, 0}, {2, 2, 1})})).empty());
-  const auto ds = validate_device(device_of({l, box_region("into", {make_rational(1, 2), 1, 0}, {2, 2, 1})}));
+  EXPECT_TRUE(validate_device(device_of({l, located_box_region("notch", {1, 1, 0}, {2, 2, 1})})).empty());
+  const auto ds = validate_device(device_of({l, located_box_region("into", {make_rational(1, 2), 1, 0}, {2, 2, 1})}));
   ASSERT_EQ(codes(ds), std::vector<std::string>{"E0501"});
   EXPECT_NE(ds[0].message.find("regions 'l' and 'into'"), std::string::npos) << ds[0].message;
 }
@@ -133,7 +129,7 @@ TEST(Validation, PyramidOnABoxIsValidAndItsVolumeSignIsChecked) {
   Polyhedron_shape pyramid{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {make_rational(1, 2), make_rational(1, 2), make_rational(1, 2)}},
                            {{0, 3, 2, 1}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}}};
   Region p{"p", "Silicon", pyramid, {"code", 1, 1}};
-  EXPECT_TRUE(validate_device(device_of({p, box_region("below", {0, 0, -1}, {1, 1, 0})})).empty());
+  EXPECT_TRUE(validate_device(device_of({p, located_box_region("below", {0, 0, -1}, {1, 1, 0})})).empty());
   for (auto& face : pyramid.faces) std::reverse(face.begin(), face.end());
   p.shape = pyramid;
   EXPECT_EQ(codes(validate_device(device_of({p}))), std::vector<std::string>{"E0411"});
@@ -214,7 +210,7 @@ RC_GTEST_PROP(Validation, BoxesOverlapExactlyWhenTheirIntersectionHasAVolume, ()
   }
   RC_CLASSIFY(overlap, "overlap");
   RC_CLASSIFY(!overlap && touching_axes > 0, "touching");
-  const auto ds = validate_device(device_of({box_region("a", lo[0], hi[0]), box_region("b", lo[1], hi[1])}));
+  const auto ds = validate_device(device_of({located_box_region("a", lo[0], hi[0]), located_box_region("b", lo[1], hi[1])}));
   const auto c = codes(ds);
   RC_ASSERT(c.size() <= 1u);
   RC_ASSERT((c == std::vector<std::string>{"E0501"}) == overlap);

@@ -25,7 +25,7 @@ struct Expected {
   bool prisms_and_pyramids = true;  ///< Gmsh's Medit writer drops them
 };
 
-const std::map<std::string, Expected> files = {
+const std::map<std::string, Expected> expected_files = {
     {"gmsh-4.1-binary.msh", {true, true}},
     {"gmsh-2.2-ascii.msh", {true, true}},
     {"gmsh-2.2-binary.msh", {true, true}},
@@ -86,7 +86,7 @@ void expect_sample(const Mesh& mesh, const Mesh& sample, const Expected& expecte
 }
 
 TEST(Formats, EveryVariantReadsAsTheSample) {
-  for (const auto& [name, expected] : files) {
+  for (const auto& [name, expected] : expected_files) {
     SCOPED_TRACE(name);
     Mesh sample = testing::sample_mesh();
     if (!expected.prisms_and_pyramids) std::erase_if(sample.cells, [](const Cell& c) { return c.type == Cell_type::prism || c.type == Cell_type::pyramid; });
@@ -98,7 +98,7 @@ TEST(Formats, EveryFileHereIsTested) {
   // A file added to the directory but not to the table would go unread.
   for (const auto& entry : fs::directory_iterator(formats))
     if (entry.path().extension() != ".py") {
-      EXPECT_TRUE(files.count(entry.path().filename().string())) << entry.path();
+      EXPECT_TRUE(expected_files.count(entry.path().filename().string())) << entry.path();
     }
 }
 

@@ -4,25 +4,25 @@
 
 #include "metree/kernel.hpp"
 #include "metree/testing/generators.hpp"
+#include "metree/testing/meshes.hpp"
 
 namespace metree {
 namespace {
 
-Rational_point rp(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z)}; }
 
 TEST(Polytope, UnitCube) {
-  const auto cube = Convex_polytope::box(rp(0, 0, 0), rp(1, 1, 1));
+  const auto cube = Convex_polytope::box(testing::point(0, 0, 0), testing::point(1, 1, 1));
   EXPECT_EQ(cube.vertices().size(), 8u);
   EXPECT_EQ(cube.volume(), 1);
   EXPECT_EQ(cube.side_of({make_rational(1, 2), make_rational(1, 2), make_rational(1, 2)}), -1);
-  EXPECT_EQ(cube.side_of(rp(1, 0, 0)), 0);
+  EXPECT_EQ(cube.side_of(testing::point(1, 0, 0)), 0);
   EXPECT_EQ(cube.side_of({make_rational(1, 2), make_rational(1, 2), make_rational(3, 2)}), 1);
 }
 
 TEST(Polytope, CornerSimplexHasVolumeOneSixth) {
-  const auto cube = Convex_polytope::box(rp(0, 0, 0), rp(1, 1, 1));
+  const auto cube = Convex_polytope::box(testing::point(0, 0, 0), testing::point(1, 1, 1));
   const auto simplex = cube.intersection(Convex_polytope({{{1, 1, 1}, 1}}));  // x + y + z <= 1
-  EXPECT_EQ(simplex.vertices(), (std::vector<Rational_point>{rp(0, 0, 0), rp(0, 0, 1), rp(0, 1, 0), rp(1, 0, 0)}));
+  EXPECT_EQ(simplex.vertices(), (std::vector<Rational_point>{testing::point(0, 0, 0), testing::point(0, 0, 1), testing::point(0, 1, 0), testing::point(1, 0, 0)}));
   EXPECT_EQ(simplex.volume(), make_rational(1, 6));
 }
 
@@ -36,17 +36,17 @@ TEST(Polytope, OctahedronAndFlatAndEmpty) {
   EXPECT_EQ(octahedron.vertices().size(), 6u);
   EXPECT_EQ(octahedron.volume(), make_rational(4, 3));
 
-  const auto cube = Convex_polytope::box(rp(0, 0, 0), rp(1, 1, 1));
-  EXPECT_EQ(cube.intersection(Convex_polytope::box(rp(1, 0, 0), rp(2, 1, 1))).volume(), 0);  // a shared face
-  EXPECT_TRUE(cube.intersection(Convex_polytope::box(rp(2, 0, 0), rp(3, 1, 1))).vertices().empty());
+  const auto cube = Convex_polytope::box(testing::point(0, 0, 0), testing::point(1, 1, 1));
+  EXPECT_EQ(cube.intersection(Convex_polytope::box(testing::point(1, 0, 0), testing::point(2, 1, 1))).volume(), 0);  // a shared face
+  EXPECT_TRUE(cube.intersection(Convex_polytope::box(testing::point(2, 0, 0), testing::point(3, 1, 1))).vertices().empty());
 }
 
 TEST(Polytope, AffineDimension) {
   EXPECT_EQ(affine_dimension({}), -1);
-  EXPECT_EQ(affine_dimension({rp(1, 1, 1), rp(1, 1, 1)}), 0);
-  EXPECT_EQ(affine_dimension({rp(0, 0, 0), rp(1, 1, 1), rp(2, 2, 2)}), 1);
-  EXPECT_EQ(affine_dimension({rp(0, 0, 0), rp(1, 0, 0), rp(0, 1, 0), rp(1, 1, 0)}), 2);
-  EXPECT_EQ(affine_dimension({rp(0, 0, 0), rp(1, 0, 0), rp(0, 1, 0), rp(0, 0, 1)}), 3);
+  EXPECT_EQ(affine_dimension({testing::point(1, 1, 1), testing::point(1, 1, 1)}), 0);
+  EXPECT_EQ(affine_dimension({testing::point(0, 0, 0), testing::point(1, 1, 1), testing::point(2, 2, 2)}), 1);
+  EXPECT_EQ(affine_dimension({testing::point(0, 0, 0), testing::point(1, 0, 0), testing::point(0, 1, 0), testing::point(1, 1, 0)}), 2);
+  EXPECT_EQ(affine_dimension({testing::point(0, 0, 0), testing::point(1, 0, 0), testing::point(0, 1, 0), testing::point(0, 0, 1)}), 3);
 }
 
 // KER-POLY-1: a random rational box has the product of its extents as volume, and cutting it by

@@ -5,35 +5,35 @@
 
 #include "metree/kernel.hpp"
 #include "metree/testing/generators.hpp"
+#include "metree/testing/meshes.hpp"
 
 namespace metree {
 namespace {
 
-Rational_point rp(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z)}; }
 Rational_point_2 p2(long x, long y) { return {Rational(x), Rational(y)}; }
 
 TEST(Vector, ProductsAndDeterminant) {
-  EXPECT_EQ(subtract(rp(3, 5, 7), rp(1, 1, 1)), rp(2, 4, 6));
-  EXPECT_EQ(dot(rp(1, 2, 3), rp(4, -5, 6)), 12);
-  EXPECT_EQ(cross(rp(1, 0, 0), rp(0, 1, 0)), rp(0, 0, 1));
-  EXPECT_EQ(cross(rp(1, 2, 3), rp(4, 5, 6)), rp(-3, 6, -3));
-  EXPECT_EQ(determinant(rp(1, 0, 0), rp(0, 1, 0), rp(0, 0, 1)), 1);
-  EXPECT_EQ(determinant(rp(0, 1, 0), rp(1, 0, 0), rp(0, 0, 1)), -1);
-  EXPECT_EQ(squared_distance(rp(1, 2, 3), rp(4, 6, 3)), 25);
-  EXPECT_TRUE(is_zero(rp(0, 0, 0)));
-  EXPECT_FALSE(is_zero(rp(0, 0, -1)));
-  EXPECT_EQ(centroid({rp(0, 0, 0), rp(1, 0, 0), rp(0, 2, 0)}), (Rational_point{make_rational(1, 3), make_rational(2, 3), 0}));
+  EXPECT_EQ(subtract(testing::point(3, 5, 7), testing::point(1, 1, 1)), testing::point(2, 4, 6));
+  EXPECT_EQ(dot(testing::point(1, 2, 3), testing::point(4, -5, 6)), 12);
+  EXPECT_EQ(cross(testing::point(1, 0, 0), testing::point(0, 1, 0)), testing::point(0, 0, 1));
+  EXPECT_EQ(cross(testing::point(1, 2, 3), testing::point(4, 5, 6)), testing::point(-3, 6, -3));
+  EXPECT_EQ(determinant(testing::point(1, 0, 0), testing::point(0, 1, 0), testing::point(0, 0, 1)), 1);
+  EXPECT_EQ(determinant(testing::point(0, 1, 0), testing::point(1, 0, 0), testing::point(0, 0, 1)), -1);
+  EXPECT_EQ(squared_distance(testing::point(1, 2, 3), testing::point(4, 6, 3)), 25);
+  EXPECT_TRUE(is_zero(testing::point(0, 0, 0)));
+  EXPECT_FALSE(is_zero(testing::point(0, 0, -1)));
+  EXPECT_EQ(centroid({testing::point(0, 0, 0), testing::point(1, 0, 0), testing::point(0, 2, 0)}), (Rational_point{make_rational(1, 3), make_rational(2, 3), 0}));
 }
 
 TEST(Vector, PrimitiveDirectionAndAxes) {
-  EXPECT_EQ(primitive_direction({make_rational(2, 3), 0, make_rational(-4, 3)}), rp(1, 0, -2));
-  EXPECT_EQ(primitive_direction(rp(0, 0, 0)), rp(0, 0, 0));
-  EXPECT_EQ(primitive_direction(rp(6, -9, 3)), rp(2, -3, 1));
-  EXPECT_EQ(dominant_axis(rp(1, -3, 2)), 1u);
-  EXPECT_EQ(dominant_axis(rp(2, -2, 2)), 0u);  // the first of equals
-  EXPECT_EQ(drop_axis(rp(1, 2, 3), 0), p2(2, 3));
-  EXPECT_EQ(drop_axis(rp(1, 2, 3), 1), p2(1, 3));
-  EXPECT_EQ(drop_axis(rp(1, 2, 3), 2), p2(1, 2));
+  EXPECT_EQ(primitive_direction({make_rational(2, 3), 0, make_rational(-4, 3)}), testing::point(1, 0, -2));
+  EXPECT_EQ(primitive_direction(testing::point(0, 0, 0)), testing::point(0, 0, 0));
+  EXPECT_EQ(primitive_direction(testing::point(6, -9, 3)), testing::point(2, -3, 1));
+  EXPECT_EQ(dominant_axis(testing::point(1, -3, 2)), 1u);
+  EXPECT_EQ(dominant_axis(testing::point(2, -2, 2)), 0u);  // the first of equals
+  EXPECT_EQ(drop_axis(testing::point(1, 2, 3), 0), p2(2, 3));
+  EXPECT_EQ(drop_axis(testing::point(1, 2, 3), 1), p2(1, 3));
+  EXPECT_EQ(drop_axis(testing::point(1, 2, 3), 2), p2(1, 2));
 }
 
 TEST(Vector, OrientationAndSegments) {
@@ -80,19 +80,19 @@ TEST(Vector, PointAgainstPolygon) {
   EXPECT_EQ(side_of_polygon_2d(bow_tie, p2(1, 2)), -1);
   EXPECT_EQ(side_of_polygon_2d(bow_tie, p2(2, 1)), 1);
   // In space, through each dominant axis.
-  EXPECT_EQ(side_of_polygon_3d({rp(0, 0, 5), rp(2, 0, 5), rp(2, 2, 5), rp(0, 2, 5)}, rp(0, 0, 1), rp(1, 1, 5)), -1);
-  EXPECT_EQ(side_of_polygon_3d({rp(0, 7, 0), rp(2, 7, 0), rp(2, 7, 2), rp(0, 7, 2)}, rp(0, -4, 0), rp(3, 7, 1)), 1);
-  EXPECT_EQ(side_of_polygon_3d({rp(1, 0, 0), rp(1, 2, 0), rp(1, 2, 2), rp(1, 0, 2)}, rp(3, 0, 0), rp(1, 2, 1)), 0);
+  EXPECT_EQ(side_of_polygon_3d({testing::point(0, 0, 5), testing::point(2, 0, 5), testing::point(2, 2, 5), testing::point(0, 2, 5)}, testing::point(0, 0, 1), testing::point(1, 1, 5)), -1);
+  EXPECT_EQ(side_of_polygon_3d({testing::point(0, 7, 0), testing::point(2, 7, 0), testing::point(2, 7, 2), testing::point(0, 7, 2)}, testing::point(0, -4, 0), testing::point(3, 7, 1)), 1);
+  EXPECT_EQ(side_of_polygon_3d({testing::point(1, 0, 0), testing::point(1, 2, 0), testing::point(1, 2, 2), testing::point(1, 0, 2)}, testing::point(3, 0, 0), testing::point(1, 2, 1)), 0);
 }
 
 TEST(Vector, PolygonAreasAndText) {
   EXPECT_EQ(twice_signed_area({p2(0, 0), p2(2, 0), p2(2, 3)}), 6);
   EXPECT_EQ(twice_signed_area({p2(0, 0), p2(2, 3), p2(2, 0)}), -6);
-  EXPECT_EQ(polygon_normal({rp(0, 0, 0), rp(2, 0, 0), rp(2, 3, 0)}), rp(0, 0, 6));
-  EXPECT_EQ(polygon_normal({rp(0, 0, 0), rp(1, 1, 1), rp(2, 2, 2)}), rp(0, 0, 0));
+  EXPECT_EQ(polygon_normal({testing::point(0, 0, 0), testing::point(2, 0, 0), testing::point(2, 3, 0)}), testing::point(0, 0, 6));
+  EXPECT_EQ(polygon_normal({testing::point(0, 0, 0), testing::point(1, 1, 1), testing::point(2, 2, 2)}), testing::point(0, 0, 0));
   EXPECT_EQ(to_exact_string(Rational_point{make_rational(1, 3), -2, 0}), "(1/3, -2, 0)");
   EXPECT_EQ(to_exact_string(Rational_point_2{make_rational(-5, 2), 7}), "(-5/2, 7)");
-  EXPECT_EQ(to_rational_point(to_point_3(rp(1, -2, 3))), rp(1, -2, 3));
+  EXPECT_EQ(to_rational_point(to_point_3(testing::point(1, -2, 3))), testing::point(1, -2, 3));
 }
 
 rc::Gen<Rational_point_2> small_point() {
