@@ -16,9 +16,9 @@ option(METREE_BUILD_CHECK_BENCH "Build the check benchmark against CGAL's Delaun
 option(METREE_PRECOMPILED_HEADERS "Precompile the kernel (CGAL, GMP) and test-framework headers: about half the build time" ON)
 option(METREE_UNITY_BUILD "Compile a target's source files together, up to eight in one translation unit: about a third of the build time" ON)
 # Files of one target instantiate the same templates of CGAL, GoogleTest and RapidCheck; compiled
-# together, each instantiation is compiled once. A file that cannot share a translation unit (two
-# implementations of one thing under the same names, as a fast path beside its reference) says so with
-# SKIP_UNITY_BUILD_INCLUSION next to its target.
+# together, each instantiation is compiled once. Files that cannot share a translation unit (two
+# implementations of one thing under the same names, as a fast path beside its reference) say so next to
+# their target: SKIP_UNITY_BUILD_INCLUSION, or a unity group of their own (docs/testing.md lists them).
 set(CMAKE_UNITY_BUILD ${METREE_UNITY_BUILD})
 
 # The stage libraries are static; position-independent code lets the Python module (python/) link them
