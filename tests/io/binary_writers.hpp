@@ -13,7 +13,7 @@
 #include "metree/kernel/mesh.hpp"
 #include "../../src/io/vtk_order.hpp"
 
-namespace metree::io::testing {
+namespace metree::io::binary_writers {
 
 class Bytes {
  public:
@@ -192,4 +192,4 @@ inline std::string binary_vtu(const Mesh& mesh, const Vtu_encoding& encoding) {
   return xml + "</VTKFile>\n";
 }
 
-}  // namespace metree::io::testing
+}  // namespace metree::io::binary_writers

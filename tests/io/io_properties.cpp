@@ -164,12 +164,12 @@ RC_GTEST_PROP(IoProperties, BinaryMshRoundTrips, ()) {  // IO-4
   const Mesh mesh = *random_mesh(true);
   const bool v4 = *rc::gen::arbitrary<bool>(), big_endian = *rc::gen::arbitrary<bool>();
   RC_TAG(v4 ? "4.1" : "2.2", big_endian ? "big-endian" : "little-endian");
-  RC_ASSERT(read_msh(testing::binary_msh(mesh, v4, big_endian), "a.msh") == mesh);
+  RC_ASSERT(read_msh(binary_writers::binary_msh(mesh, v4, big_endian), "a.msh") == mesh);
 }
 
 RC_GTEST_PROP(IoProperties, VtuEveryEncodingRoundTrips, ()) {  // IO-5
   const Mesh mesh = *random_mesh(true);
-  testing::Vtu_encoding encoding;
+  binary_writers::Vtu_encoding encoding;
   encoding.appended = *rc::gen::arbitrary<bool>();
   encoding.base64 = *rc::gen::arbitrary<bool>();
   encoding.zlib = *rc::gen::arbitrary<bool>();
@@ -177,7 +177,7 @@ RC_GTEST_PROP(IoProperties, VtuEveryEncodingRoundTrips, ()) {  // IO-5
   encoding.big_endian = *rc::gen::arbitrary<bool>();
   encoding.block_size = *rc::gen::inRange<std::size_t>(1, 200);
   RC_TAG(encoding.appended ? (encoding.base64 ? "appended base64" : "appended raw") : "inline", encoding.zlib ? "zlib" : "plain");
-  RC_ASSERT(read_vtu(testing::binary_vtu(mesh, encoding), "a.vtu") == mesh);
+  RC_ASSERT(read_vtu(binary_writers::binary_vtu(mesh, encoding), "a.vtu") == mesh);
 }
 
 }  // namespace

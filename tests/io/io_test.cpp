@@ -15,26 +15,26 @@
 namespace metree::io {
 namespace {
 
-using metree::testing::point;
+using testing::point;
 
 TEST(Io, SampleMeshIsAdmissible) {
   // The sample is the fixture of every client test: it must be a good mesh to begin with.
-  EXPECT_TRUE(check::check_mesh(metree::testing::sample_mesh()).admissible());
+  EXPECT_TRUE(check::check_mesh(testing::sample_mesh()).admissible());
 }
 
 TEST(Io, MshRoundTripsBothVersions) {
-  const Mesh mesh = metree::testing::sample_mesh();
+  const Mesh mesh = testing::sample_mesh();
   EXPECT_EQ(read_msh(write_msh(mesh, Msh_version::v4_1), "a.msh"), mesh);
   EXPECT_EQ(read_msh(write_msh(mesh, Msh_version::v2_2), "a.msh"), mesh);
 }
 
 TEST(Io, VtuRoundTrips) {
-  const Mesh mesh = metree::testing::sample_mesh();
+  const Mesh mesh = testing::sample_mesh();
   EXPECT_EQ(read_vtu(write_vtu(mesh, {{"net_doping", std::vector<double>(mesh.points.size(), 1e17)}}), "a.vtu"), mesh);
 }
 
 TEST(Io, MshNamesRegionsAndSurfaces) {
-  const std::string text = write_msh(metree::testing::sample_mesh(), Msh_version::v4_1);
+  const std::string text = write_msh(testing::sample_mesh(), Msh_version::v4_1);
   for (const char* name : {"3 1 \"silicon\"", "3 2 \"oxide\"", "3 3 \"nitride\"", "\"boundary:silicon\"", "\"interface:silicon:oxide\""})
     EXPECT_NE(text.find(name), std::string::npos) << name;
 }
@@ -42,16 +42,16 @@ TEST(Io, MshNamesRegionsAndSurfaces) {
 TEST(Io, TaggedFacesOfTheSample) {
   // Interface silicon|oxide: the hexahedron's faces x = 1 (against a pyramid) and y = 1 (against both prisms).
   std::size_t interface = 0, boundary = 0;
-  for (const Tagged_face& f : tagged_faces(metree::testing::sample_mesh())) (f.kind == Face_kind::interface ? interface : boundary) += 1;
+  for (const Tagged_face& f : tagged_faces(testing::sample_mesh())) (f.kind == Face_kind::interface ? interface : boundary) += 1;
   EXPECT_EQ(interface, 2u);
-  const check::Theorem_4_report report = check::theorem_4_violations(metree::testing::sample_mesh());
+  const check::Theorem_4_report report = check::theorem_4_violations(testing::sample_mesh());
   EXPECT_EQ(boundary, report.boundary_faces);
   EXPECT_EQ(interface, report.interface_faces);
 }
 
 TEST(Io, DecimalCoordinatesReadExactly) {
   Mesh mesh;
-  metree::testing::add_tetrahedron(mesh, point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(0, 0, 1));
+  testing::add_tetrahedron(mesh, point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(0, 0, 1));
   std::string text = write_msh(mesh, Msh_version::v2_2);
   text.replace(text.find("\n2 1 0 0\n"), 9, "\n2 0.1 0 0\n");
   EXPECT_EQ(read_msh(text, "a.msh").points[1][0], make_rational(1, 10));
@@ -107,7 +107,7 @@ TEST(Io, TetgenFacesAreDeclaredSurfaces) {
 
 TEST(Io, PointsCsvCarriesExactValues) {
   Mesh mesh;
-  metree::testing::add_tetrahedron(mesh, point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(0, 0, 1));
+  testing::add_tetrahedron(mesh, point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(0, 0, 1));
   mesh.points[1][0] = make_rational(1, 3);
   const std::string csv = write_points_csv(mesh);
   EXPECT_NE(csv.find("1,0.33333333333333331,0,0,1/3,0,0\n"), std::string::npos) << csv;
@@ -119,7 +119,7 @@ TEST(Io, PointsCsvBesideTheMeshMustMatchIt) {
   const auto dir = std::filesystem::temp_directory_path() / ("metree-io-beside-" + std::to_string(::getpid()));
   Mesh other;
   other.points = {point(0, 0, 0)};
-  write_directory_atomically(dir, {{"mesh.vtu", write_vtu(metree::testing::sample_mesh())}, {"points.csv", write_points_csv(other)}});
+  write_directory_atomically(dir, {{"mesh.vtu", write_vtu(testing::sample_mesh())}, {"points.csv", write_points_csv(other)}});
   try {
     read_mesh_file(dir / "mesh.vtu");
     ADD_FAILURE() << "accepted";
@@ -130,7 +130,7 @@ TEST(Io, PointsCsvBesideTheMeshMustMatchIt) {
 }
 
 TEST(Io, SelfClosingRegionArrayHasNoValues) {
-  std::string text = write_vtu(metree::testing::sample_mesh());
+  std::string text = write_vtu(testing::sample_mesh());
   const std::size_t begin = text.find("<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">");
   const std::size_t end = text.find("</DataArray>", begin) + 12;
   text.replace(begin, end - begin, "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\"/>");

@@ -11,17 +11,17 @@
 namespace metree {
 namespace {
 
-Lattice_point point(Lattice_coordinate x, Lattice_coordinate y, Lattice_coordinate z) { return {{x, y, z}}; }
+Lattice_point lattice_point(Lattice_coordinate x, Lattice_coordinate y, Lattice_coordinate z) { return {{x, y, z}}; }
 
 TEST(Lattice, MidpointIsTheIntegerAverage) {
-  EXPECT_EQ(midpoint(point(0, 0, 0), point(0, 0, 1 << 20)), point(0, 0, 1 << 19));
-  EXPECT_EQ(midpoint(point(-4, 2, 6), point(4, 10, 6)), point(0, 6, 6));
+  EXPECT_EQ(midpoint(lattice_point(0, 0, 0), lattice_point(0, 0, 1 << 20)), lattice_point(0, 0, 1 << 19));
+  EXPECT_EQ(midpoint(lattice_point(-4, 2, 6), lattice_point(4, 10, 6)), lattice_point(0, 6, 6));
 }
 
 TEST(Lattice, OddMidpointMeansDepthExhausted) {
-  EXPECT_THROW(midpoint(point(0, 0, 0), point(1, 0, 0)), Limit_error);
+  EXPECT_THROW(midpoint(lattice_point(0, 0, 0), lattice_point(1, 0, 0)), Limit_error);
   try {
-    midpoint(point(0, 0, 0), point(0, 3, 0));
+    midpoint(lattice_point(0, 0, 0), lattice_point(0, 3, 0));
   } catch (const Limit_error& e) {
     EXPECT_NE(std::string(e.what()).find("maximum depth"), std::string::npos);
   }
@@ -30,9 +30,9 @@ TEST(Lattice, OddMidpointMeansDepthExhausted) {
 TEST(Lattice, OverflowIsAnErrorNotWrapAround) {
   constexpr auto big = std::numeric_limits<Lattice_coordinate>::max();
   // The midpoint of two representable points is representable, even where their sum is not.
-  EXPECT_EQ(midpoint(point(big - 1, 0, 0), point(big - 1, 0, 0)), point(big - 1, 0, 0));
-  EXPECT_EQ(midpoint(point(big, -big, 0), point(big - 2, -big + 2, 0)), point(big - 1, -big + 1, 0));
-  EXPECT_EQ(midpoint(point(-big - 1, 0, 0), point(-big + 1, 0, 0)), point(-big, 0, 0));
+  EXPECT_EQ(midpoint(lattice_point(big - 1, 0, 0), lattice_point(big - 1, 0, 0)), lattice_point(big - 1, 0, 0));
+  EXPECT_EQ(midpoint(lattice_point(big, -big, 0), lattice_point(big - 2, -big + 2, 0)), lattice_point(big - 1, -big + 1, 0));
+  EXPECT_EQ(midpoint(lattice_point(-big - 1, 0, 0), lattice_point(-big + 1, 0, 0)), lattice_point(-big, 0, 0));
   EXPECT_THROW(checked_mul(big / 2 + 1, 2, "test"), Limit_error);
   EXPECT_THROW(checked_add(big, 1, "test"), Limit_error);
   EXPECT_EQ(checked_add(big - 1, 1, "test"), big);

@@ -9,20 +9,21 @@
 namespace metree {
 namespace {
 
+using testing::point;
 
 TEST(Polytope, UnitCube) {
-  const auto cube = Convex_polytope::box(testing::point(0, 0, 0), testing::point(1, 1, 1));
+  const auto cube = Convex_polytope::box(point(0, 0, 0), point(1, 1, 1));
   EXPECT_EQ(cube.vertices().size(), 8u);
   EXPECT_EQ(cube.volume(), 1);
   EXPECT_EQ(cube.side_of({make_rational(1, 2), make_rational(1, 2), make_rational(1, 2)}), -1);
-  EXPECT_EQ(cube.side_of(testing::point(1, 0, 0)), 0);
+  EXPECT_EQ(cube.side_of(point(1, 0, 0)), 0);
   EXPECT_EQ(cube.side_of({make_rational(1, 2), make_rational(1, 2), make_rational(3, 2)}), 1);
 }
 
 TEST(Polytope, CornerSimplexHasVolumeOneSixth) {
-  const auto cube = Convex_polytope::box(testing::point(0, 0, 0), testing::point(1, 1, 1));
+  const auto cube = Convex_polytope::box(point(0, 0, 0), point(1, 1, 1));
   const auto simplex = cube.intersection(Convex_polytope({{{1, 1, 1}, 1}}));  // x + y + z <= 1
-  EXPECT_EQ(simplex.vertices(), (std::vector<Rational_point>{testing::point(0, 0, 0), testing::point(0, 0, 1), testing::point(0, 1, 0), testing::point(1, 0, 0)}));
+  EXPECT_EQ(simplex.vertices(), (std::vector<Rational_point>{point(0, 0, 0), point(0, 0, 1), point(0, 1, 0), point(1, 0, 0)}));
   EXPECT_EQ(simplex.volume(), make_rational(1, 6));
 }
 
@@ -36,17 +37,17 @@ TEST(Polytope, OctahedronAndFlatAndEmpty) {
   EXPECT_EQ(octahedron.vertices().size(), 6u);
   EXPECT_EQ(octahedron.volume(), make_rational(4, 3));
 
-  const auto cube = Convex_polytope::box(testing::point(0, 0, 0), testing::point(1, 1, 1));
-  EXPECT_EQ(cube.intersection(Convex_polytope::box(testing::point(1, 0, 0), testing::point(2, 1, 1))).volume(), 0);  // a shared face
-  EXPECT_TRUE(cube.intersection(Convex_polytope::box(testing::point(2, 0, 0), testing::point(3, 1, 1))).vertices().empty());
+  const auto cube = Convex_polytope::box(point(0, 0, 0), point(1, 1, 1));
+  EXPECT_EQ(cube.intersection(Convex_polytope::box(point(1, 0, 0), point(2, 1, 1))).volume(), 0);  // a shared face
+  EXPECT_TRUE(cube.intersection(Convex_polytope::box(point(2, 0, 0), point(3, 1, 1))).vertices().empty());
 }
 
 TEST(Polytope, AffineDimension) {
   EXPECT_EQ(affine_dimension({}), -1);
-  EXPECT_EQ(affine_dimension({testing::point(1, 1, 1), testing::point(1, 1, 1)}), 0);
-  EXPECT_EQ(affine_dimension({testing::point(0, 0, 0), testing::point(1, 1, 1), testing::point(2, 2, 2)}), 1);
-  EXPECT_EQ(affine_dimension({testing::point(0, 0, 0), testing::point(1, 0, 0), testing::point(0, 1, 0), testing::point(1, 1, 0)}), 2);
-  EXPECT_EQ(affine_dimension({testing::point(0, 0, 0), testing::point(1, 0, 0), testing::point(0, 1, 0), testing::point(0, 0, 1)}), 3);
+  EXPECT_EQ(affine_dimension({point(1, 1, 1), point(1, 1, 1)}), 0);
+  EXPECT_EQ(affine_dimension({point(0, 0, 0), point(1, 1, 1), point(2, 2, 2)}), 1);
+  EXPECT_EQ(affine_dimension({point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(1, 1, 0)}), 2);
+  EXPECT_EQ(affine_dimension({point(0, 0, 0), point(1, 0, 0), point(0, 1, 0), point(0, 0, 1)}), 3);
 }
 
 // KER-POLY-1: a random rational box has the product of its extents as volume, and cutting it by

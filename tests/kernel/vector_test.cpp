@@ -10,30 +10,31 @@
 namespace metree {
 namespace {
 
+using testing::point;
 Rational_point_2 p2(long x, long y) { return {Rational(x), Rational(y)}; }
 
 TEST(Vector, ProductsAndDeterminant) {
-  EXPECT_EQ(subtract(testing::point(3, 5, 7), testing::point(1, 1, 1)), testing::point(2, 4, 6));
-  EXPECT_EQ(dot(testing::point(1, 2, 3), testing::point(4, -5, 6)), 12);
-  EXPECT_EQ(cross(testing::point(1, 0, 0), testing::point(0, 1, 0)), testing::point(0, 0, 1));
-  EXPECT_EQ(cross(testing::point(1, 2, 3), testing::point(4, 5, 6)), testing::point(-3, 6, -3));
-  EXPECT_EQ(determinant(testing::point(1, 0, 0), testing::point(0, 1, 0), testing::point(0, 0, 1)), 1);
-  EXPECT_EQ(determinant(testing::point(0, 1, 0), testing::point(1, 0, 0), testing::point(0, 0, 1)), -1);
-  EXPECT_EQ(squared_distance(testing::point(1, 2, 3), testing::point(4, 6, 3)), 25);
-  EXPECT_TRUE(is_zero(testing::point(0, 0, 0)));
-  EXPECT_FALSE(is_zero(testing::point(0, 0, -1)));
-  EXPECT_EQ(centroid({testing::point(0, 0, 0), testing::point(1, 0, 0), testing::point(0, 2, 0)}), (Rational_point{make_rational(1, 3), make_rational(2, 3), 0}));
+  EXPECT_EQ(subtract(point(3, 5, 7), point(1, 1, 1)), point(2, 4, 6));
+  EXPECT_EQ(dot(point(1, 2, 3), point(4, -5, 6)), 12);
+  EXPECT_EQ(cross(point(1, 0, 0), point(0, 1, 0)), point(0, 0, 1));
+  EXPECT_EQ(cross(point(1, 2, 3), point(4, 5, 6)), point(-3, 6, -3));
+  EXPECT_EQ(determinant(point(1, 0, 0), point(0, 1, 0), point(0, 0, 1)), 1);
+  EXPECT_EQ(determinant(point(0, 1, 0), point(1, 0, 0), point(0, 0, 1)), -1);
+  EXPECT_EQ(squared_distance(point(1, 2, 3), point(4, 6, 3)), 25);
+  EXPECT_TRUE(is_zero(point(0, 0, 0)));
+  EXPECT_FALSE(is_zero(point(0, 0, -1)));
+  EXPECT_EQ(centroid({point(0, 0, 0), point(1, 0, 0), point(0, 2, 0)}), (Rational_point{make_rational(1, 3), make_rational(2, 3), 0}));
 }
 
 TEST(Vector, PrimitiveDirectionAndAxes) {
-  EXPECT_EQ(primitive_direction({make_rational(2, 3), 0, make_rational(-4, 3)}), testing::point(1, 0, -2));
-  EXPECT_EQ(primitive_direction(testing::point(0, 0, 0)), testing::point(0, 0, 0));
-  EXPECT_EQ(primitive_direction(testing::point(6, -9, 3)), testing::point(2, -3, 1));
-  EXPECT_EQ(dominant_axis(testing::point(1, -3, 2)), 1u);
-  EXPECT_EQ(dominant_axis(testing::point(2, -2, 2)), 0u);  // the first of equals
-  EXPECT_EQ(drop_axis(testing::point(1, 2, 3), 0), p2(2, 3));
-  EXPECT_EQ(drop_axis(testing::point(1, 2, 3), 1), p2(1, 3));
-  EXPECT_EQ(drop_axis(testing::point(1, 2, 3), 2), p2(1, 2));
+  EXPECT_EQ(primitive_direction({make_rational(2, 3), 0, make_rational(-4, 3)}), point(1, 0, -2));
+  EXPECT_EQ(primitive_direction(point(0, 0, 0)), point(0, 0, 0));
+  EXPECT_EQ(primitive_direction(point(6, -9, 3)), point(2, -3, 1));
+  EXPECT_EQ(dominant_axis(point(1, -3, 2)), 1u);
+  EXPECT_EQ(dominant_axis(point(2, -2, 2)), 0u);  // the first of equals
+  EXPECT_EQ(drop_axis(point(1, 2, 3), 0), p2(2, 3));
+  EXPECT_EQ(drop_axis(point(1, 2, 3), 1), p2(1, 3));
+  EXPECT_EQ(drop_axis(point(1, 2, 3), 2), p2(1, 2));
 }
 
 TEST(Vector, OrientationAndSegments) {
@@ -80,19 +81,19 @@ TEST(Vector, PointAgainstPolygon) {
   EXPECT_EQ(side_of_polygon_2d(bow_tie, p2(1, 2)), -1);
   EXPECT_EQ(side_of_polygon_2d(bow_tie, p2(2, 1)), 1);
   // In space, through each dominant axis.
-  EXPECT_EQ(side_of_polygon_3d({testing::point(0, 0, 5), testing::point(2, 0, 5), testing::point(2, 2, 5), testing::point(0, 2, 5)}, testing::point(0, 0, 1), testing::point(1, 1, 5)), -1);
-  EXPECT_EQ(side_of_polygon_3d({testing::point(0, 7, 0), testing::point(2, 7, 0), testing::point(2, 7, 2), testing::point(0, 7, 2)}, testing::point(0, -4, 0), testing::point(3, 7, 1)), 1);
-  EXPECT_EQ(side_of_polygon_3d({testing::point(1, 0, 0), testing::point(1, 2, 0), testing::point(1, 2, 2), testing::point(1, 0, 2)}, testing::point(3, 0, 0), testing::point(1, 2, 1)), 0);
+  EXPECT_EQ(side_of_polygon_3d({point(0, 0, 5), point(2, 0, 5), point(2, 2, 5), point(0, 2, 5)}, point(0, 0, 1), point(1, 1, 5)), -1);
+  EXPECT_EQ(side_of_polygon_3d({point(0, 7, 0), point(2, 7, 0), point(2, 7, 2), point(0, 7, 2)}, point(0, -4, 0), point(3, 7, 1)), 1);
+  EXPECT_EQ(side_of_polygon_3d({point(1, 0, 0), point(1, 2, 0), point(1, 2, 2), point(1, 0, 2)}, point(3, 0, 0), point(1, 2, 1)), 0);
 }
 
 TEST(Vector, PolygonAreasAndText) {
   EXPECT_EQ(twice_signed_area({p2(0, 0), p2(2, 0), p2(2, 3)}), 6);
   EXPECT_EQ(twice_signed_area({p2(0, 0), p2(2, 3), p2(2, 0)}), -6);
-  EXPECT_EQ(polygon_normal({testing::point(0, 0, 0), testing::point(2, 0, 0), testing::point(2, 3, 0)}), testing::point(0, 0, 6));
-  EXPECT_EQ(polygon_normal({testing::point(0, 0, 0), testing::point(1, 1, 1), testing::point(2, 2, 2)}), testing::point(0, 0, 0));
+  EXPECT_EQ(polygon_normal({point(0, 0, 0), point(2, 0, 0), point(2, 3, 0)}), point(0, 0, 6));
+  EXPECT_EQ(polygon_normal({point(0, 0, 0), point(1, 1, 1), point(2, 2, 2)}), point(0, 0, 0));
   EXPECT_EQ(to_exact_string(Rational_point{make_rational(1, 3), -2, 0}), "(1/3, -2, 0)");
   EXPECT_EQ(to_exact_string(Rational_point_2{make_rational(-5, 2), 7}), "(-5/2, 7)");
-  EXPECT_EQ(to_rational_point(to_point_3(testing::point(1, -2, 3))), testing::point(1, -2, 3));
+  EXPECT_EQ(to_rational_point(to_point_3(point(1, -2, 3))), point(1, -2, 3));
 }
 
 rc::Gen<Rational_point_2> small_point() {
