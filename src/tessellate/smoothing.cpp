@@ -32,6 +32,7 @@
 #include <set>
 #include <string>
 
+#include "changed_leaves.hpp"
 #include "encroachment.hpp"
 #include "metree/balance.hpp"
 #include "metree/element/split.hpp"
@@ -425,46 +426,6 @@ bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_ed
   return true;
 }
 
-// Which leaves a pass must decide again. A leaf's decision is a function of its element, the points at
-// its 27 positions (its key, and the corners of the children rule 2 tries) and the hull edges of the
-// leaves that share two of those points with it (the face-to-face test); the crossings are found anew
-// each pass. So a leaf that asked for nothing last time asks for nothing again unless its key changed
-// or it shares a point with a leaf that is new or whose key changed: only those are decided again.
-// A leaf that asked for something is decided again too (its request may have changed nothing).
-class Changed_leaves {
- public:
-  /// The leaves to decide in this pass (an entry per leaf of `leaves`).
-  std::vector<char> to_decide(const Forest& forest, const std::vector<Node_index>& leaves, const std::vector<Leaf_key>& keys) {
-    last_points_.resize(forest.node_count(), never_decided);
-    asked_.resize(forest.node_count(), 0);
-    std::vector<char> changed(leaves.size()), touched(forest.point_count()), decide(leaves.size());
-    for (std::size_t i = 0; i < leaves.size(); ++i) {
-      changed[i] = last_points_[leaves[i]] != keys[i].points;
-      if (changed[i]) for_each_point(forest, leaves[i], keys[i], [&](forest::Point_number n) { touched[n] = 1; });
-    }
-    for (std::size_t i = 0; i < leaves.size(); ++i) {
-      decide[i] = changed[i] || asked_[leaves[i]];
-      if (!decide[i]) for_each_point(forest, leaves[i], keys[i], [&](forest::Point_number n) { decide[i] |= touched[n]; });
-    }
-    return decide;
-  }
-  void decided(Node_index leaf, const Leaf_key& key, bool asked) {
-    last_points_[leaf] = key.points;
-    asked_[leaf] = asked;
-  }
-
- private:
-  static constexpr std::uint32_t never_decided = ~std::uint32_t{0};  // no key has all 32 bits
-  template <class F>
-  static void for_each_point(const Forest& forest, Node_index leaf, const Leaf_key& key, const F& f) {
-    const auto& box = forest.node(leaf).element.box;
-    for (Leaf_position p = 0; p < leaf_position_count; ++p)
-      if ((key.points >> p & 1u) != 0) f(*forest.find_point(*position_point(box, p)));
-  }
-  std::vector<std::uint32_t> last_points_;  // by node: the key's points when last decided
-  std::vector<char> asked_;                 // by node: whether that decision asked for anything
-};
-
 // The leaf keys of a pass, carried from the pass before: points are never removed, so a leaf's key
 // changes only when the leaf is new or a point appeared in its closed box; only those are keyed again
 // (leaf_key throws for a point strictly inside a leaf, which lies in its box, as before).
@@ -526,7 +487,7 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
       for (const auto level : forest.node(leaf).level)
         tree_depth[root[leaf]] = std::max(tree_depth[root[leaf]], static_cast<int>(level));
   }
-  Changed_leaves changed;
+  detail::Changed_leaves changed;
   Leaf_edge_table edges;
   Carried_keys carried_keys;
   std::size_t balanced_nodes = 0, balanced_points = 0;  // the forest's size after the last balance

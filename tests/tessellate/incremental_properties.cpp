@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <optional>
 
 #include "metree/balance.hpp"
@@ -10,6 +11,7 @@
 #include "metree/tessellate.hpp"
 #include "metree/testing/forest_generators.hpp"
 #include "metree/testing/pipeline_cases.hpp"
+#include "../../src/tessellate/changed_leaves.hpp"
 
 namespace metree {
 namespace {
@@ -35,6 +37,20 @@ Smoothed smooth(forest::Forest forest, const Lattice_frame& frame, bool incremen
   } catch (const Limit_error&) {
   }
   return r;
+}
+
+// A random change between two states of Algorithm 3's forest: up to `max_steps` refinements, then up to
+// `max_midpoints` edge midpoints of random leaves inserted (which change keys without splitting).
+void refine_and_insert_midpoints(forest::Forest& forest, int max_steps, int max_midpoints) {
+  apply_steps(forest, *random_steps(max_steps), 4);
+  const auto leaves = forest.leaves();
+  for (int i = *rc::gen::inRange(0, max_midpoints + 1); i > 0; --i) {
+    const auto& e = forest.node(leaves[*rc::gen::inRange<std::size_t>(0, leaves.size())]).element;
+    const std::uint32_t midpoints = tessellate::edge_midpoint_positions(e.type, e.orientation);
+    const auto p = static_cast<tessellate::Leaf_position>(*rc::gen::inRange(0, tessellate::leaf_position_count));
+    if ((midpoints >> p & 1u) == 0) continue;
+    if (const auto point = tessellate::position_point(e.box, p)) forest.add_point(*point);
+  }
 }
 
 // TESS-12: the incremental passes (only the leaves whose neighbourhood changed are decided again) make
@@ -106,17 +122,7 @@ RC_GTEST_PROP(Smoothing, TheCarriedLeafEdgeTableIsTheRebuiltOne, ()) {
   const int rounds = *rc::gen::inRange(1, 6);
   const unsigned threads = *rc::gen::inRange(1u, 4u);
   for (int round = 0; round < rounds; ++round) {
-    if (round > 0) {
-      apply_steps(forest, *random_steps(2), 4);
-      const auto leaves = forest.leaves();
-      for (int i = *rc::gen::inRange(0, 4); i > 0; --i) {
-        const auto& e = forest.node(leaves[*rc::gen::inRange<std::size_t>(0, leaves.size())]).element;
-        const std::uint32_t midpoints = tessellate::edge_midpoint_positions(e.type, e.orientation);
-        const auto p = static_cast<tessellate::Leaf_position>(*rc::gen::inRange(0, tessellate::leaf_position_count));
-        if ((midpoints >> p & 1u) == 0) continue;
-        if (const auto point = tessellate::position_point(e.box, p)) forest.add_point(*point);
-      }
-    }
+    if (round > 0) refine_and_insert_midpoints(forest, 2, 3);
     balance::balance_synchronous(forest);
     const auto leaves = forest.leaves();
     const auto keys = tessellate::leaf_keys(forest, frame, leaves, 1);
@@ -124,6 +130,32 @@ RC_GTEST_PROP(Smoothing, TheCarriedLeafEdgeTableIsTheRebuiltOne, ()) {
     RC_ASSERT(carried == tessellate::Leaf_edge_table(forest, leaves, keys, cache));
   }
   RC_TAG(rounds > 2 ? "three rounds or more" : "one or two rounds");
+}
+
+// TESS-17: the leaves a pass decides again, found by looking only near the changed leaves, are those
+// of the reference that looks at every leaf's points, over rounds that refine leaves and insert edge
+// midpoints, with random leaves recorded as decided (asking or not) between rounds.
+RC_GTEST_PROP(Smoothing, TheLeavesToDecideAreTheReferencesOnes, ()) {
+  const Pipeline_case c = *pipeline_case(5);
+  forest::Forest forest(c.shape.roots);
+  apply_steps(forest, c.steps, 3);
+  const Lattice_frame frame = spacing_frame(c.spacing);
+  tessellate::detail::Changed_leaves changed;
+  const int rounds = *rc::gen::inRange(2, 6);
+  bool skipped = false;
+  for (int round = 0; round < rounds; ++round) {
+    if (round > 0) refine_and_insert_midpoints(forest, 1, 2);
+    balance::balance_synchronous(forest);
+    const auto leaves = forest.leaves();
+    const auto keys = tessellate::leaf_keys(forest, frame, leaves, 1);
+    const std::vector<char> decide = changed.to_decide(forest, leaves, keys);
+    RC_ASSERT(decide == changed.to_decide_reference(forest, leaves, keys));
+    const bool some_left = std::find(decide.begin(), decide.end(), 0) != decide.end();
+    skipped = skipped || some_left;
+    for (std::size_t i = 0; i < leaves.size(); ++i)
+      if (decide[i] && *rc::gen::inRange(0, 8) != 0) changed.decided(leaves[i], keys[i], *rc::gen::inRange(0, 8) == 0);
+  }
+  RC_TAG(skipped ? "some leaves not decided again" : "every leaf decided in every round");
 }
 
 // TESS-13: a leaf's extent ratios in 128-bit integers equal the rational computation, on frames with
