@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "huge_pages.hpp"
 #include "metree/element.hpp"
 #include "metree/generate.hpp"
 #include "metree/geometry/cut_patterns.hpp"
@@ -262,6 +263,7 @@ int run_command(const Command_line& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  metree::cli::use_transparent_huge_pages(argv);
   report_resource_failures_as_errors();
   CLI::App app{"metree: exact mixed element tree meshes for the box method"};
   app.set_version_flag("--version,-V", std::string("metree ") + metree::version_string);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "huge_pages.hpp"
 
 namespace metree::cli {
 namespace {
@@ -56,6 +57,7 @@ int run_mesh(const Pipeline_command_options& options, const Mesh_options& mesh_o
     // summary.json and, on stdout only, what differs from run to run.
     auto summary = nlohmann::ordered_json::parse(files.at("summary.json"));
     summary["run"] = nlohmann::ordered_json::parse(pipeline::run_json(p, files_seconds));
+    summary["run"]["malloc_tunables"] = malloc_tunables();
     std::cout << summary.dump(2) << "\n";
     return 0;
   }

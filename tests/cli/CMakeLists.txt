@@ -109,6 +109,12 @@ foreach(case IN ITEMS thin_brick ecl_slab tall_prism flat_prism)
   # messages name the case too).
   set_tests_properties(cli.explain.leaf.${case} PROPERTIES LABELS cli)
 endforeach()
+# The re-execution with glibc.malloc.hugetlb=1 (docs/cli.md): reported, kept off where asked, and the
+# same mesh either way.
+add_test(NAME cli.mesh.huge_pages
+         COMMAND ${METREE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/huge_pages.py $<TARGET_FILE:metree_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/pyramid.toml)
+set_tests_properties(cli.mesh.huge_pages PROPERTIES LABELS cli)
 # A leaf that is no leaf is invalid input (exit 3), the option and the reason named; half-extents of
 # 2^50 or more a limit (exit 4); a missing option a usage error (exit 2).
 set(prism_key "###.....#.........#.#.....#")
