@@ -48,14 +48,20 @@ s, c = d["run"]["seconds"], d["counts"]
 points, cells, peak = c["points"], c["elements"]["total"], d["run"]["peak_memory_bytes"] / 1e6
 after = d["run"]["peak_memory_bytes_after"]
 per_point = " / ".join(f"{after[k] / points:.0f}" for k in ("refine", "smoothing", "check", "voronoi"))
-# TetGen puts about 2.4 V / a points in a box device with volume bound a (measured on mosfet).
+# TetGen puts about 2.4 V / a points in a box device with volume bound a (measured on mosfet at its
+# bundled size; finer meshes get fewer). The bound is rescaled by the point ratio until TetGen's points
+# are within 10 % of metree's (at most four runs); the last run is the one timed.
+def tetgen(bound):
+    start = time.perf_counter()
+    r = subprocess.run(["/usr/bin/time", "-f", "%M", "tetgen", f"-pqAa{bound:.3g}", "-Q", f"{name}.poly"], cwd=work,
+                       capture_output=True, text=True, check=True)
+    seconds = time.perf_counter() - start
+    return seconds, int(r.stderr.strip().splitlines()[-1]) / 1e3, int(open(f"{work}/{name}.1.node").readline().split()[0])
 bound = 2.4 * volume / points
-start = time.perf_counter()
-r = subprocess.run(["/usr/bin/time", "-f", "%M", "tetgen", f"-pqAa{bound:.3g}", "-Q", f"{name}.poly"], cwd=work,
-                   capture_output=True, text=True, check=True)
-tetgen_s = time.perf_counter() - start
-tetgen_mb = int(r.stderr.strip().splitlines()[-1]) / 1e3
-tetgen_points = int(open(f"{work}/{name}.1.node").readline().split()[0])
+for attempt in range(4):
+    tetgen_s, tetgen_mb, tetgen_points = tetgen(bound)
+    if abs(tetgen_points - points) <= 0.1 * points: break
+    bound *= tetgen_points / points
 rate, tetgen_rate = points / wall, tetgen_points / tetgen_s
 print(f"| {label} | {points:,} | {cells:,} | {s['refine']:.2f} | {s['balance']:.2f} | {s['smoothing']:.2f} | "
       f"{s['tessellate']:.2f} | {s['check']:.2f} | {s['voronoi']:.2f} | {s.get('fields', 0):.2f} | {s['files']:.2f} | {wall:.2f} | {peak:.0f} | "
