@@ -129,12 +129,43 @@ Scaled_cell scaled_cell(const Cell& cell, const Lattice_points& points) {
   return result;
 }
 
+/// A sum of fractions kept unreduced, brought to lowest terms once when it is read: reducing every
+/// piece and every partial sum (two gcds each) was most of the couplings' cost. Pieces with the
+/// denominator of the sum so far (cells of one shape give few denominators) add their numerators only.
+class Fraction_sum {
+ public:
+  /// \pre denominator > 0
+  void add(const mpz_class& numerator, const mpz_class& denominator) {
+    if (sgn(denominator_) == 0) {
+      numerator_ = numerator, denominator_ = denominator;
+    } else if (denominator_ == denominator) {
+      numerator_ += numerator;
+    } else {
+      numerator_ *= denominator;
+      numerator_ += numerator * denominator_;
+      denominator_ *= denominator;
+    }
+  }
+  void add(const Fraction_sum& other) {
+    if (sgn(other.denominator_) != 0) add(other.numerator_, other.denominator_);
+  }
+  Rational value() const {
+    if (sgn(denominator_) == 0) return 0;
+    Rational r(numerator_, denominator_);
+    r.canonicalize();
+    return r;
+  }
+
+ private:
+  mpz_class numerator_, denominator_;  // denominator 0: nothing added
+};
+
 /// Adds the cell's pieces to `sums` (lattice units); false when the cell or a face has no circumcentre.
 template <class Narrow, class Wide>
-bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_index& edges, std::vector<Rational>& sums) {
+bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_index& edges, std::vector<Fraction_sum>& sums) {
   const auto lattice = Cell_lattice<Narrow, Wide>::make(std::span(scaled.vertices.data(), cell.vertices.size()));
   if (!lattice) return false;
-  Rational piece;
+  mpz_class numerator, denominator;
   // Each edge of the cell is a side of exactly two of its faces: one piece per (face, side).
   for (const Local_face& face : cell_faces(cell.type)) {
     const std::size_t off_face = off_face_vertex(face);
@@ -143,11 +174,10 @@ bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_ind
       const auto fraction = lattice->face_piece(a, b, q, off_face);
       if (!fraction) return false;
       if (fraction->numerator == 0) continue;
-      assign(piece.get_num_mpz_t(), fraction->numerator);
-      mpz_mul_si(piece.get_num_mpz_t(), piece.get_num_mpz_t(), scaled.scale);
-      assign(piece.get_den_mpz_t(), fraction->denominator);
-      piece.canonicalize();
-      sums[edges.position(edge_key(cell, a, b))] += piece;
+      assign(numerator.get_mpz_t(), fraction->numerator);
+      mpz_mul_si(numerator.get_mpz_t(), numerator.get_mpz_t(), scaled.scale);
+      assign(denominator.get_mpz_t(), fraction->denominator);
+      sums[edges.position(edge_key(cell, a, b))].add(numerator, denominator);
     }
   }
   return true;
@@ -155,9 +185,9 @@ bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_ind
 
 /// The couplings of every edge of `edges` times the lattice denominator (lattice units), or nothing
 /// when some cell or face has no circumcentre. Each cell takes the narrowest integers its bits allow.
-std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, std::size_t begin, std::size_t end,
-                                                       const Lattice_points& points, const Edge_index& edges) {
-  std::vector<Rational> sums(edges.keys().size());
+std::optional<std::vector<Fraction_sum>> lattice_couplings(const Mesh& mesh, std::size_t begin, std::size_t end,
+                                                           const Lattice_points& points, const Edge_index& edges) {
+  std::vector<Fraction_sum> sums(edges.keys().size());
   for (std::size_t c = begin; c < end; ++c) {
     const Cell& cell = mesh.cells[c];
     const Scaled_cell scaled = scaled_cell(cell, points);
@@ -175,15 +205,17 @@ std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, std::si
 std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges,
                                                        unsigned threads) {
   const std::size_t parts = parallel::thread_count(threads), n = mesh.cells.size();
-  auto partial = parallel::parallel_chunks<std::optional<std::vector<Rational>>>(parts, threads, [&](std::size_t begin, std::size_t end) {
+  auto partial = parallel::parallel_chunks<std::optional<std::vector<Fraction_sum>>>(parts, threads, [&](std::size_t begin, std::size_t end) {
     return lattice_couplings(mesh, n * begin / parts, n * end / parts, points, edges);
   });
   for (const auto& part : partial)
     if (!part) return std::nullopt;
-  std::vector<Rational> sums = std::move(*partial.front());
+  std::vector<Fraction_sum>& first = *partial.front();
   for (std::size_t k = 1; k < partial.size(); ++k)
-    for (std::size_t e = 0; e < sums.size(); ++e)
-      if (sgn((*partial[k])[e]) != 0) sums[e] += (*partial[k])[e];
+    for (std::size_t e = 0; e < first.size(); ++e) first[e].add((*partial[k])[e]);
+  std::vector<Rational> sums;
+  sums.reserve(first.size());
+  for (const Fraction_sum& sum : first) sums.push_back(sum.value());
   return sums;
 }
 
