@@ -36,19 +36,24 @@ std::optional<std::array<std::uint32_t, 4>> spanning(const Mesh& mesh, const pre
 }
 
 /// is_convex_positive with the filtered predicates: for every consecutive vertex triple of every face,
-/// the face's vertices in its plane and every other vertex strictly inside.
+/// the face's vertices in its plane and every other vertex strictly inside. Once the first triple has
+/// passed, the face lies in one plane with every other vertex strictly on one side of it; a later triple
+/// of the face spans the same plane, so one vertex off the face has the sign that all of them have, and
+/// only that vertex is tested (with the triple's collinearity).
 bool convex_positive(const Mesh& mesh, const predicates::Point_set& points, std::uint32_t cell) {
   const Cell& c = mesh.cells[cell];
   for (const Local_face& face : cell_faces(c.type)) {
     const auto on_face = [&](std::size_t local) {
       return std::find(face.vertices.begin(), face.vertices.begin() + face.size, local) != face.vertices.begin() + face.size;
     };
+    std::size_t off_face = 0;
+    while (on_face(off_face)) ++off_face;  // every cell type has a vertex off each face
     // The rotations of a triangle are one plane: its first triple decides for all three.
     for (std::size_t k = 0; k < (face.size == 3 ? 1 : face.size); ++k) {
       const std::uint32_t a = global(mesh, cell, face.vertices[k]), b = global(mesh, cell, face.vertices[(k + 1) % face.size]),
                           d = global(mesh, cell, face.vertices[(k + 2) % face.size]);
       if (points.collinear(a, b, d)) return false;
-      for (std::size_t v = 0; v < c.vertices.size(); ++v) {
+      for (std::size_t v = k == 0 ? 0 : off_face; v < (k == 0 ? c.vertices.size() : off_face + 1); ++v) {
         const CGAL::Orientation side = points.orientation(a, b, d, c.vertices[v]);
         if (on_face(v) ? side != CGAL::COPLANAR : side != CGAL::NEGATIVE) return false;
       }
