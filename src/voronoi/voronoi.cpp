@@ -129,9 +129,11 @@ Scaled_cell scaled_cell(const Cell& cell, const Lattice_points& points) {
   return result;
 }
 
-/// A sum of fractions kept unreduced, brought to lowest terms once when it is read: reducing every
-/// piece and every partial sum (two gcds each) was most of the couplings' cost. Pieces with the
-/// denominator of the sum so far (cells of one shape give few denominators) add their numerators only.
+/// A sum of fractions kept unreduced, brought to lowest terms when it is read: reducing every piece and
+/// every partial sum took two gcds each, about a tenth of the stage (docs/performance.md). Pieces with
+/// the denominator of the sum so far (cells of one shape give few denominators) add their numerators
+/// only; a denominator grown past `reduce_bits` (an edge of many cells of different shapes) is reduced
+/// on the way, so that the products stay small.
 class Fraction_sum {
  public:
   /// \pre denominator > 0
@@ -144,6 +146,7 @@ class Fraction_sum {
       numerator_ *= denominator;
       numerator_ += numerator * denominator_;
       denominator_ *= denominator;
+      if (mpz_sizeinbase(denominator_.get_mpz_t(), 2) > reduce_bits) reduce();
     }
   }
   void add(const Fraction_sum& other) {
@@ -157,6 +160,14 @@ class Fraction_sum {
   }
 
  private:
+  static constexpr std::size_t reduce_bits = 512;
+  void reduce() {
+    mpz_class g;
+    mpz_gcd(g.get_mpz_t(), numerator_.get_mpz_t(), denominator_.get_mpz_t());
+    mpz_divexact(numerator_.get_mpz_t(), numerator_.get_mpz_t(), g.get_mpz_t());
+    mpz_divexact(denominator_.get_mpz_t(), denominator_.get_mpz_t(), g.get_mpz_t());
+  }
+
   mpz_class numerator_, denominator_;  // denominator 0: nothing added
 };
 
