@@ -53,9 +53,15 @@ bool convex_positive(const Mesh& mesh, const predicates::Point_set& points, std:
       const std::uint32_t a = global(mesh, cell, face.vertices[k]), b = global(mesh, cell, face.vertices[(k + 1) % face.size]),
                           d = global(mesh, cell, face.vertices[(k + 2) % face.size]);
       if (points.collinear(a, b, d)) return false;
-      for (std::size_t v = k == 0 ? 0 : off_face; v < (k == 0 ? c.vertices.size() : off_face + 1); ++v) {
+      const auto passes = [&](std::size_t v) {
         const CGAL::Orientation side = points.orientation(a, b, d, c.vertices[v]);
-        if (on_face(v) ? side != CGAL::COPLANAR : side != CGAL::NEGATIVE) return false;
+        return on_face(v) ? side == CGAL::COPLANAR : side == CGAL::NEGATIVE;
+      };
+      if (k == 0) {
+        for (std::size_t v = 0; v < c.vertices.size(); ++v)
+          if (!passes(v)) return false;
+      } else if (!passes(off_face)) {
+        return false;
       }
     }
   }

@@ -83,12 +83,8 @@ std::vector<std::pair<T, std::uint32_t>> counted(std::vector<T> entries) {
 // `table` with the counts of `added` added and those of `removed` taken away (each a sorted, counted
 // list; every removed entry is in the table at least that often).
 template <class T>
-void apply(std::vector<std::pair<T, std::uint32_t>>& table, std::vector<std::pair<T, std::uint32_t>> added,
+void apply(std::vector<std::pair<T, std::uint32_t>>& table, const std::vector<std::pair<T, std::uint32_t>>& added,
            const std::vector<std::pair<T, std::uint32_t>>& removed) {
-  if (table.empty() && removed.empty()) {  // the first state: nothing to merge with
-    table = std::move(added);
-    return;
-  }
   std::vector<std::pair<T, std::uint32_t>> merged;
   merged.reserve(table.size() + added.size());
   auto r = removed.begin();
@@ -111,12 +107,7 @@ Entries gathered_entries(std::size_t n, unsigned threads, const Entries_of& entr
     for (std::size_t i = begin; i < end; ++i) entries_of(i, c);
     return c;
   });
-  // Reserved at once: growing by doubling copies the entries and touches fresh pages several times.
   Entries all;
-  std::size_t edges = 0, open = 0;
-  for (const auto& c : chunks) edges += c.edges.size(), open += c.open.size();
-  all.edges.reserve(edges);
-  all.open.reserve(open);
   for (auto& c : chunks) {
     all.edges.insert(all.edges.end(), c.edges.begin(), c.edges.end());
     all.open.insert(all.open.end(), c.open.begin(), c.open.end());
