@@ -271,8 +271,8 @@ Axis_set Refinement_criteria::size_request(const Leaf_view& leaf) const {
 
 // Calls f(a, b, k) for every edge ab of the element parallel to axis k: the pairs of vertices that differ
 // in one coordinate only, which for all three types are exactly their axis-parallel edges.
-template <typename F>
-void for_each_axis_edge(const std::vector<Lattice_point>& vertices, F&& f) {
+template <typename Vertices, typename F>
+void for_each_axis_edge(const Vertices& vertices, F&& f) {
   for (std::size_t i = 0; i < vertices.size(); ++i)
     for (std::size_t j = i + 1; j < vertices.size(); ++j) {
       int differing = 0, axis = 0;
@@ -282,47 +282,69 @@ void for_each_axis_edge(const std::vector<Lattice_point>& vertices, F&& f) {
     }
 }
 
+namespace {
+// The number of a leaf corner, which Forest::refine and the constructor entered in the point table.
+Point_number corner_number(const Forest& forest, const Lattice_point& corner) {
+  const auto number = forest.find_point(corner);
+  if (!number) throw Internal_error("refinement: a leaf corner is not in the forest's point table");
+  return *number;
+}
+}  // namespace
+
 void Refinement_criteria::add_doping_enclosures(const Forest& forest, const std::vector<Node_index>& leaves,
                                                 Criteria_cache& cache, unsigned threads) const {
   if (!input_.max_asinh_difference || doping_.empty()) return;
   struct Missing {
     std::uint32_t doping_class, region;
-    Lattice_point point;
+    Point_number number;
   };
   std::vector<Missing> missing;
-  std::vector<std::unordered_set<Lattice_point, Lattice_point_hash>> listed;
+  std::vector<std::vector<char>> listed;  // per class and point number: in `missing` already
   for (const Node_index leaf : leaves) {
     const Forest_node& node = forest.node(leaf);
     const std::uint32_t doping_class = doping_.doping_class(node.region);
     if (doping_class == 0) continue;
     if (cache.asinh_by_class.size() <= doping_class) cache.asinh_by_class.resize(doping_class + 1);
     if (listed.size() <= doping_class) listed.resize(doping_class + 1);
-    for (const Lattice_point& p : vertices(node.element))
-      if (!cache.asinh_by_class[doping_class].contains(p) && listed[doping_class].insert(p).second)
-        missing.push_back({doping_class, node.region, p});
+    auto& known = cache.asinh_by_class[doping_class];
+    auto& seen = listed[doping_class];
+    known.resize(std::max(known.size(), forest.point_count()));
+    seen.resize(forest.point_count());
+    for (const Lattice_point& p : element_vertices(node.element)) {
+      const Point_number n = corner_number(forest, p);
+      if (known[n] || seen[n]) continue;
+      seen[n] = 1;
+      missing.push_back({doping_class, node.region, n});
+    }
   }
   // The regions of one doping class have the same profiles, so any of them gives the enclosure.
   std::vector<Enclosure> values(missing.size());
   parallel::parallel_for(missing.size(), threads, [&](std::size_t i) {
     // Doubles first; MPFR where they cannot bound the value. Either is an enclosure, and every
     // decision on them is exact (Doping_field::asinh_difference_exceeds), so the forest is the same.
-    const auto box = physical_enclosure(frame_, missing[i].point);
+    const Lattice_point& point = forest.points()[missing[i].number];
+    const auto box = physical_enclosure(frame_, point);
     const auto in_doubles = box ? doping_.asinh_enclosure_in_doubles(*box, missing[i].region) : std::nullopt;
-    values[i] = in_doubles ? *in_doubles : doping_.asinh_enclosure(physical_point(frame_, missing[i].point), missing[i].region);
+    values[i] = in_doubles ? *in_doubles : doping_.asinh_enclosure(physical_point(frame_, point), missing[i].region);
   });
-  for (std::size_t i = 0; i < missing.size(); ++i)
-    cache.asinh_by_class[missing[i].doping_class].emplace(missing[i].point, values[i]);
+  for (std::size_t i = 0; i < missing.size(); ++i) cache.asinh_by_class[missing[i].doping_class][missing[i].number] = values[i];
 }
 
-Axis_set Refinement_criteria::doping_request(const Forest_node& node, const Criteria_cache& cache, std::size_t& ties) const {
+Axis_set Refinement_criteria::doping_request(const Forest& forest, const Forest_node& node, const Criteria_cache& cache,
+                                             std::size_t& ties) const {
   if (!input_.max_asinh_difference || doping_.empty()) return {};
   const std::uint32_t doping_class = doping_.doping_class(node.region);
   if (doping_class == 0) return {};
   const auto& values = cache.asinh_by_class.at(doping_class);
+  const auto value = [&](const Lattice_point& p) {
+    const auto& enclosure = values.at(corner_number(forest, p));
+    if (!enclosure) throw Internal_error("refinement: a leaf corner has no doping enclosure");
+    return *enclosure;
+  };
   Axis_set axes;
-  for_each_axis_edge(vertices(node.element), [&](const Lattice_point& a, const Lattice_point& b, int k) {
+  for_each_axis_edge(element_vertices(node.element), [&](const Lattice_point& a, const Lattice_point& b, int k) {
     if (axes.contains(k)) return;
-    const Enclosure ea = values.at(a), eb = values.at(b);
+    const Enclosure ea = value(a), eb = value(b);
     // The points' physical coordinates (rationals) only when the enclosures do not decide.
     if (const auto decided = Doping_field::asinh_difference_decided(ea, eb, *input_.max_asinh_difference)) {
       if (*decided) axes = axes | Axis_set::of(k);
@@ -375,12 +397,12 @@ Axis_set Refinement_criteria::field_request(const Forest_node& node, Criteria_ca
   return axes;
 }
 
-Axis_request Refinement_criteria::built_in_request(const Forest_node& node, const Criteria_cache& cache,
-                                                  std::size_t& ties) const {
+Axis_request Refinement_criteria::built_in_request(const Forest& forest, const Forest_node& node,
+                                                  const Criteria_cache& cache, std::size_t& ties) const {
   const Leaf_view v = view(node, cache);
   Axis_request r;
   r.size = size_request(v);
-  r.doping = doping_request(node, cache, ties);
+  r.doping = doping_request(forest, node, cache, ties);
   r.interface = interface_request(v);
   return r;
 }
@@ -399,7 +421,7 @@ std::vector<Axis_request> Refinement_criteria::requested(const Forest& forest, c
   };
   const auto chunks = parallel::parallel_chunks<Chunk>(leaves.size(), threads, [&](std::size_t begin, std::size_t end) {
     Chunk c;
-    for (std::size_t i = begin; i < end; ++i) c.requests.push_back(built_in_request(forest.node(leaves[i]), cache, c.ties));
+    for (std::size_t i = begin; i < end; ++i) c.requests.push_back(built_in_request(forest, forest.node(leaves[i]), cache, c.ties));
     return c;
   });
   std::vector<Axis_request> requests;

@@ -36,10 +36,12 @@ struct Axis_request {
 };
 
 /// Per-point values the doping and field criteria reuse between neighbouring leaves. Not shared between
-/// threads; it changes no result.
+/// threads; it changes no result. It belongs to one forest, whose points keep their numbers.
 struct Criteria_cache {
-  /// asinh(N / (2 n_i)) per doping class (Doping_field::doping_class), then per point.
-  std::vector<std::unordered_map<Lattice_point, Enclosure, Lattice_point_hash>> asinh_by_class;
+  /// asinh(N / (2 n_i)) per doping class (Doping_field::doping_class), then per point number of the
+  /// forest; empty where not computed. By number, not by point: a leaf's corners are in the forest's
+  /// point table already, and a vector index costs less than a second hash table.
+  std::vector<std::vector<std::optional<Enclosure>>> asinh_by_class;
   /// The value of each [[refinement.field]] per point.
   std::vector<std::unordered_map<Lattice_point, Rational, Lattice_point_hash>> field_values;
   /// Lattice_frame::physical per axis and lattice coordinate, for the leaves' boxes: a refinement meets
@@ -95,9 +97,11 @@ class Refinement_criteria {
  private:
   element::Axis_set size_request(const Leaf_view& leaf) const;
   /// The doping criterion on enclosures already in `cache` (add_doping_enclosures); counts ties in `ties`.
-  element::Axis_set doping_request(const Forest_node& node, const Criteria_cache& cache, std::size_t& ties) const;
+  element::Axis_set doping_request(const Forest& forest, const Forest_node& node, const Criteria_cache& cache,
+                                   std::size_t& ties) const;
   /// The size, doping and interface criteria: they only read `cache`, so leaves may run in parallel.
-  Axis_request built_in_request(const Forest_node& node, const Criteria_cache& cache, std::size_t& ties) const;
+  Axis_request built_in_request(const Forest& forest, const Forest_node& node, const Criteria_cache& cache,
+                                std::size_t& ties) const;
   /// The corners of `leaves` whose doping enclosure `cache` lacks, computed on `threads` threads.
   void add_doping_enclosures(const Forest& forest, const std::vector<Node_index>& leaves, Criteria_cache& cache,
                              unsigned threads) const;

@@ -54,6 +54,7 @@ struct Element_vertices {
   const Lattice_point* begin() const { return points.data(); }
   const Lattice_point* end() const { return points.data() + count; }
   const Lattice_point& operator[](std::size_t k) const { return points[k]; }
+  std::size_t size() const { return static_cast<std::size_t>(count); }
 };
 Element_vertices element_vertices(const element::Element& element);
 
