@@ -204,11 +204,15 @@ class Leaf_edge_table {
 
  private:
   void find_crossings();
+  void index_edges(std::size_t point_count);
 
   const forest::Forest* forest_ = nullptr;
   // Each entry with the number of leaves that have it (update() removes a leaf's entries when the leaf
   // changes); sorted, every count positive.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> edges_;  // point numbers, (smaller << 32) | larger
+  // By point number p: the entries of edges_ whose smaller point is p are first_edge_[p] up to
+  // first_edge_[p + 1], so that contains() searches a few entries, not the whole table.
+  std::vector<std::uint32_t> first_edge_;
   std::vector<std::pair<Open_midpoint, std::uint32_t>> open_;
   struct Entered {  // a leaf whose entries are in the table: its key's points and template then
     std::uint32_t points = 0;

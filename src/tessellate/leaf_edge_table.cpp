@@ -2,6 +2,7 @@
 // where leaf edges cross, for Algorithm 3's face-to-face test. Built from scratch by the constructor (the
 // reference), or carried from pass to pass by update(), which looks only at the leaves that changed.
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include "metree/element/element.hpp"
@@ -132,6 +133,7 @@ Leaf_edge_table::Leaf_edge_table(const Forest& forest, const std::vector<Node_in
   edges_ = counted(std::move(all.edges));
   open_ = counted(std::move(all.open));
   find_crossings();
+  index_edges(forest.point_count());
 }
 
 void Leaf_edge_table::update(const Forest& forest, const std::vector<Node_index>& leaves,
@@ -165,14 +167,31 @@ void Leaf_edge_table::update(const Forest& forest, const std::vector<Node_index>
   for (const auto& c : gone) entered_[c.node] = {};
   for (const auto& c : come) entered_[c.node] = c.entered;
   find_crossings();
+  index_edges(forest.point_count());
 }
 
 bool Leaf_edge_table::contains(const Lattice_point& a, const Lattice_point& b) const {
   const auto i = forest_->find_point(a), j = forest_->find_point(b);
   if (!i || !j) return false;
   const auto code = edge_code(*i, *j);
-  const auto it = std::lower_bound(edges_.begin(), edges_.end(), code, [](const auto& e, std::uint64_t c) { return e.first < c; });
-  return it != edges_.end() && it->first == code;
+  const auto smaller = std::min(*i, *j);
+  if (smaller + 1 >= first_edge_.size()) return false;  // a point newer than the table
+  const auto end = edges_.begin() + first_edge_[smaller + 1];
+  const auto it = std::lower_bound(edges_.begin() + first_edge_[smaller], end, code,
+                                   [](const auto& e, std::uint64_t c) { return e.first < c; });
+  return it != end && it->first == code;
+}
+
+void Leaf_edge_table::index_edges(std::size_t point_count) {
+  if (edges_.size() > std::numeric_limits<std::uint32_t>::max())
+    throw Limit_error("tessellate: the leaf edge table has more than 2^32 entries");
+  first_edge_.assign(point_count + 1, 0);
+  for (const auto& [code, count] : edges_) {
+    const auto smaller = code >> 32;
+    if (smaller >= point_count) throw Internal_error("tessellate: a leaf edge has a point the forest lacks");
+    ++first_edge_[smaller + 1];
+  }
+  std::partial_sum(first_edge_.begin(), first_edge_.end(), first_edge_.begin());
 }
 
 void Leaf_edge_table::find_crossings() {

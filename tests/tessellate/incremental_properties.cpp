@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <set>
 
 #include "metree/balance.hpp"
 #include "metree/kernel/errors.hpp"
@@ -109,10 +110,11 @@ RC_GTEST_PROP(Smoothing, TheLastPassesMeshIsTheAssembledOne, ()) {
   RC_ASSERT(kept.counts == counts);
 }
 
-// TESS-15: the leaf edge table carried from state to state by update() equals the one built afresh, entry
-// for entry and count for count, over rounds that refine leaves and insert edge midpoints (which change
-// keys without splitting), balanced after each.
-RC_GTEST_PROP(Smoothing, TheCarriedLeafEdgeTableIsTheRebuiltOne, ()) {
+// Rounds of Algorithm 3's states on a random case: each round but the first refines leaves and inserts
+// edge midpoints (which change keys without splitting), then balances; `check` sees every state with its
+// leaves and keys, and the table carried by update() on `threads` threads. Returns the rounds.
+template <class Check>
+int carried_table_rounds(const Check& check) {
   const Pipeline_case c = *pipeline_case(5);
   forest::Forest forest(c.shape.roots);
   apply_steps(forest, c.steps, 3);
@@ -127,9 +129,55 @@ RC_GTEST_PROP(Smoothing, TheCarriedLeafEdgeTableIsTheRebuiltOne, ()) {
     const auto leaves = forest.leaves();
     const auto keys = tessellate::leaf_keys(forest, frame, leaves, 1);
     carried.update(forest, leaves, keys, cache, threads);
-    RC_ASSERT(carried == tessellate::Leaf_edge_table(forest, leaves, keys, cache));
+    check(forest, leaves, keys, cache, carried);
   }
+  return rounds;
+}
+
+// TESS-15: the leaf edge table carried from state to state by update() equals the one built afresh, entry
+// for entry and count for count, over rounds that refine leaves and insert edge midpoints (which change
+// keys without splitting), balanced after each.
+RC_GTEST_PROP(Smoothing, TheCarriedLeafEdgeTableIsTheRebuiltOne, ()) {
+  const int rounds = carried_table_rounds([](const forest::Forest& forest, const std::vector<forest::Node_index>& leaves,
+                                             const std::vector<tessellate::Leaf_key>& keys,
+                                             tessellate::Tessellation_cache& cache, const tessellate::Leaf_edge_table& carried) {
+    RC_ASSERT(carried == tessellate::Leaf_edge_table(forest, leaves, keys, cache));
+  });
   RC_TAG(rounds > 2 ? "three rounds or more" : "one or two rounds");
+}
+
+// TESS-18: Leaf_edge_table::contains (a search among the entries of the smaller point) answers as its
+// definition: a pair of lattice points is in the table exactly when it is a hull edge of some leaf's
+// template, in either order. Asked of every hull edge, of every other pair of a leaf's key points, and
+// of pairs with a point beyond the leaf (often no point of the forest).
+RC_GTEST_PROP(Smoothing, TheLeafEdgeTableContainsExactlyTheHullEdges, ()) {
+  carried_table_rounds([](const forest::Forest& forest, const std::vector<forest::Node_index>& leaves,
+                          const std::vector<tessellate::Leaf_key>& keys, tessellate::Tessellation_cache& cache,
+                          const tessellate::Leaf_edge_table& carried) {
+    std::set<std::pair<Lattice_point, Lattice_point>> hull_edges;
+    for (std::size_t i = 0; i < leaves.size(); ++i)
+      for (const auto& [a, b] : cache.get(keys[i]).hull_edges) {
+        const auto& box = forest.node(leaves[i]).element.box;
+        const Lattice_point p = *tessellate::position_point(box, a), q = *tessellate::position_point(box, b);
+        hull_edges.insert({p, q});
+        hull_edges.insert({q, p});
+      }
+    const tessellate::Leaf_edge_table rebuilt(forest, leaves, keys, cache);
+    const auto ask = [&](const Lattice_point& p, const Lattice_point& q) {
+      const bool expected = hull_edges.count({p, q}) != 0;
+      RC_ASSERT(carried.contains(p, q) == expected);
+      RC_ASSERT(rebuilt.contains(p, q) == expected);
+    };
+    for (std::size_t i = 0; i < leaves.size(); ++i) {
+      const auto& box = forest.node(leaves[i]).element.box;
+      for (tessellate::Leaf_position a = 0; a < tessellate::leaf_position_count; ++a)
+        for (tessellate::Leaf_position b = 0; b < tessellate::leaf_position_count; ++b)
+          if ((keys[i].points >> a & 1u) != 0 && (keys[i].points >> b & 1u) != 0 && a != b)
+            ask(*tessellate::position_point(box, a), *tessellate::position_point(box, b));
+      const Lattice_point outside{{box.max[0] + 1, box.max[1] + 1, box.max[2] + 1}};  // beyond the box: often no point
+      ask(*tessellate::position_point(box, 0), outside);
+    }
+  });
 }
 
 // TESS-17: the leaves a pass decides again, found by looking only near the changed leaves, are those
