@@ -100,18 +100,26 @@ void apply(std::vector<std::pair<T, std::uint32_t>>& table, const std::vector<st
   table.swap(merged);
 }
 
-// Every leaf's entries, computed in chunks on threads (each chunk's in order), then gathered in order.
+// Entries sorted, each with the number of leaves that have it.
+struct Counted_entries {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
+  std::vector<std::pair<Open_midpoint, std::uint32_t>> open;
+};
+
+// The counted entries of leaves 0 to n - 1: one contiguous range of leaves per thread, whose entries that
+// thread sorts and counts; then the ranges' lists are merged in order. Counts do not depend on the split.
 template <class Entries_of>
-Entries gathered_entries(std::size_t n, unsigned threads, const Entries_of& entries_of) {
-  auto chunks = parallel::parallel_chunks<Entries>(n, threads, [&](std::size_t begin, std::size_t end) {
+Counted_entries counted_entries(std::size_t n, unsigned threads, const Entries_of& entries_of) {
+  const std::size_t parts = parallel::thread_count(threads);
+  auto ranges = parallel::parallel_chunks<Counted_entries>(parts, threads, [&](std::size_t begin, std::size_t end) {
     Entries c;
-    for (std::size_t i = begin; i < end; ++i) entries_of(i, c);
-    return c;
+    for (std::size_t i = n * begin / parts; i < n * end / parts; ++i) entries_of(i, c);
+    return Counted_entries{counted(std::move(c.edges)), counted(std::move(c.open))};
   });
-  Entries all;
-  for (auto& c : chunks) {
-    all.edges.insert(all.edges.end(), c.edges.begin(), c.edges.end());
-    all.open.insert(all.open.end(), c.open.begin(), c.open.end());
+  Counted_entries all = std::move(ranges.front());
+  for (std::size_t k = 1; k < ranges.size(); ++k) {
+    apply(all.edges, ranges[k].edges, {});
+    apply(all.open, ranges[k].open, {});
   }
   return all;
 }
@@ -127,11 +135,11 @@ Leaf_edge_table::Leaf_edge_table(const Forest& forest, const std::vector<Node_in
   templates.reserve(leaves.size());
   for (const auto& key : keys) templates.push_back(&cache.get(key));
   const auto is_point = [&](const Lattice_point& m, Leaf_position) { return forest.contains_point(m); };
-  Entries all = gathered_entries(leaves.size(), threads, [&](std::size_t i, Entries& out) {
+  Counted_entries all = counted_entries(leaves.size(), threads, [&](std::size_t i, Entries& out) {
     add_entries(forest, forest.node(leaves[i]).element, keys[i], *templates[i], is_point, out);
   });
-  edges_ = counted(std::move(all.edges));
-  open_ = counted(std::move(all.open));
+  edges_ = std::move(all.edges);
+  open_ = std::move(all.open);
   find_crossings();
   index_edges(forest.point_count());
 }
@@ -154,16 +162,16 @@ void Leaf_edge_table::update(const Forest& forest, const std::vector<Node_index>
     come.push_back({leaves[i], {keys[i].points, &cache.get(keys[i])}});  // the cache in this thread
   }
   const auto entries_of = [&](const std::vector<Change>& changes) {
-    return gathered_entries(changes.size(), threads, [&](std::size_t i, Entries& out) {
+    return counted_entries(changes.size(), threads, [&](std::size_t i, Entries& out) {
       const Entered& entered = changes[i].entered;
       const auto is_point = [&](const Lattice_point&, Leaf_position p) { return (entered.points >> p & 1u) != 0; };
       add_entries(forest, forest.node(changes[i].node).element, Leaf_key{{}, entered.points}, *entered.tessellation,
                   is_point, out);
     });
   };
-  Entries removed = entries_of(gone), added = entries_of(come);
-  apply(edges_, counted(std::move(added.edges)), counted(std::move(removed.edges)));
-  apply(open_, counted(std::move(added.open)), counted(std::move(removed.open)));
+  const Counted_entries removed = entries_of(gone), added = entries_of(come);
+  apply(edges_, added.edges, removed.edges);
+  apply(open_, added.open, removed.open);
   for (const auto& c : gone) entered_[c.node] = {};
   for (const auto& c : come) entered_[c.node] = c.entered;
   find_crossings();
