@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "metree/kernel/parallel.hpp"
 #include "metree/kernel/predicates.hpp"
 
 namespace metree::tessellate::detail {
@@ -117,17 +118,20 @@ std::vector<Face_ref> boundary_faces(const Mesh& mesh) {
     Face_ref face;
   };
   std::vector<Entry> entries;
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c)
-    for (std::uint8_t f = 0; f < cell_faces(mesh.cells[c].type).size(); ++f) {
-      const std::vector<std::uint32_t> v = face_vertices(mesh, Face_ref{c, f});
+  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
+    const Cell& cell = mesh.cells[c];
+    const auto& faces = cell_faces(cell.type);
+    for (std::uint8_t f = 0; f < faces.size(); ++f) {
       Entry e{{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX}, Face_ref{c, f}};
-      for (std::size_t i = 0; i < v.size(); ++i) {  // insertion sort (gcc 12 warns falsely on std::sort here)
+      for (std::size_t i = 0; i < faces[f].size; ++i) {  // insertion sort (gcc 12 warns falsely on std::sort here)
+        const std::uint32_t v = cell.vertices[faces[f].vertices[i]];
         std::size_t j = i;
-        for (; j > 0 && e.key[j - 1] > v[i]; --j) e.key[j] = e.key[j - 1];
-        e.key[j] = v[i];
+        for (; j > 0 && e.key[j - 1] > v; --j) e.key[j] = e.key[j - 1];
+        e.key[j] = v;
       }
       entries.push_back(e);
     }
+  }
   // Stable: of a face met twice, neither copy is kept; of one met once, the one there is.
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
   std::vector<Face_ref> faces;
@@ -142,19 +146,26 @@ std::vector<Face_ref> boundary_faces(const Mesh& mesh) {
 
 }  // namespace
 
-std::vector<Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh, const std::vector<Node_index>& cell_leaf) {
+std::vector<Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh, const std::vector<Node_index>& cell_leaf,
+                                                             unsigned threads) {
   const Point_set set(mesh.points);
   const Point_index index(set);
-  std::vector<Node_index> encroached, boundary_leaves;
-  for (const Face_ref& face : boundary_faces(mesh)) {
-    boundary_leaves.push_back(cell_leaf[face.cell]);
-    if (face_sphere_encroached(set, index, face_vertices(mesh, face))) encroached.push_back(cell_leaf[face.cell]);
-  }
+  const std::vector<Face_ref> faces = boundary_faces(mesh);
+  std::vector<Node_index> boundary_leaves;
+  for (const Face_ref& face : faces) boundary_leaves.push_back(cell_leaf[face.cell]);
   std::sort(boundary_leaves.begin(), boundary_leaves.end());
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    if (!std::binary_search(boundary_leaves.begin(), boundary_leaves.end(), cell_leaf[c])) continue;
-    if (cell_sphere_encroached(set, index, mesh.cells[c])) encroached.push_back(cell_leaf[c]);
-  }
+  // The faces and cells are tested independently, on threads; the result is sorted.
+  std::vector<Node_index> encroached = parallel::parallel_concatenation<Node_index>(faces.size(), threads, [&](std::size_t i) {
+    return face_sphere_encroached(set, index, face_vertices(mesh, faces[i])) ? std::vector{cell_leaf[faces[i].cell]}
+                                                                             : std::vector<Node_index>{};
+  });
+  const auto in_cells = parallel::parallel_concatenation<Node_index>(mesh.cells.size(), threads, [&](std::size_t c) {
+    return std::binary_search(boundary_leaves.begin(), boundary_leaves.end(), cell_leaf[c]) &&
+                   cell_sphere_encroached(set, index, mesh.cells[c])
+               ? std::vector{cell_leaf[c]}
+               : std::vector<Node_index>{};
+  });
+  encroached.insert(encroached.end(), in_cells.begin(), in_cells.end());
   std::sort(encroached.begin(), encroached.end());
   encroached.erase(std::unique(encroached.begin(), encroached.end()), encroached.end());
   return encroached;

@@ -19,9 +19,11 @@ namespace metree::tessellate::detail {
 /// sphere holds a mesh point strictly inside, or a cell whose circumsphere does - looked at on the cells
 /// of leaves with a boundary face, where Theorem 8's argument does not reach. cell_leaf[c] is the leaf
 /// of mesh.cells[c]. Exact: boxes of doubles that enclose the spheres only preselect the points; each
-/// decision is one of the kernel's exact predicates (include/metree/kernel/predicates.hpp).
+/// decision is one of the kernel's exact predicates (include/metree/kernel/predicates.hpp). The tests run
+/// on `threads` threads (0: one per core); the result does not depend on their number.
 std::vector<forest::Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh,
-                                                                      const std::vector<forest::Node_index>& cell_leaf);
+                                                                      const std::vector<forest::Node_index>& cell_leaf,
+                                                                      unsigned threads);
 
 /// The forest's leaves with their keys and edge table, as the caller has them for the forest as it is.
 struct Known_leaves {

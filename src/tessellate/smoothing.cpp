@@ -524,7 +524,7 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
       std::vector<Node_index> cell_leaf;
       Tessellation_counts counts;
       Mesh mesh = detail::assemble_leaves(forest, frame, cache, {leaves, keys, edges}, {}, &counts, &cell_leaf, options.threads);
-      for (const auto leaf : detail::leaves_encroached_across_the_boundary(mesh, cell_leaf)) {
+      for (const auto leaf : detail::leaves_encroached_across_the_boundary(mesh, cell_leaf, options.threads)) {
         refinements.emplace_back(leaf, longest_axes(forest.node(leaf), leaf_key(forest, frame, leaf), tree_depth[root[leaf]],
                                                     options.max_depth, stats,
                                                     " has a sphere that holds another leaf's point across the boundary"));

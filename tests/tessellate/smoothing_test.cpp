@@ -7,6 +7,7 @@
 #include "metree/balance.hpp"
 #include "metree/check.hpp"
 #include "metree/tessellate.hpp"
+#include "../../src/tessellate/encroachment.hpp"
 
 using namespace metree::element;
 using namespace metree::forest;
@@ -173,5 +174,38 @@ TEST(Smoothing, ALeafIsRefinedAcrossTheAxisThatSettlesIt) {
   EXPECT_TRUE(check::check_mesh(mesh, volumes).admissible());
 }
 
+// The two rules of leaves_encroached_across_the_boundary apart, on two tetrahedra A = p0 p1 p2 p3 and
+// B = p0 p1 p2 p4 (cells 0 and 1, of leaves 7 and 8) that share the face p0 p1 p2, found by a search
+// with exact rationals. Joined, they are not Delaunay: p4 lies inside A's circumsphere (centre
+// (111/26, 61/14, 565/182), radius^2 686939/33124; p4 at distance^2 662915/33124) and p3 inside B's,
+// but no diametral sphere of their six boundary faces holds a point: only the cell rule finds them.
+// With B moved 100 along x (its own copies of p0, p1, p2), p0 p1 p2 is a boundary face of both, and
+// its diametral sphere (radius^2 1357/68) holds B's p4 (distance^2 4561/340) but not A's p3
+// (10037/340): the face rule finds B alone, and A's circumsphere now holds no point.
+Mesh two_tetrahedra(bool joined) {
+  const std::int64_t shift = joined ? 0 : 100;
+  const auto point = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return Rational_point{Rational(x), Rational(y), Rational(z)};
+  };
+  Mesh mesh;
+  mesh.points = {point(5, 0, 2), point(2, 5, 7), point(7, 8, 3), point(1, 5, 0), point(6 + shift, 3, 7)};
+  mesh.cells = {Cell{Cell_type::tetrahedron, {0, 1, 2, 3}, 0}, Cell{Cell_type::tetrahedron, {0, 1, 2, 4}, 0}};
+  if (!joined) {  // B's own p0, p1, p2
+    mesh.points.insert(mesh.points.end(), {point(105, 0, 2), point(102, 5, 7), point(107, 8, 3)});
+    mesh.cells[1].vertices = {5, 6, 7, 4};
+  }
+  mesh.region_names = {"r"};
+  return mesh;
+}
+
+TEST(Smoothing, TheBoundaryLeavesCellAndFaceSpheresAreTestedBoth) {
+  const std::vector<Node_index> cell_leaf{7, 8};
+  for (const unsigned threads : {1u, 2u}) {
+    EXPECT_EQ(tessellate::detail::leaves_encroached_across_the_boundary(two_tetrahedra(true), cell_leaf, threads),
+              (std::vector<Node_index>{7, 8}));
+    EXPECT_EQ(tessellate::detail::leaves_encroached_across_the_boundary(two_tetrahedra(false), cell_leaf, threads),
+              std::vector<Node_index>{8});
+  }
+}
 }  // namespace
 }  // namespace metree
