@@ -37,6 +37,7 @@
 #include "metree/balance.hpp"
 #include "metree/element/split.hpp"
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/parallel.hpp"
 #include "metree/tessellate.hpp"
 
 namespace metree::tessellate {
@@ -396,15 +397,38 @@ struct Pass_decisions {
   std::vector<std::pair<Node_index, Axis_set>> refinements;
 };
 
+// A leaf to decide with its template and, when the template is splittable, the segments across its
+// faces that other leaves have and it lacks (Leaf_edge_table::missing_edges).
+struct Leaf_to_decide {
+  std::size_t index;  // in the pass's leaves
+  const Leaf_tessellation* tessellation;
+  std::vector<std::array<Leaf_position, 2>> missing;
+};
+
+// The leaves marked in `decide`, their templates looked up on this thread (the cache is not
+// thread-safe), their missing edges found on `threads` threads (the edge table is only read).
+std::vector<Leaf_to_decide> leaves_to_decide(const Forest& forest, const std::vector<Node_index>& leaves,
+                                             const std::vector<Leaf_key>& keys, const std::vector<char>& decide,
+                                             const Leaf_edge_table& edges, Tessellation_cache& cache, unsigned threads) {
+  std::vector<Leaf_to_decide> result;
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    if (decide[i]) result.push_back({i, &cache.get(keys[i]), {}});
+  parallel::parallel_for(result.size(), threads, [&](std::size_t k) {
+    Leaf_to_decide& d = result[k];
+    if (d.tessellation->splittable()) d.missing = edges.missing_edges(forest.node(leaves[d.index]), keys[d.index], *d.tessellation);
+  });
+  return result;
+}
+
 // Rules 1 to 6 for one leaf; true when the leaf asked for anything.
-bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_edge_table& edges, Node_index leaf,
+bool decide_leaf(const Forest& forest, const Lattice_frame& frame, const Leaf_to_decide& to_decide, Node_index leaf,
                  const Leaf_key& key, int tree_depth, const Smoothing_options& options, Tessellation_cache& cache,
                  Smoothing_statistics& stats, Pass_decisions& out) {
   const Forest_node& node = forest.node(leaf);
   ++stats.leaf_decisions;
-  const Leaf_tessellation& t = cache.get(key);
+  const Leaf_tessellation& t = *to_decide.tessellation;
   if (t.splittable()) {  // well-shaped; does every face match its neighbours'?
-    const auto missing = edges.missing_edges(node, key, t);
+    const auto& missing = to_decide.missing;
     if (missing.empty()) return false;
     const auto centres = face_centres_for(missing);
     for (const auto p : centres) out.insertions.insert(*position_point(node.element.box, p));
@@ -512,10 +536,9 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
 
     Pass_decisions pass;
     pass.insertions.insert(edges.crossings().begin(), edges.crossings().end());
-    for (std::size_t i = 0; i < leaves.size(); ++i) {
-      if (!decide[i]) continue;
-      const bool asked =
-          decide_leaf(forest, frame, edges, leaves[i], keys[i], tree_depth[root[leaves[i]]], options, cache, stats, pass);
+    for (const Leaf_to_decide& d : leaves_to_decide(forest, leaves, keys, decide, edges, cache, options.threads)) {
+      const std::size_t i = d.index;
+      const bool asked = decide_leaf(forest, frame, d, leaves[i], keys[i], tree_depth[root[leaves[i]]], options, cache, stats, pass);
       if (options.incremental) changed.decided(leaves[i], keys[i], asked);
     }
     auto& insertions = pass.insertions;
