@@ -61,7 +61,7 @@ Refine_statistics refine_forest(Forest& forest, const Refinement_criteria& crite
       ++statistics.leaf_checks;
       if (request.all().is_empty()) continue;
       const Forest_node node = forest.node(leaf);  // a copy: refine reallocates the nodes
-      const Leaf_view view = criteria.view(node);
+      const Leaf_view view = criteria.view(node, cache);  // the physical coordinates requested() entered
       bool blocked = false;
       const Axis_set axes = split_axes_for(node, view, request.all(), criteria.limits(view), options.isotropic, blocked);
       if (axes.is_empty()) {
