@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "mesh_geometry.hpp"
+#include "parallel.hpp"
 
 namespace metree::check::detail {
 
@@ -62,9 +63,11 @@ bool interiors_overlap(const predicates::Point_set& points, const Projected_face
 
 void check_partly_covered_faces(const Mesh_geometry& geometry, const std::vector<bool>& valid, Conformity_report& report) {
   const predicates::Point_set& points = geometry.points;
-  std::vector<Projected_face> faces;
+  std::vector<Face_ref> unmatched;
   for (const Face_group& group : geometry.faces)
-    if (group.faces.size() == 1 && valid[group.faces[0].cell]) faces.push_back(projected_face(geometry, group.faces[0]));
+    if (group.faces.size() == 1 && valid[group.faces[0].cell]) unmatched.push_back(group.faces[0]);
+  std::vector<Projected_face> faces(unmatched.size());  // each face's plane in rationals, on threads
+  parallel::parallel_for(unmatched.size(), geometry.threads, [&](std::size_t k) { faces[k] = projected_face(geometry, unmatched[k]); });
   const auto less = [&](std::uint32_t a, std::uint32_t b, std::size_t axis) { return points.compare(a, b, axis) == CGAL::SMALLER; };
   std::sort(faces.begin(), faces.end(), [&](const Projected_face& a, const Projected_face& b) {
     return a.plane != b.plane ? a.plane < b.plane : less(a.min_u, b.min_u, (a.dropped_axis + 1) % 3);

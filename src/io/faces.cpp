@@ -1,6 +1,7 @@
 // Boundary and interface faces (docs/io.md): the faces that the MSH writer tags as physical surfaces.
 #include <algorithm>
 #include <array>
+#include <numeric>
 #include <string>
 
 #include "metree/io.hpp"
@@ -21,6 +22,7 @@ struct Face_entry {
 
 std::vector<Face_entry> face_entries(const Mesh& mesh) {
   std::vector<Face_entry> entries;
+  entries.reserve(6 * mesh.cells.size());
   for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
     const Cell& cell = mesh.cells[c];
     if (cell.vertices.size() != vertex_count(cell.type))
@@ -41,12 +43,29 @@ std::vector<Face_entry> face_entries(const Mesh& mesh) {
   return entries;
 }
 
+// The entries grouped by vertex set, each group in order of appearance: bucketed by their smallest
+// vertex (a counting sort, which keeps the order of appearance), then each bucket, a few faces around
+// one vertex, sorted. The groups come in another order than a sort of all entries would give them; the
+// tagged faces are put in order of appearance afterwards.
+std::vector<Face_entry> grouped(const std::vector<Face_entry>& entries) {
+  std::uint32_t buckets = 0;
+  for (const Face_entry& e : entries) buckets = std::max(buckets, e.key[1] + 1);  // key[1]: the smallest vertex
+  std::vector<std::size_t> start(std::size_t{buckets} + 1, 0);
+  for (const Face_entry& e : entries) ++start[e.key[1] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Face_entry> result(entries.size());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (const Face_entry& e : entries) result[next[e.key[1]]++] = e;
+  for (std::size_t b = 0; b < buckets; ++b)
+    std::sort(result.begin() + static_cast<std::ptrdiff_t>(start[b]), result.begin() + static_cast<std::ptrdiff_t>(start[b + 1]),
+              [](const Face_entry& x, const Face_entry& y) { return std::tie(x.key, x.appearance) < std::tie(y.key, y.appearance); });
+  return result;
+}
+
 }  // namespace
 
 std::vector<Tagged_face> tagged_faces(const Mesh& mesh) {
-  std::vector<Face_entry> entries = face_entries(mesh);
-  std::sort(entries.begin(), entries.end(),
-            [](const Face_entry& a, const Face_entry& b) { return std::tie(a.key, a.appearance) < std::tie(b.key, b.appearance); });
+  const std::vector<Face_entry> entries = grouped(face_entries(mesh));
   // Each vertex set once, by the appearance of its first face; a set of more than two faces is tagged
   // nowhere (the mesh does not conform there, which the checkers report).
   std::vector<std::pair<std::size_t, Tagged_face>> found;
