@@ -65,15 +65,17 @@ Balance_statistics balance_reference(forest::Forest& forest);
 /// after the other may split only some children the second time; this variant therefore commutes with
 /// the cube symmetries, balance and balance_reference do not. After the first pass only the children of
 /// the last pass's splits and the leaves holding their new points are decided again, which changes
-/// leaf_checks only. \throws Limit_error as balance.
-Balance_statistics balance_synchronous(forest::Forest& forest);
+/// leaf_checks only. Each pass's decisions are made on `threads` threads (0: one per core); the forest
+/// does not depend on their number. \throws Limit_error as balance.
+Balance_statistics balance_synchronous(forest::Forest& forest, unsigned threads = 1);
 
 /// balance_synchronous when only some leaves can be over-refined: its first pass decides for
 /// `candidates` only. \pre every leaf not among them passes the leaf check (overrefined_edge_axes is
 /// empty), as after a balance followed by changes whose new leaves and whose leaves holding new points
 /// are the candidates (a leaf's verdict depends only on the points on its own boundary). Then the first
 /// pass splits what the full one would, and the forest, passes and splits are balance_synchronous's.
-Balance_statistics balance_synchronous(forest::Forest& forest, std::vector<forest::Node_index> candidates);
+Balance_statistics balance_synchronous(forest::Forest& forest, std::vector<forest::Node_index> candidates,
+                                       unsigned threads = 1);
 
 /// balance_synchronous as stated: every pass decides for all leaves, by overrefined_edge_axes_reference.
 /// The same forest, passes and splits as balance_synchronous. \throws Limit_error as balance.

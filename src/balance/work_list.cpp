@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "metree/balance.hpp"
+#include "metree/kernel/parallel.hpp"
 
 namespace metree::balance {
 using element::Axis_set;
@@ -197,9 +198,11 @@ Balance_statistics balance(Forest& forest) { return Work_list(forest).run(); }
 // Each pass decides on the leaves that can have changed their minds since the previous pass (all of
 // them in the first), then splits the decided leaves in depth-first order, the order in which the
 // reference's traversal meets them, so that nodes and points get the reference's numbers.
-Balance_statistics balance_synchronous(Forest& forest) { return balance_synchronous(forest, forest.leaves()); }
+Balance_statistics balance_synchronous(Forest& forest, unsigned threads) {
+  return balance_synchronous(forest, forest.leaves(), threads);
+}
 
-Balance_statistics balance_synchronous(Forest& forest, std::vector<Node_index> candidates) {
+Balance_statistics balance_synchronous(Forest& forest, std::vector<Node_index> candidates, unsigned threads) {
   Balance_statistics statistics;
   std::vector<std::pair<Node_index, Axis_set>> decisions;
   struct Split {
@@ -211,11 +214,11 @@ Balance_statistics balance_synchronous(Forest& forest, std::vector<Node_index> c
   Node_flags queued;
   for (;;) {
     ++statistics.passes;
+    std::vector<Axis_set> verdicts(candidates.size());  // the checks only read the forest
+    parallel::parallel_for(candidates.size(), threads, [&](std::size_t i) { verdicts[i] = overrefined_edge_axes(forest, candidates[i]); });
     decisions.clear();
-    for (const Node_index leaf : candidates) {
-      const Axis_set axes = overrefined_edge_axes(forest, leaf);
-      if (!axes.is_empty()) decisions.emplace_back(leaf, axes);
-    }
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (!verdicts[i].is_empty()) decisions.emplace_back(candidates[i], verdicts[i]);
     statistics.leaf_checks += candidates.size();
     if (decisions.empty()) return statistics;
     std::sort(decisions.begin(), decisions.end(),

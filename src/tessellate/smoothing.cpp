@@ -521,8 +521,10 @@ Smoothing_statistics make_leaves_splittable(Forest& forest, const Lattice_frame&
                         " passes (raise it with --max-smoothing-loops)");
     ++stats.loops;
     stats.balance_splits += options.incremental && stats.loops > 1
-                                ? balance_synchronous(forest, leaves_changed_since(forest, balanced_nodes, balanced_points)).splits
-                                : balance_synchronous(forest).splits;
+                                ? balance_synchronous(forest, leaves_changed_since(forest, balanced_nodes, balanced_points),
+                                                      options.threads)
+                                      .splits
+                                : balance_synchronous(forest, options.threads).splits;
     balanced_nodes = forest.node_count();
     balanced_points = forest.point_count();
     const auto root = roots_of_nodes(forest);

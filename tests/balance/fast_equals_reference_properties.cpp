@@ -67,14 +67,16 @@ RC_GTEST_PROP(FastEqualsReference, LeafCheckEqualsReferenceOnAnyElement, ()) {
 
 // BAL-9: the synchronous work list gives the identical forest (nodes, points and their numbers), passes
 // and splits as the full synchronous passes, with no more leaf checks, also when the forest carries
-// points that are no corners (the pipeline balances again after each of Algorithm 3's insertions).
+// points that are no corners (the pipeline balances again after each of Algorithm 3's insertions), on
+// one thread or several.
 RC_GTEST_PROP(FastEqualsReference, SynchronousWorkListEqualsReference, ()) {
   Forest fast((*forest_case()).roots);
   apply_steps(fast, *random_steps());
   add_quarter_points(fast, *uniform_in_range(0, 8));
   Forest reference = fast;
+  const unsigned threads = *rc::gen::inRange(1u, 4u);
   for (int round = 0; round < 2; ++round) {
-    const auto f = balance_synchronous(fast);
+    const auto f = balance_synchronous(fast, threads);
     const auto r = balance_synchronous_reference(reference);
     if (round == 0) RC_CLASSIFY(f.passes > 2, "more than two passes");
     RC_ASSERT(fast.nodes() == reference.nodes());
