@@ -2,7 +2,10 @@
 // the vertices of a face.
 #include "metree/kernel/mesh.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <numeric>
+#include <tuple>
 
 #include "metree/kernel/errors.hpp"
 
@@ -50,6 +53,42 @@ std::vector<std::uint32_t> face_vertices(const Mesh& mesh, Face_ref face) {
   std::vector<std::uint32_t> vertices;
   for (std::size_t i = 0; i < local.size; ++i) vertices.push_back(cell.vertices[local.vertices[i]]);
   return vertices;
+}
+
+std::vector<Keyed_face> faces_by_vertex_set(const Mesh& mesh) {
+  std::vector<Keyed_face> faces;
+  faces.reserve(6 * mesh.cells.size());
+  std::uint32_t buckets = 0;
+  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
+    const Cell& cell = mesh.cells[c];
+    if (cell.vertices.size() != vertex_count(cell.type))
+      throw Input_error("cell " + std::to_string(c) + " has the wrong number of vertices for its type");
+    const auto local = cell_faces(cell.type);
+    for (std::uint8_t f = 0; f < local.size(); ++f) {
+      Keyed_face face{{local[f].size, 0, 0, 0, 0}, {c, f}};
+      for (std::size_t i = 0; i < local[f].size; ++i) {  // insertion sort into key[1 .. size]
+        const std::uint32_t v = cell.vertices[local[f].vertices[i]];
+        std::size_t j = i + 1;
+        for (; j > 1 && face.key[j - 1] > v; --j) face.key[j] = face.key[j - 1];
+        face.key[j] = v;
+      }
+      buckets = std::max(buckets, face.key[1] + 1);
+      faces.push_back(face);
+    }
+  }
+  // Counting sort by the smallest vertex (key[1]), which keeps the order of the cells in each bucket.
+  std::vector<std::size_t> start(std::size_t{buckets} + 1, 0);
+  for (const Keyed_face& f : faces) ++start[f.key[1] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Keyed_face> grouped(faces.size());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (const Keyed_face& f : faces) grouped[next[f.key[1]]++] = f;
+  const auto before = [](const Keyed_face& x, const Keyed_face& y) {
+    return std::tie(x.key, x.face.cell, x.face.local_face) < std::tie(y.key, y.face.cell, y.face.local_face);
+  };
+  for (std::size_t b = 0; b < buckets; ++b)
+    std::sort(grouped.begin() + static_cast<std::ptrdiff_t>(start[b]), grouped.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), before);
+  return grouped;
 }
 
 }  // namespace metree

@@ -111,29 +111,9 @@ bool cell_sphere_encroached(const Point_set& set, const Point_index& index, cons
   return false;
 }
 
-// The faces of exactly one cell, in the order of their sorted vertex sets.
+// The faces of exactly one cell.
 std::vector<Face_ref> boundary_faces(const Mesh& mesh) {
-  struct Entry {
-    std::array<std::uint32_t, 4> key;  // sorted vertices, a triangle's padded with the largest value
-    Face_ref face;
-  };
-  std::vector<Entry> entries;
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const Cell& cell = mesh.cells[c];
-    const auto& faces = cell_faces(cell.type);
-    for (std::uint8_t f = 0; f < faces.size(); ++f) {
-      Entry e{{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX}, Face_ref{c, f}};
-      for (std::size_t i = 0; i < faces[f].size; ++i) {  // insertion sort (gcc 12 warns falsely on std::sort here)
-        const std::uint32_t v = cell.vertices[faces[f].vertices[i]];
-        std::size_t j = i;
-        for (; j > 0 && e.key[j - 1] > v; --j) e.key[j] = e.key[j - 1];
-        e.key[j] = v;
-      }
-      entries.push_back(e);
-    }
-  }
-  // Stable: of a face met twice, neither copy is kept; of one met once, the one there is.
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
+  const std::vector<Keyed_face> entries = faces_by_vertex_set(mesh);
   std::vector<Face_ref> faces;
   for (std::size_t i = 0; i < entries.size();) {
     std::size_t j = i;

@@ -128,6 +128,19 @@ struct Face_ref {
   friend bool operator==(const Face_ref&, const Face_ref&) = default;
 };
 
+/// A face with its vertex set as a key: the vertex count, then the vertices in increasing order (the
+/// unused slot 0). Faces with the same vertex set have the same key.
+struct Keyed_face {
+  std::array<std::uint32_t, 5> key;
+  Face_ref face;
+};
+
+/// Every face of every cell, grouped by vertex set: the faces of a group are consecutive and in the
+/// order of their cells and local faces; the groups are ordered by their smallest vertex, then by key.
+/// Linear: a counting sort by the smallest vertex, then a sort of the few faces around each vertex.
+/// \throws Input_error for a cell with a wrong vertex count for its type.
+std::vector<Keyed_face> faces_by_vertex_set(const Mesh& mesh);
+
 /// A face of exactly one cell is on the boundary; one of two cells of different regions (or declared
 /// as an interface, Surface_face) is on an interface.
 enum class Face_kind { boundary, interface };
