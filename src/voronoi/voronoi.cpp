@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <limits>
 #include <numeric>
 #include <utility>
 #include <array>
@@ -20,7 +19,6 @@
 #include "cell_lattice.hpp"
 #include "key_index.hpp"
 #include "lattice_points.hpp"
-#include "metree/kernel/errors.hpp"
 #include "metree/kernel/parallel.hpp"
 #include "metree/voronoi/reference.hpp"
 
@@ -246,28 +244,26 @@ Unsigned128 squared_length(const Lattice_points& points, std::uint32_t i, std::u
 /// The edges at each box (boxes by Volume_index position) as positions in `sums`: box b's are
 /// edges[first[b]] up to edges[first[b + 1]]. Degenerate edges (sum 0) add nothing and are left out.
 struct Edges_by_box {
-  std::vector<std::uint32_t> first;
-  std::vector<std::uint32_t> edges;
+  std::vector<std::size_t> first;
+  std::vector<std::size_t> edges;
 };
 
 Edges_by_box edges_by_box(const Edge_index& edges, const Volume_index& boxes, const std::vector<Rational>& sums) {
-  if (sums.size() > std::numeric_limits<std::uint32_t>::max() / 2)
-    throw Limit_error("voronoi: more than 2^31 edges");
   Edges_by_box result;
+  std::vector<std::array<std::size_t, 2>> ends(sums.size());
   result.first.assign(boxes.keys().size() + 1, 0);
-  const auto for_each_end = [&](const auto& f) {
-    for (std::size_t k = 0; k < sums.size(); ++k) {
-      if (sums[k] == 0) continue;
-      const auto& [i, j, region] = edges.keys()[k];
-      f(k, boxes.position({i, region}));
-      f(k, boxes.position({j, region}));
-    }
-  };
-  for_each_end([&](std::size_t, std::size_t b) { ++result.first[b + 1]; });
+  for (std::size_t k = 0; k < sums.size(); ++k) {
+    if (sums[k] == 0) continue;
+    const auto& [i, j, region] = edges.keys()[k];
+    ends[k] = {boxes.position({i, region}), boxes.position({j, region})};
+    for (const std::size_t b : ends[k]) ++result.first[b + 1];
+  }
   std::partial_sum(result.first.begin(), result.first.end(), result.first.begin());
   result.edges.resize(result.first.back());
-  std::vector<std::uint32_t> next(result.first.begin(), result.first.end() - 1);
-  for_each_end([&](std::size_t k, std::size_t b) { result.edges[next[b]++] = static_cast<std::uint32_t>(k); });
+  std::vector<std::size_t> next(result.first.begin(), result.first.end() - 1);
+  for (std::size_t k = 0; k < sums.size(); ++k)
+    if (sums[k] != 0)
+      for (const std::size_t b : ends[k]) result.edges[next[b]++] = k;
   return result;
 }
 
@@ -275,36 +271,37 @@ Edges_by_box edges_by_box(const Edge_index& edges, const Volume_index& boxes, co
 /// and the boxes' volumes are computed on threads, each box summing the pyramids of its own edges.
 Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges, const std::vector<Rational>& sums,
                   unsigned threads) {
+  std::vector<Rational> couplings(sums.size());
+  parallel::parallel_for(sums.size(), threads, [&](std::size_t k) {
+    if (sums[k] != 0) couplings[k] = sums[k] / points.denominator;
+  });
   Box_data data;
-  std::vector<std::size_t> edge_of;  // per coupling, its position in `sums`
+  data.couplings.reserve(sums.size());
   for (std::size_t k = 0; k < sums.size(); ++k) {
     const auto& [i, j, region] = edges.keys()[k];
-    if (sums[k] == 0) {
-      data.degenerate_edges.push_back({i, j, region});
-    } else {
-      data.couplings.push_back({i, j, region, Rational{}});
-      edge_of.push_back(k);
-    }
+    if (sums[k] == 0) data.degenerate_edges.push_back({i, j, region});
+    else data.couplings.push_back({i, j, region, std::move(couplings[k])});
   }
-  parallel::parallel_for(edge_of.size(), threads, [&](std::size_t m) { data.couplings[m].coupling = sums[edge_of[m]] / points.denominator; });
   // The pyramids over an edge's face with apexes p_i and p_j, each of height |e| / 2 (lambda |e|^2 / 6).
   const Volume_index boxes = volume_index(mesh);
   const Edges_by_box at_box = edges_by_box(edges, boxes, sums);
   const mpz_class scale = 6 * points.denominator * points.denominator * points.denominator;
-  data.volumes.reserve(boxes.keys().size());
-  for (const auto& key : boxes.keys()) data.volumes.push_back({key[0], key[1], Rational{}});
-  parallel::parallel_for(data.volumes.size(), threads, [&](std::size_t b) {
+  std::vector<Rational> volumes(boxes.keys().size());
+  parallel::parallel_for(volumes.size(), threads, [&](std::size_t b) {
     Fraction_sum volume;
     mpz_class numerator;
-    for (std::uint32_t e = at_box.first[b]; e < at_box.first[b + 1]; ++e) {
+    for (std::size_t e = at_box.first[b]; e < at_box.first[b + 1]; ++e) {
       const std::size_t k = at_box.edges[e];
       const auto& [i, j, region] = edges.keys()[k];
       assign(numerator.get_mpz_t(), squared_length(points, i, j));
       numerator *= sums[k].get_num();
       volume.add(numerator, sums[k].get_den());
     }
-    data.volumes[b].volume = volume.value() / scale;
+    volumes[b] = volume.value() / scale;
   });
+  data.volumes.reserve(volumes.size());
+  for (std::size_t k = 0; k < volumes.size(); ++k)
+    data.volumes.push_back({boxes.keys()[k][0], boxes.keys()[k][1], std::move(volumes[k])});
   return data;
 }
 
