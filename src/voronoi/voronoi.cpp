@@ -212,8 +212,7 @@ std::optional<std::vector<Fraction_sum>> lattice_couplings(const Mesh& mesh, std
 }
 
 /// lattice_couplings of all cells on `threads` threads: each sums a contiguous range of cells into its
-/// own vector, and the vectors are added, edge by edge on threads. The sums are exact, so they do not
-/// depend on the split.
+/// own vector, and the vectors are added. The sums are exact, so they do not depend on the split.
 std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges,
                                                        unsigned threads) {
   const std::size_t parts = parallel::thread_count(threads), n = mesh.cells.size();
@@ -222,12 +221,12 @@ std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const L
   });
   for (const auto& part : partial)
     if (!part) return std::nullopt;
-  std::vector<Rational> sums(edges.keys().size());
-  parallel::parallel_for(sums.size(), threads, [&](std::size_t e) {
-    Fraction_sum& sum = (*partial.front())[e];
-    for (std::size_t k = 1; k < partial.size(); ++k) sum.add((*partial[k])[e]);
-    sums[e] = sum.value();
-  });
+  std::vector<Fraction_sum>& first = *partial.front();
+  for (std::size_t k = 1; k < partial.size(); ++k)
+    for (std::size_t e = 0; e < first.size(); ++e) first[e].add((*partial[k])[e]);
+  std::vector<Rational> sums;
+  sums.reserve(first.size());
+  for (const Fraction_sum& sum : first) sums.push_back(sum.value());
   return sums;
 }
 
@@ -241,67 +240,31 @@ Unsigned128 squared_length(const Lattice_points& points, std::uint32_t i, std::u
   return sum;
 }
 
-/// The edges at each box (boxes by Volume_index position) as positions in `sums`: box b's are
-/// edges[first[b]] up to edges[first[b + 1]]. Degenerate edges (sum 0) add nothing and are left out.
-struct Edges_by_box {
-  std::vector<std::size_t> first;
-  std::vector<std::size_t> edges;
-};
-
-Edges_by_box edges_by_box(const Edge_index& edges, const Volume_index& boxes, const std::vector<Rational>& sums) {
-  Edges_by_box result;
-  std::vector<std::array<std::size_t, 2>> ends(sums.size());
-  result.first.assign(boxes.keys().size() + 1, 0);
-  for (std::size_t k = 0; k < sums.size(); ++k) {
-    if (sums[k] == 0) continue;
-    const auto& [i, j, region] = edges.keys()[k];
-    ends[k] = {boxes.position({i, region}), boxes.position({j, region})};
-    for (const std::size_t b : ends[k]) ++result.first[b + 1];
-  }
-  std::partial_sum(result.first.begin(), result.first.end(), result.first.begin());
-  result.edges.resize(result.first.back());
-  std::vector<std::size_t> next(result.first.begin(), result.first.end() - 1);
-  for (std::size_t k = 0; k < sums.size(); ++k)
-    if (sums[k] != 0)
-      for (const std::size_t b : ends[k]) result.edges[next[b]++] = k;
-  return result;
-}
-
-/// The Box_data of couplings given in lattice units: each divided by the denominator once. The couplings
-/// and the boxes' volumes are computed on threads, each box summing the pyramids of its own edges.
-Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges, const std::vector<Rational>& sums,
-                  unsigned threads) {
-  std::vector<Rational> couplings(sums.size());
-  parallel::parallel_for(sums.size(), threads, [&](std::size_t k) {
-    if (sums[k] != 0) couplings[k] = sums[k] / points.denominator;
-  });
+/// The Box_data of couplings given in lattice units: each divided by the denominator once.
+Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges, const std::vector<Rational>& sums) {
   Box_data data;
   data.couplings.reserve(sums.size());
+  const Volume_index boxes = volume_index(mesh);
+  std::vector<Rational> volumes(boxes.keys().size());  // times 6 denominator^3
+  Rational pyramid;
   for (std::size_t k = 0; k < sums.size(); ++k) {
     const auto& [i, j, region] = edges.keys()[k];
-    if (sums[k] == 0) data.degenerate_edges.push_back({i, j, region});
-    else data.couplings.push_back({i, j, region, std::move(couplings[k])});
-  }
-  // The pyramids over an edge's face with apexes p_i and p_j, each of height |e| / 2 (lambda |e|^2 / 6).
-  const Volume_index boxes = volume_index(mesh);
-  const Edges_by_box at_box = edges_by_box(edges, boxes, sums);
-  const mpz_class scale = 6 * points.denominator * points.denominator * points.denominator;
-  std::vector<Rational> volumes(boxes.keys().size());
-  parallel::parallel_for(volumes.size(), threads, [&](std::size_t b) {
-    Fraction_sum volume;
-    mpz_class numerator;
-    for (std::size_t e = at_box.first[b]; e < at_box.first[b + 1]; ++e) {
-      const std::size_t k = at_box.edges[e];
-      const auto& [i, j, region] = edges.keys()[k];
-      assign(numerator.get_mpz_t(), squared_length(points, i, j));
-      numerator *= sums[k].get_num();
-      volume.add(numerator, sums[k].get_den());
+    if (sums[k] == 0) {
+      data.degenerate_edges.push_back({i, j, region});
+      continue;
     }
-    volumes[b] = volume.value() / scale;
-  });
+    data.couplings.push_back({i, j, region, sums[k] / points.denominator});
+    // The pyramids over the face with apexes p_i and p_j, each of height |e| / 2 (lambda |e|^2 / 6).
+    assign(pyramid.get_num_mpz_t(), squared_length(points, i, j));
+    mpz_set_ui(pyramid.get_den_mpz_t(), 1);
+    pyramid *= sums[k];
+    volumes[boxes.position({i, region})] += pyramid;
+    volumes[boxes.position({j, region})] += pyramid;
+  }
+  const mpz_class scale = 6 * points.denominator * points.denominator * points.denominator;
   data.volumes.reserve(volumes.size());
   for (std::size_t k = 0; k < volumes.size(); ++k)
-    data.volumes.push_back({boxes.keys()[k][0], boxes.keys()[k][1], std::move(volumes[k])});
+    data.volumes.push_back({boxes.keys()[k][0], boxes.keys()[k][1], volumes[k] / scale});
   return data;
 }
 
@@ -309,7 +272,7 @@ std::optional<Box_data> lattice_box_data(const Mesh& mesh, const Lattice_points&
   const Edge_index edges = edge_index(mesh);
   const auto sums = lattice_couplings(mesh, points, edges, threads);
   if (!sums) return std::nullopt;
-  return box_data(mesh, points, edges, *sums, threads);
+  return box_data(mesh, points, edges, *sums);
 }
 
 }  // namespace
