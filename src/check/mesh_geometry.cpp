@@ -135,7 +135,7 @@ Mesh_geometry::Mesh_geometry(const Mesh& mesh_, unsigned threads_) : Mesh_geomet
 Mesh_geometry::Mesh_geometry(const Mesh& mesh_, unsigned threads_, std::future<std::vector<Face_group>> grouping)
     : mesh(mesh_),
       threads(threads_),
-      points(mesh_.points),
+      points(mesh_.points, threads_),
       cells(cell_shapes(mesh_, points, threads_)),
       point_tree(point_boxes(points)),
       faces(grouping.get()) {}

@@ -3,6 +3,7 @@
 // 256- or 512-bit integers on the lattice of the common denominator, or GMP rationals.
 #include "metree/kernel/predicates.hpp"
 #include "metree/kernel/integer_vectors.hpp"
+#include "metree/kernel/parallel.hpp"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -184,13 +185,11 @@ mpz_class to_mpz(Lattice_int x) {
 
 }  // namespace
 
-Point_set::Point_set(std::span<const Rational_point> points) : points_(points) {
-  enclosures_.reserve(points.size());
-  for (const Rational_point& p : points) {
-    Box box;
-    for (std::size_t i = 0; i < 3; ++i) std::tie(box.lo[i], box.hi[i]) = CGAL::to_interval(p[i]);
-    enclosures_.push_back(box);
-  }
+Point_set::Point_set(std::span<const Rational_point> points, unsigned threads) : points_(points) {
+  enclosures_.resize(points.size());
+  parallel::parallel_for(points.size(), threads, [&](std::size_t k) {
+    for (std::size_t i = 0; i < 3; ++i) std::tie(enclosures_[k].lo[i], enclosures_[k].hi[i]) = CGAL::to_interval(points[k][i]);
+  });
   const auto denominator = integer_vectors::common_denominator(points, 2 * lattice_512_bits);
   if (!denominator) {
     bits_ = -1;

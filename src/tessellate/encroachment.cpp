@@ -128,7 +128,7 @@ std::vector<Face_ref> boundary_faces(const Mesh& mesh) {
 
 std::vector<Node_index> leaves_encroached_across_the_boundary(const Mesh& mesh, const std::vector<Node_index>& cell_leaf,
                                                              unsigned threads) {
-  const Point_set set(mesh.points);
+  const Point_set set(mesh.points, threads);
   const Point_index index(set);
   const std::vector<Face_ref> faces = boundary_faces(mesh);
   std::vector<Node_index> boundary_leaves;

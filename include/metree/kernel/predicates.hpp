@@ -45,7 +45,8 @@ class Point_set {
   static constexpr int lattice_512_bits = 82;
 
   /// Keeps a view of `points`: they must outlive the set and not change.
-  explicit Point_set(std::span<const Rational_point> points);
+  /// The enclosures of the points are computed on `threads` threads (0: one per core).
+  explicit Point_set(std::span<const Rational_point> points, unsigned threads = 1);
 
   std::size_t size() const { return enclosures_.size(); }
   Exact_path exact_path() const { return path_; }
