@@ -200,6 +200,10 @@ class Leaf_edge_table {
     Lattice_point midpoint;
     std::array<Lattice_coordinate, 3> direction;
     friend auto operator<=>(const Open_midpoint&, const Open_midpoint&) = default;
+    friend bool operator==(const Open_midpoint& a, const Open_midpoint& b) {  // no memcmp (see Lattice_point)
+      return a.midpoint == b.midpoint && a.direction[0] == b.direction[0] && a.direction[1] == b.direction[1] &&
+             a.direction[2] == b.direction[2];
+    }
   };
 
  private:

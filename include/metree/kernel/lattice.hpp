@@ -24,6 +24,11 @@ struct Lattice_point {
   Lattice_coordinate operator[](int axis) const { return c[static_cast<std::size_t>(axis)]; }
   Lattice_coordinate& operator[](int axis) { return c[static_cast<std::size_t>(axis)]; }
   friend auto operator<=>(const Lattice_point&, const Lattice_point&) = default;
+  // Coordinate by coordinate: the defaulted equality compares the arrays with a call to memcmp (gcc 12),
+  // 3 % of a run of `metree mesh` in hash tables and sorted tables of points.
+  friend bool operator==(const Lattice_point& a, const Lattice_point& b) {
+    return a.c[0] == b.c[0] && a.c[1] == b.c[1] && a.c[2] == b.c[2];
+  }
 };
 
 std::string to_string(const Lattice_point& p);
