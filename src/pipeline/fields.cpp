@@ -26,13 +26,24 @@ std::vector<double> net_doping_at_points(const Mesh& mesh, const forest::Doping_
   return values;
 }
 
-/// Each point's whole Voronoi box: the sum over its regions, exactly, then the nearest double.
+/// Each point's whole Voronoi box: the sum over its regions, exactly, then the nearest double. The
+/// volumes come sorted by point, and most points lie in one region: their part is the whole box.
 std::vector<double> box_volume_at_points(const Mesh& mesh, const Box_data& data) {
-  std::vector<Rational> sums(mesh.points.size(), Rational(0));
-  for (const Box_volume& v : data.volumes) sums.at(v.point) += v.volume;
-  std::vector<double> values;
-  values.reserve(sums.size());
-  for (const Rational& v : sums) values.push_back(v.get_d());
+  std::vector<double> values(mesh.points.size(), 0.0);
+  const std::vector<Box_volume>& volumes = data.volumes;
+  for (std::size_t k = 0; k < volumes.size();) {
+    const std::uint32_t point = volumes[k].point;
+    std::size_t end = k + 1;
+    while (end < volumes.size() && volumes[end].point == point) ++end;
+    if (end == k + 1) {
+      values.at(point) = volumes[k].volume.get_d();
+    } else {
+      Rational sum = 0;
+      for (; k < end; ++k) sum += volumes[k].volume;
+      values.at(point) = sum.get_d();
+    }
+    k = end;
+  }
   return values;
 }
 

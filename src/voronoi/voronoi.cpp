@@ -14,12 +14,14 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "cell_lattice.hpp"
 #include "key_index.hpp"
 #include "lattice_points.hpp"
 #include "metree/kernel/parallel.hpp"
+#include "metree/voronoi/fraction_sum.hpp"
 #include "metree/voronoi/reference.hpp"
 
 namespace metree::voronoi {
@@ -91,16 +93,6 @@ void assign(mpz_t out, const Int& x) {
   if (x < 0) mpz_neg(out, out);
 }
 
-void assign(mpz_t out, Unsigned128 x) {
-  const std::array<std::uint64_t, 2> limbs{static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(x >> 64)};
-  mpz_import(out, 2, -1, sizeof(std::uint64_t), 0, 0, limbs.data());
-}
-
-void assign(mpz_t out, Int128 x) {
-  assign(out, static_cast<Unsigned128>(x < 0 ? -x : x));
-  if (x < 0) mpz_neg(out, out);
-}
-
 /// A cell's vertices relative to its first, divided by the greatest common divisor of all their
 /// coordinates (`scale`): the pieces scale with the cell (a piece is a length), and on these small
 /// integers most cells fit the narrowest integer types.
@@ -129,48 +121,6 @@ Scaled_cell scaled_cell(const Cell& cell, const Lattice_points& points) {
   return result;
 }
 
-/// A sum of fractions kept unreduced, brought to lowest terms when it is read: reducing every piece and
-/// every partial sum took two gcds each, about a tenth of the stage (docs/performance.md). Pieces with
-/// the denominator of the sum so far (cells of one shape give few denominators) add their numerators
-/// only; a denominator grown past `reduce_bits` (an edge of many cells of different shapes) is reduced
-/// on the way, so that the products stay small.
-class Fraction_sum {
- public:
-  /// \pre denominator > 0
-  void add(const mpz_class& numerator, const mpz_class& denominator) {
-    if (sgn(denominator_) == 0) {
-      numerator_ = numerator, denominator_ = denominator;
-    } else if (denominator_ == denominator) {
-      numerator_ += numerator;
-    } else {
-      numerator_ *= denominator;
-      numerator_ += numerator * denominator_;
-      denominator_ *= denominator;
-      if (mpz_sizeinbase(denominator_.get_mpz_t(), 2) > reduce_bits) reduce();
-    }
-  }
-  void add(const Fraction_sum& other) {
-    if (sgn(other.denominator_) != 0) add(other.numerator_, other.denominator_);
-  }
-  Rational value() const {
-    if (sgn(denominator_) == 0) return 0;
-    Rational r(numerator_, denominator_);
-    r.canonicalize();
-    return r;
-  }
-
- private:
-  static constexpr std::size_t reduce_bits = 512;
-  void reduce() {
-    mpz_class g;
-    mpz_gcd(g.get_mpz_t(), numerator_.get_mpz_t(), denominator_.get_mpz_t());
-    mpz_divexact(numerator_.get_mpz_t(), numerator_.get_mpz_t(), g.get_mpz_t());
-    mpz_divexact(denominator_.get_mpz_t(), denominator_.get_mpz_t(), g.get_mpz_t());
-  }
-
-  mpz_class numerator_, denominator_;  // denominator 0: nothing added
-};
-
 /// Adds the cell's pieces to `sums` (lattice units); false when the cell or a face has no circumcentre.
 template <class Narrow, class Wide>
 bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_index& edges, std::vector<Fraction_sum>& sums) {
@@ -185,10 +135,17 @@ bool add_cell_pieces(const Cell& cell, const Scaled_cell& scaled, const Edge_ind
       const auto fraction = lattice->face_piece(a, b, q, off_face);
       if (!fraction) return false;
       if (fraction->numerator == 0) continue;
-      assign(numerator.get_mpz_t(), fraction->numerator);
-      mpz_mul_si(numerator.get_mpz_t(), numerator.get_mpz_t(), scaled.scale);
-      assign(denominator.get_mpz_t(), fraction->denominator);
-      sums[edges.position(edge_key(cell, a, b))].add(numerator, denominator);
+      Fraction_sum& sum = sums[edges.position(edge_key(cell, a, b))];
+      if constexpr (std::is_same_v<Wide, Int128>) {
+        Fraction_sum piece;
+        piece.add(fraction->numerator, fraction->denominator);
+        sum.add_multiple(piece, static_cast<Unsigned128>(scaled.scale));  // scale > 0
+      } else {
+        assign(numerator.get_mpz_t(), fraction->numerator);
+        mpz_mul_si(numerator.get_mpz_t(), numerator.get_mpz_t(), scaled.scale);
+        assign(denominator.get_mpz_t(), fraction->denominator);
+        sum.add(numerator, denominator);
+      }
     }
   }
   return true;
@@ -213,8 +170,8 @@ std::optional<std::vector<Fraction_sum>> lattice_couplings(const Mesh& mesh, std
 
 /// lattice_couplings of all cells on `threads` threads: each sums a contiguous range of cells into its
 /// own vector, and the vectors are added. The sums are exact, so they do not depend on the split.
-std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges,
-                                                       unsigned threads) {
+std::optional<std::vector<Fraction_sum>> lattice_couplings(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges,
+                                                           unsigned threads) {
   const std::size_t parts = parallel::thread_count(threads), n = mesh.cells.size();
   auto partial = parallel::parallel_chunks<std::optional<std::vector<Fraction_sum>>>(parts, threads, [&](std::size_t begin, std::size_t end) {
     return lattice_couplings(mesh, n * begin / parts, n * end / parts, points, edges);
@@ -224,10 +181,7 @@ std::optional<std::vector<Rational>> lattice_couplings(const Mesh& mesh, const L
   std::vector<Fraction_sum>& first = *partial.front();
   for (std::size_t k = 1; k < partial.size(); ++k)
     for (std::size_t e = 0; e < first.size(); ++e) first[e].add((*partial[k])[e]);
-  std::vector<Rational> sums;
-  sums.reserve(first.size());
-  for (const Fraction_sum& sum : first) sums.push_back(sum.value());
-  return sums;
+  return std::move(first);
 }
 
 /// |p_j - p_i|^2 in lattice units. \pre |coordinates| < 2^62
@@ -241,36 +195,34 @@ Unsigned128 squared_length(const Lattice_points& points, std::uint32_t i, std::u
 }
 
 /// The Box_data of couplings given in lattice units: each divided by the denominator once.
-Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges, const std::vector<Rational>& sums) {
+Box_data box_data(const Mesh& mesh, const Lattice_points& points, const Edge_index& edges, std::vector<Fraction_sum>& sums) {
   Box_data data;
   data.couplings.reserve(sums.size());
   const Volume_index boxes = volume_index(mesh);
-  std::vector<Rational> volumes(boxes.keys().size());  // times 6 denominator^3
-  Rational pyramid;
+  std::vector<Fraction_sum> volumes(boxes.keys().size());  // times 6 denominator^3
   for (std::size_t k = 0; k < sums.size(); ++k) {
     const auto& [i, j, region] = edges.keys()[k];
-    if (sums[k] == 0) {
+    if (sums[k].is_zero()) {
       data.degenerate_edges.push_back({i, j, region});
       continue;
     }
-    data.couplings.push_back({i, j, region, sums[k] / points.denominator});
+    sums[k].reduce();
+    data.couplings.push_back({i, j, region, sums[k].quotient(points.denominator)});
     // The pyramids over the face with apexes p_i and p_j, each of height |e| / 2 (lambda |e|^2 / 6).
-    assign(pyramid.get_num_mpz_t(), squared_length(points, i, j));
-    mpz_set_ui(pyramid.get_den_mpz_t(), 1);
-    pyramid *= sums[k];
-    volumes[boxes.position({i, region})] += pyramid;
-    volumes[boxes.position({j, region})] += pyramid;
+    const Unsigned128 length2 = squared_length(points, i, j);
+    volumes[boxes.position({i, region})].add_multiple(sums[k], length2);
+    volumes[boxes.position({j, region})].add_multiple(sums[k], length2);
   }
   const mpz_class scale = 6 * points.denominator * points.denominator * points.denominator;
   data.volumes.reserve(volumes.size());
   for (std::size_t k = 0; k < volumes.size(); ++k)
-    data.volumes.push_back({boxes.keys()[k][0], boxes.keys()[k][1], volumes[k] / scale});
+    data.volumes.push_back({boxes.keys()[k][0], boxes.keys()[k][1], volumes[k].quotient(scale)});
   return data;
 }
 
 std::optional<Box_data> lattice_box_data(const Mesh& mesh, const Lattice_points& points, unsigned threads) {
   const Edge_index edges = edge_index(mesh);
-  const auto sums = lattice_couplings(mesh, points, edges, threads);
+  auto sums = lattice_couplings(mesh, points, edges, threads);
   if (!sums) return std::nullopt;
   return box_data(mesh, points, edges, *sums);
 }
