@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 
 #include "metree/kernel/errors.hpp"
 
@@ -95,19 +96,32 @@ std::vector<Face_group> group_faces(const Mesh& mesh) {
     std::array<std::uint32_t, 4> key;  // sorted vertices, padded with the largest index
     Face_ref face;
   };
-  std::vector<Entry> entries;
-  entries.reserve(mesh.cells.size() * 4);
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const auto faces = cell_faces(mesh.cells[c].type);
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      std::array<std::uint32_t, 4> vertices{};
-      for (std::size_t i = 0; i < faces[f].size; ++i) vertices[i] = mesh.cells[c].vertices[faces[f].vertices[i]];
-      entries.push_back(Entry{face_key(std::span(vertices.data(), faces[f].size)), Face_ref{c, static_cast<std::uint8_t>(f)}});
+  const auto each_face = [&mesh](auto&& visit) {
+    for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
+      const auto faces = cell_faces(mesh.cells[c].type);
+      for (std::size_t f = 0; f < faces.size(); ++f) {
+        std::array<std::uint32_t, 4> vertices{};
+        for (std::size_t i = 0; i < faces[f].size; ++i) vertices[i] = mesh.cells[c].vertices[faces[f].vertices[i]];
+        visit(Entry{face_key(std::span(vertices.data(), faces[f].size)), Face_ref{c, static_cast<std::uint8_t>(f)}});
+      }
     }
-  }
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.key != b.key ? a.key < b.key : (a.face.cell != b.face.cell ? a.face.cell < b.face.cell : a.face.local_face < b.face.local_face);
+  };
+  // Sorted by key, then cell and local face: a counting sort by the smallest vertex (key[0]), stable,
+  // then a sort of the few faces around each vertex.
+  std::vector<std::size_t> start(mesh.points.size() + 1, 0);
+  each_face([&](const Entry& e) {
+    if (std::size_t{e.key[0]} + 1 >= start.size()) start.resize(std::size_t{e.key[0]} + 2, 0);  // an unchecked mesh
+    ++start[std::size_t{e.key[0]} + 1];
   });
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Entry> entries(start.back());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  each_face([&](const Entry& e) { entries[next[e.key[0]]++] = e; });
+  for (std::size_t b = 0; b + 1 < start.size(); ++b)
+    std::sort(entries.begin() + static_cast<std::ptrdiff_t>(start[b]), entries.begin() + static_cast<std::ptrdiff_t>(start[b + 1]),
+              [](const Entry& x, const Entry& y) {
+                return x.key != y.key ? x.key < y.key : (x.face.cell != y.face.cell ? x.face.cell < y.face.cell : x.face.local_face < y.face.local_face);
+              });
   std::size_t distinct = 0;
   for (std::size_t i = 0; i < entries.size(); ++i) distinct += i == 0 || entries[i].key != entries[i - 1].key;
   std::vector<Face_group> groups;

@@ -4,7 +4,6 @@
 #include <utility>
 
 #include "metree/io.hpp"
-#include "metree/kernel/errors.hpp"
 
 namespace metree::io {
 
@@ -13,19 +12,16 @@ std::vector<Tagged_face> tagged_faces(const Mesh& mesh) {
   // Each vertex set once, by its first face in the order of the cells and their local faces; a set of
   // more than two faces is tagged nowhere (the mesh does not conform there, which the checkers report).
   std::vector<std::pair<Face_ref, Tagged_face>> found;  // with the group's first face
-  for (std::size_t first = 0, end = 0; first < entries.size(); first = end) {
-    end = first + 1;
-    while (end < entries.size() && entries[end].key == entries[first].key) ++end;
+  for_each_face_group(entries, [&](std::size_t first, std::size_t end) {
     const Face_ref a = entries[first].face;
     if (end - first == 1) {
       found.emplace_back(a, Tagged_face{a, Face_kind::boundary, mesh.cells[a.cell].region, 0});
     } else if (end - first == 2) {
       const Face_ref b = entries[first + 1].face;
       const std::uint32_t ra = mesh.cells[a.cell].region, rb = mesh.cells[b.cell].region;
-      if (ra == rb) continue;
-      found.emplace_back(a, Tagged_face{ra < rb ? a : b, Face_kind::interface, std::min(ra, rb), std::max(ra, rb)});
+      if (ra != rb) found.emplace_back(a, Tagged_face{ra < rb ? a : b, Face_kind::interface, std::min(ra, rb), std::max(ra, rb)});
     }
-  }
+  });
   std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
     return std::tie(x.first.cell, x.first.local_face) < std::tie(y.first.cell, y.first.local_face);
   });

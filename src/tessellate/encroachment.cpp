@@ -115,12 +115,9 @@ bool cell_sphere_encroached(const Point_set& set, const Point_index& index, cons
 std::vector<Face_ref> boundary_faces(const Mesh& mesh) {
   const std::vector<Keyed_face> entries = faces_by_vertex_set(mesh);
   std::vector<Face_ref> faces;
-  for (std::size_t i = 0; i < entries.size();) {
-    std::size_t j = i;
-    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
-    if (j - i == 1) faces.push_back(entries[i].face);
-    i = j;
-  }
+  for_each_face_group(entries, [&](std::size_t first, std::size_t end) {
+    if (end - first == 1) faces.push_back(entries[first].face);
+  });
   return faces;
 }
 

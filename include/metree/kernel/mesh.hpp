@@ -141,6 +141,17 @@ struct Keyed_face {
 /// \throws Input_error for a cell with a wrong vertex count for its type.
 std::vector<Keyed_face> faces_by_vertex_set(const Mesh& mesh);
 
+/// Calls visit(first, end) for each group of `faces`, a result of faces_by_vertex_set, in order: the
+/// faces [first, end) are those of one vertex set.
+template <class Visit>
+void for_each_face_group(const std::vector<Keyed_face>& faces, Visit&& visit) {
+  for (std::size_t first = 0, end = 0; first < faces.size(); first = end) {
+    end = first + 1;
+    while (end < faces.size() && faces[end].key == faces[first].key) ++end;
+    visit(first, end);
+  }
+}
+
 /// A face of exactly one cell is on the boundary; one of two cells of different regions (or declared
 /// as an interface, Surface_face) is on an interface.
 enum class Face_kind { boundary, interface };
