@@ -1,10 +1,9 @@
 // The box-method data of issue 6 (docs/formats.md, "edges.csv", "volumes.csv"): written for the
 // voronoi stage's output, read for metree check.
-#include <sstream>
-
 #include "metree/io.hpp"
 #include "metree/kernel/errors.hpp"
 #include "text.hpp"
+#include "text_buffer.hpp"
 
 namespace metree::io {
 namespace {
@@ -32,7 +31,7 @@ void require_fields(const std::vector<std::string_view>& fields, std::size_t cou
 
 /// The name written for a region: the mesh's name (the readers look regions up by name), which must be
 /// writable and hold no comma (the CSV fields are not quoted).
-std::string csv_region(const Mesh& mesh, std::uint32_t region) {
+const std::string& csv_region(const Mesh& mesh, std::uint32_t region) {
   if (region >= mesh.region_names.size())
     throw Input_error("region " + std::to_string(region) + " has no name in the mesh (" + std::to_string(mesh.region_names.size()) +
                       " names): edges.csv and volumes.csv name regions");
@@ -50,26 +49,26 @@ void require_point(const Mesh& mesh, std::uint32_t point) {
 }  // namespace
 
 std::string write_volumes_csv(const Mesh& mesh, const Box_data& data) {
-  std::ostringstream out;
+  detail::Text_buffer out(64 * data.volumes.size());
   out << volumes_header << "\n";
   for (const Box_volume& v : data.volumes) {
     require_point(mesh, v.point);
-    out << v.point << "," << csv_region(mesh, v.region) << "," << detail::to_double_text(v.volume) << "," << to_exact_string(v.volume) << "\n";
+    out << v.point << "," << csv_region(mesh, v.region) << "," << detail::as_double(v.volume) << "," << detail::as_exact(v.volume) << "\n";
   }
-  return out.str();
+  return std::move(out).str();
 }
 
 std::string write_edges_csv(const Mesh& mesh, const Box_data& data) {
-  std::ostringstream out;
+  detail::Text_buffer out(64 * data.couplings.size());
   out << edges_header << "\n";
   for (const Edge_coupling& c : data.couplings) {
     if (c.coupling == 0) continue;  // degenerate faces have no row (docs/formats.md)
     require_point(mesh, c.j);
     if (c.i >= c.j) throw Input_error("edge " + std::to_string(c.i) + "," + std::to_string(c.j) + " is not written with i < j");
-    out << c.i << "," << c.j << "," << csv_region(mesh, c.region) << "," << detail::to_double_text(c.coupling) << ","
-        << to_exact_string(c.coupling) << "\n";
+    out << c.i << "," << c.j << "," << csv_region(mesh, c.region) << "," << detail::as_double(c.coupling) << ","
+        << detail::as_exact(c.coupling) << "\n";
   }
-  return out.str();
+  return std::move(out).str();
 }
 
 std::vector<Box_volume> read_volumes_csv(std::string_view text, const std::string& file, const Mesh& mesh) {

@@ -2,11 +2,11 @@
 // volume element tags cell index + 1, so that a reader can restore both orders; surface elements follow.
 #include <algorithm>
 #include <map>
-#include <sstream>
 #include <tuple>
 
 #include "metree/io.hpp"
 #include "text.hpp"
+#include "text_buffer.hpp"
 
 namespace metree::io {
 namespace {
@@ -46,18 +46,18 @@ struct Msh_layout {
   std::uint32_t group_tag(std::size_t group) const { return region_count + static_cast<std::uint32_t>(group) + 1; }
 };
 
-void write_physical_names(std::ostream& out, const Msh_layout& layout) {
+void write_physical_names(detail::Text_buffer& out, const Msh_layout& layout) {
   out << "$PhysicalNames\n" << layout.names.size() << "\n";
   for (std::size_t i = 0; i < layout.names.size(); ++i)
     out << (i < layout.region_count ? 3 : 2) << " " << i + 1 << " \"" << layout.names[i] << "\"\n";
   out << "$EndPhysicalNames\n";
 }
 
-void write_coordinates(std::ostream& out, const Rational_point& p) {
-  out << to_double_text(p[0]) << " " << to_double_text(p[1]) << " " << to_double_text(p[2]) << "\n";
+void write_coordinates(detail::Text_buffer& out, const Rational_point& p) {
+  out << detail::as_double(p[0]) << " " << detail::as_double(p[1]) << " " << detail::as_double(p[2]) << "\n";
 }
 
-void write_face_nodes(std::ostream& out, const Mesh& mesh, const Tagged_face& face) {
+void write_face_nodes(detail::Text_buffer& out, const Mesh& mesh, const Tagged_face& face) {
   for (std::uint32_t v : face_vertices(mesh, face.face)) out << " " << v + 1;
   out << "\n";
 }
@@ -67,7 +67,7 @@ int face_element_type(const Mesh& mesh, const Tagged_face& face) {
 }
 
 std::string msh_4_1(const Mesh& mesh, const Msh_layout& layout) {
-  std::ostringstream out;
+  detail::Text_buffer out(80 * (mesh.points.size() + mesh.cells.size()));
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   write_physical_names(out, layout);
   // Every entity gets the mesh's bounding box: Gmsh reads the boxes, and no reader relies on them.
@@ -121,11 +121,11 @@ std::string msh_4_1(const Mesh& mesh, const Msh_layout& layout) {
     }
   }
   out << "$EndElements\n";
-  return out.str();
+  return std::move(out).str();
 }
 
 std::string msh_2_2(const Mesh& mesh, const Msh_layout& layout) {
-  std::ostringstream out;
+  detail::Text_buffer out(80 * (mesh.points.size() + mesh.cells.size()));
   out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
   write_physical_names(out, layout);
   out << "$Nodes\n" << mesh.points.size() << "\n";
@@ -147,7 +147,7 @@ std::string msh_2_2(const Mesh& mesh, const Msh_layout& layout) {
     write_face_nodes(out, mesh, layout.faces[f]);
   }
   out << "$EndElements\n";
-  return out.str();
+  return std::move(out).str();
 }
 
 }  // namespace

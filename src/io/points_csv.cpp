@@ -1,8 +1,8 @@
 // points.csv (docs/formats.md): the exact coordinates beside the rounded ones.
-#include <sstream>
 
 #include "metree/io.hpp"
 #include "text.hpp"
+#include "text_buffer.hpp"
 
 namespace metree::io {
 
@@ -12,14 +12,14 @@ constexpr std::string_view points_header = "i,x,y,z,x_exact,y_exact,z_exact";
 }  // namespace
 
 std::string write_points_csv(const Mesh& mesh) {
-  std::ostringstream out;
+  detail::Text_buffer out(64 * mesh.points.size());
   out << points_header << "\n";
   for (std::size_t i = 0; i < mesh.points.size(); ++i) {
     const Rational_point& p = mesh.points[i];
-    out << i << "," << detail::to_double_text(p[0]) << "," << detail::to_double_text(p[1]) << "," << detail::to_double_text(p[2]) << ","
-        << to_exact_string(p[0]) << "," << to_exact_string(p[1]) << "," << to_exact_string(p[2]) << "\n";
+    out << i << "," << detail::as_double(p[0]) << "," << detail::as_double(p[1]) << "," << detail::as_double(p[2]) << ","
+        << detail::as_exact(p[0]) << "," << detail::as_exact(p[1]) << "," << detail::as_exact(p[2]) << "\n";
   }
-  return out.str();
+  return std::move(out).str();
 }
 
 std::vector<Rational_point> read_points_csv(std::string_view text, const std::string& file) {

@@ -1,4 +1,5 @@
 #include "text.hpp"
+#include "text_buffer.hpp"
 
 #include <mpfr.h>
 
@@ -215,17 +216,48 @@ double nearest_double(const Rational& value) {
 
 }  // namespace
 
-std::string to_double_text(const Rational& value) {
+As_double as_double(const Rational& value) {
   const double d = nearest_double(value);
   if (!std::isfinite(d)) throw Input_error("the value " + to_exact_string(value).substr(0, 40) + "... cannot be written as a double: beyond its range");
-  return to_double_text(d);
+  return {d};
 }
 
-std::string to_double_text(double value) {
+std::string to_double_text(const Rational& value) { return to_double_text(as_double(value).value); }
+
+std::string to_double_text(double value) { return std::move(Text_buffer() << as_double(value)).str(); }
+
+Text_buffer& Text_buffer::operator<<(As_double d) {
   // std::to_chars with a precision is printf's %.17g in the C locale, without the locale and the stream.
   char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
-  return std::string(buffer, result.ptr);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, d.value, std::chars_format::general, 17);
+  text_.append(buffer, result.ptr);
+  return *this;
+}
+
+Text_buffer& Text_buffer::operator<<(As_exact e) {
+  const mpz_class& num = e.value.get_num();
+  const mpz_class& den = e.value.get_den();
+  // A rational that GMP computed is in lowest terms; one assembled from parts may not be, and is
+  // written as to_exact_string writes it, reduced.
+  bool lowest = sgn(den) > 0;
+  if (lowest && den != 1) {
+    mpz_gcd(gcd_.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+    lowest = gcd_ == 1;
+  }
+  if (!lowest) return *this << to_exact_string(e.value);
+  append(num);
+  if (den != 1) {
+    text_.push_back('/');
+    append(den);
+  }
+  return *this;
+}
+
+void Text_buffer::append(const mpz_class& z) {
+  const std::size_t start = text_.size();
+  text_.resize(start + mpz_sizeinbase(z.get_mpz_t(), 10) + 2);  // digits (perhaps one too many), sign, NUL
+  mpz_get_str(text_.data() + start, 10, z.get_mpz_t());
+  text_.resize(start + std::char_traits<char>::length(text_.data() + start));
 }
 
 }  // namespace metree::io::detail

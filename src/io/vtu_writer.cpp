@@ -1,15 +1,15 @@
 // VTK XML UnstructuredGrid writer, ASCII (docs/formats.md, "mesh.vtu").
-#include <sstream>
 
 #include "metree/io.hpp"
 #include "metree/kernel/errors.hpp"
 #include "text.hpp"
+#include "text_buffer.hpp"
 #include "vtk_order.hpp"
 
 namespace metree::io {
 namespace {
 
-void open_array(std::ostream& out, const char* type, const std::string& name, const std::string& extra = {}) {
+void open_array(detail::Text_buffer& out, const char* type, const std::string& name, const std::string& extra = {}) {
   out << "<DataArray type=\"" << type << "\"";
   if (!name.empty()) out << " Name=\"" << name << "\"";
   out << extra << " format=\"ascii\">\n";
@@ -27,11 +27,11 @@ std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_dat
   std::uint32_t region_count = static_cast<std::uint32_t>(mesh.region_names.size());
   for (const Cell& cell : mesh.cells) region_count = std::max(region_count, cell.region + 1);
 
-  std::ostringstream out;
+  detail::Text_buffer out(80 * (mesh.points.size() + mesh.cells.size()));
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n";
   // The names as VTK encodes string arrays in ASCII (each name's bytes, then 0), typed UInt8 so that
   // readers without String arrays (meshio 5) read the file.
-  std::ostringstream bytes;
+  detail::Text_buffer bytes;
   std::size_t byte_count = 0;
   for (std::uint32_t r = 0; r < region_count; ++r) {
     for (const char c : region_name(mesh, r)) bytes << static_cast<unsigned>(static_cast<unsigned char>(c)) << " ", ++byte_count;
@@ -39,13 +39,13 @@ std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_dat
   }
   out << "<FieldData>\n";
   open_array(out, "UInt8", "region_names", " NumberOfTuples=\"" + std::to_string(byte_count) + "\"");
-  out << bytes.str() << "</DataArray>\n</FieldData>\n";
+  out << std::move(bytes).str() << "</DataArray>\n</FieldData>\n";
   out << "<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfCells=\"" << mesh.cells.size() << "\">\n";
   if (!point_data.empty()) {
     out << "<PointData>\n";
     for (const Point_data& data : point_data) {
       open_array(out, "Float64", data.name);
-      for (double v : data.values) out << detail::to_double_text(v) << "\n";
+      for (double v : data.values) out << detail::as_double(v) << "\n";
       out << "</DataArray>\n";
     }
     out << "</PointData>\n";
@@ -56,7 +56,7 @@ std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_dat
   out << "</DataArray>\n</CellData>\n<Points>\n";
   open_array(out, "Float64", "", " NumberOfComponents=\"3\"");
   for (const Rational_point& p : mesh.points)
-    out << detail::to_double_text(p[0]) << " " << detail::to_double_text(p[1]) << " " << detail::to_double_text(p[2]) << "\n";
+    out << detail::as_double(p[0]) << " " << detail::as_double(p[1]) << " " << detail::as_double(p[2]) << "\n";
   out << "</DataArray>\n</Points>\n<Cells>\n";
   open_array(out, "Int64", "connectivity");
   for (const Cell& cell : mesh.cells) {
@@ -72,7 +72,7 @@ std::string write_vtu(const Mesh& mesh, const std::vector<Point_data>& point_dat
   open_array(out, "UInt8", "types");
   for (const Cell& cell : mesh.cells) out << vtk_cell_type(cell.type) << "\n";
   out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  return out.str();
+  return std::move(out).str();
 }
 
 }  // namespace metree::io

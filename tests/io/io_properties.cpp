@@ -160,6 +160,52 @@ RC_GTEST_PROP(IoProperties, CsvDoublesAreTheNearestOnes, ()) {  // IO-6
   }
 }
 
+/// q in lowest terms as "n" or "n/d", written by the test: the numerator and denominator's gcd taken
+/// out by hand, then GMP's decimal digits.
+std::string lowest_terms_text(const Rational& q) {
+  mpz_class num = q.get_num(), den = q.get_den(), g;
+  if (den < 0) num = -num, den = -den;
+  mpz_gcd(g.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  num /= g, den /= g;
+  return den == 1 ? num.get_str() : num.get_str() + "/" + den.get_str();
+}
+
+/// q with its numerator and denominator multiplied by k (k != 0): the same value, not in lowest terms
+/// for |k| > 1 or k < 0 (GMP keeps what it is given until canonicalize).
+Rational scaled_parts(const Rational& q, long k) {
+  Rational r;
+  r.get_num() = q.get_num() * k;
+  r.get_den() = q.get_den() * k;
+  return r;
+}
+
+RC_GTEST_PROP(IoProperties, CsvExactFieldsAreInLowestTerms, ()) {  // IO-8
+  Mesh mesh;
+  std::vector<Rational_point> values;
+  const int bits = *rc::gen::elementOf(std::vector<int>{3, 40, 64, 200});
+  for (int i = 0; i < 6; ++i) {
+    Rational_point p{wide_rational(bits), wide_rational(bits), wide_rational(bits)};
+    values.push_back(p);
+    for (Rational& x : p) x = scaled_parts(x, *rc::gen::element(1L, 1L, 2L, 6L, -1L, -3L));
+    mesh.points.push_back(p);
+  }
+  std::istringstream csv(write_points_csv(mesh));
+  std::string line;
+  std::getline(csv, line);  // the header
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::getline(csv, line);
+    std::istringstream row(line);
+    std::string field;
+    std::getline(row, field, ',');
+    RC_ASSERT(field == std::to_string(i));
+    for (int k = 0; k < 3; ++k) std::getline(row, field, ',');  // the doubles (IO-6)
+    for (const Rational& x : values[i]) {
+      std::getline(row, field, ',');
+      RC_ASSERT(field == lowest_terms_text(x));
+    }
+  }
+}
+
 RC_GTEST_PROP(IoProperties, BinaryMshRoundTrips, ()) {  // IO-4
   const Mesh mesh = *random_mesh(true);
   const bool v4 = *rc::gen::arbitrary<bool>(), big_endian = *rc::gen::arbitrary<bool>();
