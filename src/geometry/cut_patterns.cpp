@@ -41,24 +41,66 @@ Half_space side_of_plane(int plane, bool upper) {
   return h;
 }
 
+// The side vector (bit k: on the upper side of diagonal plane k) of a point on none of the planes.
+unsigned sides_of(const Rational_point& point) {
+  unsigned sides = 0;
+  for (int k = 0; k < diagonal_plane_count; ++k) {
+    const Half_space h = diagonal_plane(k);
+    if (h.normal[0] * point[0] + h.normal[1] * point[1] + h.normal[2] * point[2] > h.offset) sides |= 1u << k;
+  }
+  return sides;
+}
+
+// The tetrahedra (cube centre, one face centre, one edge of that face) that the six planes, all through
+// the centre, cut the cube into.
+std::vector<std::vector<Rational_point>> centre_face_edge_tetrahedra() {
+  const Rational half(1, 2);
+  const Rational_point centre{half, half, half};
+  std::vector<std::vector<Rational_point>> tetrahedra;
+  for (std::size_t axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      Rational_point face_centre = centre;
+      face_centre[axis] = side;
+      const std::size_t b = (axis + 1) % 3, c = (axis + 2) % 3;
+      for (std::size_t along : {b, c})  // the face's edges parallel to axis `along`, at 0 and 1 across
+        for (int across = 0; across < 2; ++across) {
+          Rational_point e0 = face_centre, e1 = face_centre;
+          const std::size_t other = along == b ? c : b;
+          e0[other] = e1[other] = across;
+          e0[along] = 0, e1[along] = 1;
+          tetrahedra.push_back({centre, face_centre, e0, e1});
+        }
+    }
+  return tetrahedra;
+}
+
 // The arrangement of the six planes in the cube: one cell per side vector of positive volume (each is
-// convex, an intersection of half-spaces), sorted by vertex list.
+// convex, an intersection of half-spaces), sorted by vertex list. Only the cells of the 24 tetrahedra's
+// side vectors are built (the other 40 of the 64 took most of this table's start-up time): each must be
+// its tetrahedron, and their volumes must add up to the cube's, so that no other side vector has volume.
 std::vector<Atom> build_atoms() {
   std::vector<Atom> atoms;
   const Convex_polytope cube = Convex_polytope::box({0, 0, 0}, {1, 1, 1});
-  for (unsigned sides = 0; sides < (1u << diagonal_plane_count); ++sides) {
-    std::vector<Half_space> h;
-    for (int k = 0; k < diagonal_plane_count; ++k) h.push_back(side_of_plane(k, (sides >> k) & 1u));
+  Rational total = 0;
+  for (std::vector<Rational_point>& tetrahedron : centre_face_edge_tetrahedra()) {
     Atom a;
+    a.interior = centroid(tetrahedron);
+    a.sides = sides_of(a.interior);
+    std::vector<Half_space> h;
+    for (int k = 0; k < diagonal_plane_count; ++k) h.push_back(side_of_plane(k, (a.sides >> k) & 1u));
     a.polytope = cube.intersection(Convex_polytope(std::move(h)));
-    if (a.polytope.volume() == 0) continue;
     a.vertices = a.polytope.vertices();
-    const Rational_point c = centroid(a.vertices);
-    a.interior = c;
-    a.sides = sides;
-    if (a.polytope.side_of(c) >= 0) throw Internal_error("cut_patterns: an atom's centroid is not interior");
+    std::vector<Rational_point> sorted = a.vertices;
+    std::sort(sorted.begin(), sorted.end());
+    std::sort(tetrahedron.begin(), tetrahedron.end());
+    if (sorted != tetrahedron) throw Internal_error("cut_patterns: a side vector's cell is not its tetrahedron");
+    const auto& t = tetrahedron;
+    const Rational volume = abs(determinant(subtract(t[1], t[0]), subtract(t[2], t[0]), subtract(t[3], t[0]))) / 6;
+    if (volume == 0 || a.polytope.side_of(a.interior) >= 0) throw Internal_error("cut_patterns: an atom is flat");
+    total += volume;
     atoms.push_back(std::move(a));
   }
+  if (total != 1) throw Internal_error("cut_patterns: the atoms do not fill the unit cell");
   std::sort(atoms.begin(), atoms.end(), [](const Atom& x, const Atom& y) { return x.vertices < y.vertices; });
   if (static_cast<int>(atoms.size()) != cut_atom_count)
     throw Internal_error("cut_patterns: the diagonal planes cut the cell into " + std::to_string(atoms.size()) +
@@ -117,31 +159,43 @@ auto coarse_rank(const Cut_decomposition& d) {
 }
 auto rank(const Cut_decomposition& d) { return std::make_tuple(coarse_rank(d), d); }
 
+// What the covers of one atom set have shown so far: how many there are, the best by rank, and how
+// many share its coarse rank. Kept as they are found, rather than every cover kept and ranked at the
+// end (the enumeration is the start-up cost of every fit).
+struct Covers_seen {
+  int count = 0;
+  Cut_decomposition best;
+  int best_coarse_count = 0;
+
+  void add(const Cut_decomposition& cover) {
+    ++count;
+    if (count == 1 || coarse_rank(cover) < coarse_rank(best)) {
+      best = cover, best_coarse_count = 1;
+    } else if (coarse_rank(cover) == coarse_rank(best)) {
+      ++best_coarse_count;
+      if (rank(cover) < rank(best)) best = cover;
+    }
+  }
+};
+
 // Every family of pairwise disjoint shapes (indices increasing), grouped by its union.
-void collect_covers(std::size_t next, Atom_mask used, Cut_decomposition& family,
-                    std::map<Atom_mask, std::vector<Cut_decomposition>>& covers) {
+void collect_covers(std::size_t next, Atom_mask used, Cut_decomposition& family, std::map<Atom_mask, Covers_seen>& covers) {
   for (std::size_t i = next; i < shapes().size(); ++i) {
     const Shape_atoms& s = shapes()[i];
     if ((s.atoms & used) != 0) continue;
     family.emplace_back(s.type, s.orientation);
-    covers[used | s.atoms].push_back(family);
+    covers[used | s.atoms].add(family);
     collect_covers(i + 1, used | s.atoms, family, covers);
     family.pop_back();
   }
 }
 
 std::vector<Cut_pattern> build_patterns() {
-  std::map<Atom_mask, std::vector<Cut_decomposition>> covers;
+  std::map<Atom_mask, Covers_seen> covers;
   Cut_decomposition family;
   collect_covers(0, 0, family, covers);
   std::vector<Cut_pattern> patterns;
-  for (const auto& [mask, list] : covers) {
-    const auto best = std::min_element(list.begin(), list.end(),
-                                       [](const auto& x, const auto& y) { return rank(x) < rank(y); });
-    const auto ties = std::count_if(list.begin(), list.end(),
-                                    [&](const auto& x) { return coarse_rank(x) == coarse_rank(*best); });
-    patterns.push_back({mask, *best, static_cast<int>(list.size()), static_cast<int>(ties)});
-  }
+  for (const auto& [mask, seen] : covers) patterns.push_back({mask, seen.best, seen.count, seen.best_coarse_count});
   return patterns;  // std::map iterates in increasing mask order
 }
 
