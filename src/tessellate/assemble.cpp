@@ -1,4 +1,6 @@
 // The final mesh: every leaf's template, placed on the leaf's points.
+#include <algorithm>
+#include <array>
 #include <string>
 
 #include "encroachment.hpp"
@@ -13,9 +15,30 @@ using forest::Node_index;
 
 namespace {
 
+// The forest's points in physical coordinates. A tensor grid's points share few coordinates per axis,
+// so each distinct coordinate is converted once (four rational operations) and then copied.
 std::vector<Rational_point> physical_points(const Forest& forest, const Lattice_frame& frame, unsigned threads) {
-  std::vector<Rational_point> points(forest.point_count());
-  parallel::parallel_for(points.size(), threads, [&](std::size_t i) { points[i] = to_rational_point(frame.physical(forest.points()[i])); });
+  const std::vector<Lattice_point>& lattice = forest.points();
+  std::array<std::vector<Lattice_coordinate>, 3> coordinates;
+  std::array<std::vector<Rational>, 3> values;
+  for (int axis = 0; axis < 3; ++axis) {
+    auto& c = coordinates[static_cast<std::size_t>(axis)];
+    c.reserve(lattice.size());
+    for (const Lattice_point& p : lattice) c.push_back(p[axis]);
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    auto& v = values[static_cast<std::size_t>(axis)];
+    v.resize(c.size());
+    parallel::parallel_for(c.size(), threads, [&](std::size_t k) { v[k] = frame.physical(axis, c[k]); });
+  }
+  std::vector<Rational_point> points(lattice.size());
+  parallel::parallel_for(points.size(), threads, [&](std::size_t i) {
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const auto& c = coordinates[axis];
+      const auto k = std::lower_bound(c.begin(), c.end(), lattice[i][static_cast<int>(axis)]) - c.begin();
+      points[i][axis] = values[axis][static_cast<std::size_t>(k)];
+    }
+  });
   return points;
 }
 
