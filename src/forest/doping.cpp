@@ -9,11 +9,15 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
+#include <tuple>
 #include <stdexcept>
 #include <string>
 #include <optional>
 
 #include "metree/kernel/errors.hpp"
+#include "metree/kernel/parallel.hpp"
 
 namespace metree::forest {
 using geometry::Dopant_type;
@@ -76,61 +80,86 @@ Rational distance_outside(const Rational& x, const std::optional<Rational_point>
   return Rational(0);
 }
 
-// One profile's contribution at p (non-negative), or false when it is exactly zero there.
-bool profile_value(Interval& out, const Doping_profile& profile, const Rational_point& p, int bits) {
+// A factor of one profile's contribution that depends on one coordinate x along one axis: along a
+// lateral axis (every axis of a constant profile) the decay outside the window (1 inside it, 0 outside
+// an abrupt one), along the profile's own axis its shape.
+struct Factor {
+  enum class Kind { one, zero, interval } kind = Kind::one;
+  std::unique_ptr<Interval> value;
+};
+
+Factor profile_factor(const Doping_profile& profile, int axis, const Rational& x, int bits) {
+  if (axis != profile.axis || profile.shape == Profile_shape::constant) {
+    const Rational d = distance_outside(x, profile.window_min, profile.window_max, axis);
+    if (sgn(d) == 0) return {};
+    if (sgn(profile.lateral_std_dev) == 0) return {Factor::Kind::zero, nullptr};
+    auto decay = std::make_unique<Interval>(bits);
+    gaussian_of(*decay, d, profile.lateral_std_dev, bits);
+    return {Factor::Kind::interval, std::move(decay)};
+  }
+  const Rational s = abs(x - profile.position);
+  auto shape = std::make_unique<Interval>(bits);
+  if (profile.shape == Profile_shape::gaussian) {
+    if (profile.std_dev) {
+      gaussian_of(*shape, s, *profile.std_dev, bits);
+    } else {
+      // value = c exp(-depth^2 / (2 sigma^2)) gives s^2 / (2 sigma^2) = (s / depth)^2 ln(c / value).
+      Interval log_ratio(bits);
+      set(log_ratio, profile.concentration / *profile.value);
+      mpfr_log(log_ratio.lo.get(), log_ratio.lo.get(), MPFR_RNDD);
+      mpfr_log(log_ratio.hi.get(), log_ratio.hi.get(), MPFR_RNDU);
+      const Rational r = s * s / (*profile.depth * *profile.depth);
+      Interval t(bits);
+      mpfr_mul_q(t.lo.get(), log_ratio.lo.get(), r.get_mpq_t(), MPFR_RNDD);
+      mpfr_mul_q(t.hi.get(), log_ratio.hi.get(), r.get_mpq_t(), MPFR_RNDU);
+      exp_of_negative(*shape, t, bits);
+    }
+  } else {  // erfc
+    Interval u(bits);
+    set(u, s / *profile.length);
+    mpfr_erfc(shape->lo.get(), u.hi.get(), MPFR_RNDD);  // erfc decreases
+    mpfr_erfc(shape->hi.get(), u.lo.get(), MPFR_RNDU);
+  }
+  return {Factor::Kind::interval, std::move(shape)};
+}
+
+// One profile's contribution at p (non-negative), or false when it is exactly zero there: the product
+// of its factors along the lateral axes, then along its own, then the concentration. `factor_of(axis,
+// x)` gives profile_factor's value (computed or cached: the same product either way).
+template <class Factor_of>
+bool profile_value(Interval& out, const Doping_profile& profile, const Rational_point& p, const Factor_of& factor_of) {
   mpfr_set_ui(out.lo.get(), 1, MPFR_RNDN);
   mpfr_set_ui(out.hi.get(), 1, MPFR_RNDN);
-  // The window: all three axes for a constant profile, the lateral ones for the others.
-  for (int axis = 0; axis < 3; ++axis) {
-    if (axis == profile.axis && profile.shape != Profile_shape::constant) continue;
-    const Rational d = distance_outside(p[static_cast<std::size_t>(axis)], profile.window_min, profile.window_max, axis);
-    if (sgn(d) == 0) continue;
-    if (sgn(profile.lateral_std_dev) == 0) return false;
-    Interval decay(bits);
-    gaussian_of(decay, d, profile.lateral_std_dev, bits);
-    multiply_non_negative(out, decay);
-  }
-  const Rational s = abs(p[static_cast<std::size_t>(profile.axis)] - profile.position);
-  Interval shape(bits);
-  switch (profile.shape) {
-    case Profile_shape::constant: break;
-    case Profile_shape::gaussian:
-      if (profile.std_dev) {
-        gaussian_of(shape, s, *profile.std_dev, bits);
-      } else {
-        // value = c exp(-depth^2 / (2 sigma^2)) gives s^2 / (2 sigma^2) = (s / depth)^2 ln(c / value).
-        Interval log_ratio(bits);
-        set(log_ratio, profile.concentration / *profile.value);
-        mpfr_log(log_ratio.lo.get(), log_ratio.lo.get(), MPFR_RNDD);
-        mpfr_log(log_ratio.hi.get(), log_ratio.hi.get(), MPFR_RNDU);
-        const Rational r = s * s / (*profile.depth * *profile.depth);
-        Interval t(bits);
-        mpfr_mul_q(t.lo.get(), log_ratio.lo.get(), r.get_mpq_t(), MPFR_RNDD);
-        mpfr_mul_q(t.hi.get(), log_ratio.hi.get(), r.get_mpq_t(), MPFR_RNDU);
-        exp_of_negative(shape, t, bits);
-      }
-      multiply_non_negative(out, shape);
-      break;
-    case Profile_shape::erfc: {
-      Interval u(bits);
-      set(u, s / *profile.length);
-      mpfr_erfc(shape.lo.get(), u.hi.get(), MPFR_RNDD);  // erfc decreases
-      mpfr_erfc(shape.hi.get(), u.lo.get(), MPFR_RNDU);
-      multiply_non_negative(out, shape);
-      break;
-    }
-  }
+  const auto multiply = [&](int axis) {
+    const Factor& f = factor_of(axis, p[static_cast<std::size_t>(axis)]);
+    if (f.kind == Factor::Kind::interval) multiply_non_negative(out, *f.value);
+    return f.kind != Factor::Kind::zero;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    if ((axis != profile.axis || profile.shape == Profile_shape::constant) && !multiply(axis)) return false;
+  if (profile.shape != Profile_shape::constant) multiply(profile.axis);
   mpfr_mul_q(out.lo.get(), out.lo.get(), profile.concentration.get_mpq_t(), MPFR_RNDD);
   mpfr_mul_q(out.hi.get(), out.hi.get(), profile.concentration.get_mpq_t(), MPFR_RNDU);
   return true;
 }
 
-void net_doping_of(Interval& n, const std::vector<const Doping_profile*>& profiles, const Rational_point& p, int bits) {
+bool profile_value(Interval& out, const Doping_profile& profile, const Rational_point& p, int bits) {
+  Factor f;
+  return profile_value(out, profile, p, [&](int axis, const Rational& x) -> const Factor& {
+    f = profile_factor(profile, axis, x, bits);
+    return f;
+  });
+}
+
+// The sum of the profiles' contributions, donors minus acceptors; `value(term, profile)` is
+// profile_value at p.
+template <class Value>
+void net_doping_of(Interval& n, const std::vector<const Doping_profile*>& profiles, int bits, const Value& value) {
   mpfr_set_zero(n.lo.get(), 1);
   mpfr_set_zero(n.hi.get(), 1);
   Interval term(bits);
   for (const auto* profile : profiles) {
-    if (!profile_value(term, *profile, p, bits)) continue;
+    if (!value(term, *profile)) continue;
     if (profile->type == Dopant_type::donor) {
       mpfr_add(n.lo.get(), n.lo.get(), term.lo.get(), MPFR_RNDD);
       mpfr_add(n.hi.get(), n.hi.get(), term.hi.get(), MPFR_RNDU);
@@ -139,6 +168,18 @@ void net_doping_of(Interval& n, const std::vector<const Doping_profile*>& profil
       mpfr_sub(n.hi.get(), n.hi.get(), term.lo.get(), MPFR_RNDU);
     }
   }
+}
+
+void net_doping_of(Interval& n, const std::vector<const Doping_profile*>& profiles, const Rational_point& p, int bits) {
+  net_doping_of(n, profiles, bits, [&](Interval& term, const Doping_profile& profile) { return profile_value(term, profile, p, bits); });
+}
+
+// The reported double of a 128-bit enclosure: its midpoint, rounded once more (reports only).
+double midpoint(const Interval& n) {
+  Real mid(128);
+  mpfr_add(mid.get(), n.lo.get(), n.hi.get(), MPFR_RNDN);
+  mpfr_div_2ui(mid.get(), mid.get(), 1, MPFR_RNDN);
+  return mpfr_get_d(mid.get(), MPFR_RNDN);
 }
 
 void asinh_of(Interval& a, const std::vector<const Doping_profile*>& profiles, const Rational& n_i, const Rational_point& p, int bits) {
@@ -220,25 +261,59 @@ Enclosure Doping_field::net_doping_enclosure(const Rational_point& p, std::uint3
   return to_doubles(n);
 }
 
-double Doping_field::net_doping(const Rational_point& p, std::uint32_t region) const {
+std::optional<double> Doping_field::net_doping_in_doubles(const Rational_point& p, std::uint32_t region) const {
   Enclosed_point box;
-  bool in_doubles = true;
-  for (std::size_t k = 0; k < 3 && in_doubles; ++k) {
+  for (std::size_t k = 0; k < 3; ++k) {
     const auto e = enclosure_in_doubles(p[k]);
-    if (e) box[k] = *e;
-    in_doubles = e.has_value();
+    if (!e) return std::nullopt;
+    box[k] = *e;
   }
   // The midpoint is within half the enclosure's width of the value: used where that is at most 2^-49
   // of the value, that is, not where donors and acceptors nearly cancel.
-  if (const auto e = in_doubles ? net_doping_enclosure_in_doubles(box, region) : std::nullopt)
+  if (const auto e = net_doping_enclosure_in_doubles(box, region))
     if (e->hi - e->lo <= 0x1p-48 * std::max(std::fabs(e->lo), std::fabs(e->hi))) return e->lo / 2 + e->hi / 2;
+  return std::nullopt;
+}
+
+double Doping_field::net_doping(const Rational_point& p, std::uint32_t region) const {
+  if (const auto d = net_doping_in_doubles(p, region)) return *d;
   Interval n(128);
   net_doping_of(n, profiles_of(region), p, 128);
-  // The reported double: the midpoint of a 128-bit enclosure, rounded once more (reports only).
-  Real mid(128);
-  mpfr_add(mid.get(), n.lo.get(), n.hi.get(), MPFR_RNDN);
-  mpfr_div_2ui(mid.get(), mid.get(), 1, MPFR_RNDN);
-  return mpfr_get_d(mid.get(), MPFR_RNDN);
+  return midpoint(n);
+}
+
+std::vector<double> Doping_field::net_doping(std::span<const Rational_point> points, std::span<const std::uint32_t> regions,
+                                             unsigned threads) const {
+  if (points.size() != regions.size()) throw std::invalid_argument("Doping_field::net_doping: one region per point");
+  const auto chunks = parallel::parallel_chunks<std::vector<double>>(points.size(), threads, [&](std::size_t begin, std::size_t end) {
+    // The 128-bit factors of this chunk's points, by profile, axis and coordinate.
+    std::map<std::tuple<const Doping_profile*, int, Rational>, Factor> factors;
+    std::vector<double> values;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (regions[i] == no_region) {
+        values.push_back(0);
+        continue;
+      }
+      if (const auto d = net_doping_in_doubles(points[i], regions[i])) {
+        values.push_back(*d);
+        continue;
+      }
+      Interval n(128);
+      net_doping_of(n, profiles_of(regions[i]), 128, [&](Interval& term, const Doping_profile& profile) {
+        return profile_value(term, profile, points[i], [&](int axis, const Rational& x) -> const Factor& {
+          auto [it, added] = factors.try_emplace(std::tuple(&profile, axis, x));
+          if (added) it->second = profile_factor(profile, axis, x, 128);
+          return it->second;
+        });
+      });
+      values.push_back(midpoint(n));
+    }
+    return values;
+  });
+  std::vector<double> values;
+  values.reserve(points.size());
+  for (const auto& chunk : chunks) values.insert(values.end(), chunk.begin(), chunk.end());
+  return values;
 }
 
 Enclosure Doping_field::asinh_enclosure(const Rational_point& p, std::uint32_t region, int bits) const {

@@ -4,7 +4,6 @@
 #include <algorithm>
 
 #include "detail.hpp"
-#include "metree/kernel/parallel.hpp"
 
 namespace metree::pipeline::detail {
 namespace {
@@ -13,17 +12,11 @@ namespace {
 /// of the cells at the point (an interface point between silicon and oxide takes silicon's), 0 where
 /// no such region touches the point.
 std::vector<double> net_doping_at_points(const Mesh& mesh, const forest::Doping_field& doping, unsigned threads) {
-  constexpr std::uint32_t none = ~std::uint32_t{0};
-  std::vector<std::uint32_t> region(mesh.points.size(), none);
+  std::vector<std::uint32_t> region(mesh.points.size(), forest::Doping_field::no_region);
   for (const Cell& cell : mesh.cells)
     if (doping.doping_class(cell.region) != 0)
       for (const std::uint32_t v : cell.vertices) region[v] = std::min(region[v], cell.region);
-  // Each point's value is a function of the point alone, so the chunks may run in any order.
-  std::vector<double> values(mesh.points.size(), 0.0);
-  parallel::parallel_for(mesh.points.size(), threads, [&](std::size_t i) {
-    if (region[i] != none) values[i] = doping.net_doping(mesh.points[i], region[i]);
-  });
-  return values;
+  return doping.net_doping(mesh.points, region, threads);
 }
 
 /// Each point's whole Voronoi box: the sum over its regions, exactly, then the nearest double. The

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "metree/testing/generators.hpp"
 #include "metree/balance.hpp"
@@ -231,6 +232,35 @@ RC_GTEST_PROP(Doping, EnclosureHoldsTheValueAndIsTight, ()) {
   const long double expected_asinh = std::asinh(expected / 2e10L);
   RC_ASSERT(a.lo <= a.hi);
   RC_ASSERT(std::fabs(static_cast<long double>(a.lo + a.hi) / 2 - expected_asinh) <= 1e-9L + 1e-12L * std::fabs(expected_asinh));
+}
+
+// DOP-BATCH: the net doping of many points at once (the 128-bit factors cached per coordinate) is,
+// double for double, net_doping one point at a time, on one thread and on three; on a grid, whose
+// points share their coordinates, and with points in no region (0).
+RC_GTEST_PROP(Doping, TheNetDopingOfManyPointsIsThatOfEachPoint, ()) {
+  const auto profiles = *rc::gen::container<std::vector<Doping_profile>>(*rc::gen::inRange<std::size_t>(1, 4), doping_profile_gen());
+  const Doping_field field(profiles, Rational(10'000'000'000), {"r0", "r1"});
+  std::array<std::vector<Rational>, 3> lines;
+  for (auto& line : lines)
+    for (int k = 0; k < 3; ++k) line.push_back(*small_length() * 3);
+  std::vector<Rational_point> points;
+  std::vector<std::uint32_t> regions;
+  for (const Rational& x : lines[0])
+    for (const Rational& y : lines[1])
+      for (const Rational& z : lines[2]) {
+        points.push_back({x, y, z});
+        regions.push_back(*rc::gen::element(0u, 1u, Doping_field::no_region));
+      }
+  const bool mpfr = std::any_of(profiles.begin(), profiles.end(), [](const Doping_profile& p) { return p.shape == Profile_shape::erfc; });
+  RC_CLASSIFY(mpfr, "an erfc profile: MPFR");
+  for (const unsigned threads : {1u, 3u}) {
+    const std::vector<double> values = field.net_doping(points, regions, threads);
+    RC_ASSERT(values.size() == points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double expected = regions[i] == Doping_field::no_region ? 0.0 : field.net_doping(points[i], regions[i]);
+      RC_ASSERT(std::memcmp(&values[i], &expected, sizeof expected) == 0);
+    }
+  }
 }
 
 // DOP-DOUBLES: the enclosure in doubles, where there is one, holds the 256-bit MPFR enclosure and is

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ class Doping_field {
   /// doubles where that is at most 2^-48 of the value wide, else (donors and acceptors nearly cancel, or
   /// doubles cannot bound it) of a 128-bit enclosure. The same on every machine.
   double net_doping(const Rational_point& p, std::uint32_t region) const;
+  /// The region of a point in no region, for the net_doping of many points: its value is 0.
+  static constexpr std::uint32_t no_region = ~std::uint32_t{0};
+  /// net_doping at each of `points`, in regions[i] (0 for no_region), on `threads` threads: the same values. Where the
+  /// doubles do not suffice, a profile's 128-bit factor along one axis (a decay outside its window, its
+  /// shape) is computed once per coordinate for each chunk of points: a grid's points share them.
+  /// \throws std::invalid_argument when the spans differ in length
+  std::vector<double> net_doping(std::span<const Rational_point> points, std::span<const std::uint32_t> regions, unsigned threads) const;
   /// An enclosure of the net doping at p computed with `bits` bits of precision.
   Enclosure net_doping_enclosure(const Rational_point& p, std::uint32_t region, int bits = 64) const;
   /// An enclosure of A(p) = asinh(N(p) / (2 n_i)) computed with `bits` bits.
@@ -72,6 +80,8 @@ class Doping_field {
 
  private:
   const std::vector<const geometry::Doping_profile*>& profiles_of(std::uint32_t region) const;
+  /// net_doping from the enclosure in doubles, where it is narrow enough.
+  std::optional<double> net_doping_in_doubles(const Rational_point& p, std::uint32_t region) const;
 
   std::vector<geometry::Doping_profile> profiles_;
   Rational intrinsic_density_{1};
