@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
 
+#include "metree/kernel/bucket_sort.hpp"
 #include "metree/kernel/errors.hpp"
 
 namespace metree::check::detail {
@@ -96,7 +96,7 @@ std::vector<Face_group> group_faces(const Mesh& mesh) {
     std::array<std::uint32_t, 4> key;  // sorted vertices, padded with the largest index
     Face_ref face;
   };
-  const auto each_face = [&mesh](auto&& visit) {
+  const auto each_face = [&mesh](const auto& visit) {
     for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
       const auto faces = cell_faces(mesh.cells[c].type);
       for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -106,22 +106,13 @@ std::vector<Face_group> group_faces(const Mesh& mesh) {
       }
     }
   };
-  // Sorted by key, then cell and local face: a counting sort by the smallest vertex (key[0]), stable,
-  // then a sort of the few faces around each vertex.
-  std::vector<std::size_t> start(mesh.points.size() + 1, 0);
-  each_face([&](const Entry& e) {
-    if (std::size_t{e.key[0]} + 1 >= start.size()) start.resize(std::size_t{e.key[0]} + 2, 0);  // an unchecked mesh
-    ++start[std::size_t{e.key[0]} + 1];
-  });
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Entry> entries(start.back());
-  std::vector<std::size_t> next(start.begin(), start.end() - 1);
-  each_face([&](const Entry& e) { entries[next[e.key[0]]++] = e; });
-  for (std::size_t b = 0; b + 1 < start.size(); ++b)
-    std::sort(entries.begin() + static_cast<std::ptrdiff_t>(start[b]), entries.begin() + static_cast<std::ptrdiff_t>(start[b + 1]),
-              [](const Entry& x, const Entry& y) {
-                return x.key != y.key ? x.key < y.key : (x.face.cell != y.face.cell ? x.face.cell < y.face.cell : x.face.local_face < y.face.local_face);
-              });
+  // Sorted by key, then cell and local face: by the smallest vertex (key[0]) first, in linear time.
+  const std::vector<Entry> entries = bucket_sorted<Entry>(mesh.points.size(), each_face, [](const Entry& e) { return std::size_t{e.key[0]}; },
+                                                          [](const Entry& x, const Entry& y) {
+                                                            return x.key != y.key ? x.key < y.key
+                                                                                  : (x.face.cell != y.face.cell ? x.face.cell < y.face.cell
+                                                                                                                : x.face.local_face < y.face.local_face);
+                                                          });
   std::size_t distinct = 0;
   for (std::size_t i = 0; i < entries.size(); ++i) distinct += i == 0 || entries[i].key != entries[i - 1].key;
   std::vector<Face_group> groups;

@@ -41,12 +41,15 @@ Half_space side_of_plane(int plane, bool upper) {
   return h;
 }
 
-// The side vector (bit k: on the upper side of diagonal plane k) of a point on none of the planes.
+// The side vector (bit k: on the upper side of diagonal plane k) of a point.
+// \throws Input_error for a point on one of the planes
 unsigned sides_of(const Rational_point& point) {
   unsigned sides = 0;
   for (int k = 0; k < diagonal_plane_count; ++k) {
     const Half_space h = diagonal_plane(k);
-    if (h.normal[0] * point[0] + h.normal[1] * point[1] + h.normal[2] * point[2] > h.offset) sides |= 1u << k;
+    const Rational s = h.normal[0] * point[0] + h.normal[1] * point[1] + h.normal[2] * point[2] - h.offset;
+    if (s == 0) throw Input_error("atom_of: the point " + to_exact_string(point) + " lies on diagonal plane " + std::to_string(k));
+    if (s > 0) sides |= 1u << k;
   }
   return sides;
 }
@@ -228,14 +231,7 @@ int atom_of(const Rational_point& point) {
   for (const auto& x : point)
     if (x <= 0 || x >= 1)
       throw Input_error("atom_of: the point " + to_exact_string(point) + " is not strictly inside the unit cell");
-  unsigned sides = 0;
-  for (int k = 0; k < diagonal_plane_count; ++k) {
-    const Half_space h = diagonal_plane(k);
-    const Rational s = h.normal[0] * point[0] + h.normal[1] * point[1] + h.normal[2] * point[2] - h.offset;
-    if (s == 0)
-      throw Input_error("atom_of: the point " + to_exact_string(point) + " lies on diagonal plane " + std::to_string(k));
-    if (s > 0) sides |= 1u << k;
-  }
+  const unsigned sides = sides_of(point);
   for (int a = 0; a < cut_atom_count; ++a)
     if (atoms()[static_cast<std::size_t>(a)].sides == sides) return a;
   throw Internal_error("atom_of: no atom has the sides of " + to_exact_string(point));

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
 #include <tuple>
 
+#include "metree/kernel/bucket_sort.hpp"
 #include "metree/kernel/errors.hpp"
 
 namespace metree {
@@ -56,44 +56,29 @@ std::vector<std::uint32_t> face_vertices(const Mesh& mesh, Face_ref face) {
 }
 
 std::vector<Keyed_face> faces_by_vertex_set(const Mesh& mesh) {
-  // Counting sort by the smallest vertex (key[1]), which keeps the order of the cells in each bucket:
-  // a first pass counts, a second writes each face in its place (one array, not a second copy).
-  std::vector<std::size_t> start(mesh.points.size() + 1, 0);
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const Cell& cell = mesh.cells[c];
-    if (cell.vertices.size() != vertex_count(cell.type))
-      throw Input_error("cell " + std::to_string(c) + " has the wrong number of vertices for its type");
-    for (const Local_face& face : cell_faces(cell.type)) {
-      std::uint32_t smallest = cell.vertices[face.vertices[0]];
-      for (std::size_t i = 1; i < face.size; ++i) smallest = std::min(smallest, cell.vertices[face.vertices[i]]);
-      if (smallest >= mesh.points.size()) start.resize(std::size_t{smallest} + 2, 0);
-      ++start[std::size_t{smallest} + 1];
-    }
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Keyed_face> grouped(start.back());
-  std::vector<std::size_t> next(start.begin(), start.end() - 1);
-  for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
-    const Cell& cell = mesh.cells[c];
-    const auto local = cell_faces(cell.type);
-    for (std::uint8_t f = 0; f < local.size(); ++f) {
-      Keyed_face face{{local[f].size, 0, 0, 0, 0}, {c, f}};
-      for (std::size_t i = 0; i < local[f].size; ++i) {  // insertion sort into key[1 .. size]
-        const std::uint32_t v = cell.vertices[local[f].vertices[i]];
-        std::size_t j = i + 1;
-        for (; j > 1 && face.key[j - 1] > v; --j) face.key[j] = face.key[j - 1];
-        face.key[j] = v;
+  const auto each_face = [&mesh](const auto& visit) {
+    for (std::uint32_t c = 0; c < mesh.cells.size(); ++c) {
+      const Cell& cell = mesh.cells[c];
+      if (cell.vertices.size() != vertex_count(cell.type))
+        throw Input_error("cell " + std::to_string(c) + " has the wrong number of vertices for its type");
+      const auto local = cell_faces(cell.type);
+      for (std::uint8_t f = 0; f < local.size(); ++f) {
+        Keyed_face face{{local[f].size, 0, 0, 0, 0}, {c, f}};
+        for (std::size_t i = 0; i < local[f].size; ++i) {  // insertion sort into key[1 .. size]
+          const std::uint32_t v = cell.vertices[local[f].vertices[i]];
+          std::size_t j = i + 1;
+          for (; j > 1 && face.key[j - 1] > v; --j) face.key[j] = face.key[j - 1];
+          face.key[j] = v;
+        }
+        visit(face);
       }
-      grouped[next[face.key[1]]++] = face;
     }
-  }
-  const auto before = [](const Keyed_face& x, const Keyed_face& y) {
-    return std::tie(x.key, x.face.cell, x.face.local_face) < std::tie(y.key, y.face.cell, y.face.local_face);
   };
-  for (std::size_t b = 0; b + 1 < start.size(); ++b)
-    if (start[b + 1] - start[b] > 1)
-      std::sort(grouped.begin() + static_cast<std::ptrdiff_t>(start[b]), grouped.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), before);
-  return grouped;
+  // By the smallest vertex (key[1]), the cells' order kept in each bucket, then by key and face.
+  return bucket_sorted<Keyed_face>(mesh.points.size(), each_face, [](const Keyed_face& f) { return std::size_t{f.key[1]}; },
+                                   [](const Keyed_face& x, const Keyed_face& y) {
+                                     return std::tie(x.key, x.face.cell, x.face.local_face) < std::tie(y.key, y.face.cell, y.face.local_face);
+                                   });
 }
 
 }  // namespace metree
