@@ -90,6 +90,9 @@ int max_level(const Forest& forest) {
   return level;
 }
 
+// balance_synchronous over all leaves on one thread (it is overloaded, so it cannot be passed by name).
+Balance_statistics synchronous_on_one_thread(Forest& forest) { return balance_synchronous(forest, 1); }
+
 template <class Balance>
 void print_balance(const char* name, Forest& forest, Balance run) {
   const std::size_t before = forest.leaves().size();
@@ -210,7 +213,7 @@ int main(int argc, char** argv) {
   std::printf("\n== the other balances\n");
   {
     Forest sync = make_random_octree(octree);
-    print_balance("  balance_synchronous", sync, balance_synchronous);
+    print_balance("  balance_synchronous", sync, synchronous_on_one_thread);
   }
   if (options.reference_leaves > 0) {
     Random_octree_options small = octree;
@@ -221,7 +224,7 @@ int main(int argc, char** argv) {
     print_balance("  balance (work list)", work, metree::balance::balance);
     print_balance("  balance_reference", reference, balance_reference);
     std::printf("  the same forest: %s\n", work.nodes() == reference.nodes() ? "yes" : "NO");
-    print_balance("  balance_synchronous", synchronous, balance_synchronous);
+    print_balance("  balance_synchronous", synchronous, synchronous_on_one_thread);
     print_balance("  balance_synchronous_reference", synchronous_reference, balance_synchronous_reference);
     std::printf("  the same forest: %s\n", synchronous.nodes() == synchronous_reference.nodes() ? "yes" : "NO");
   }

@@ -138,6 +138,8 @@ class Probes {
   }
   /// Whether the point requested as k is in the table.
   bool is_point(std::size_t k) const { return table_.contains(grid_.point(position_[k]), hash_[k]); }
+  /// False only when the point requested as k is not in the table (its hash's tags alone).
+  bool may_be_point(std::size_t k) const { return table_.may_contain(hash_[k]); }
 
  private:
   const forest::Point_table& table_;
@@ -149,8 +151,12 @@ class Probes {
 }  // namespace
 
 // In three waves, each requested before it is looked up: the edge midpoints and face positions (all
-// independent), then the quarter points of the edges whose midpoint exists. The verdict is a union of
+// independent), then the quarter points of the edges whose midpoint may exist. The verdict is a union of
 // axis sets, so a probe whose axes are all in it already cannot change it and is skipped.
+//
+// A midpoint is asked about by its hash's tags only (may_be_point), and confirmed by its key only when a
+// quarter point of its edge is there: most leaves have bisected edges and no quarter points, and the
+// key comparison, two dependent cache misses, was half of the check.
 Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf) {
   static const Probe_tables tables;
   const Element& element = forest.node(leaf).element;
@@ -173,7 +179,7 @@ Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf) {
   }
   unsigned quarters = 0;  // bit 2 k + i: quarter i of edge k is a lattice point on a bisected edge
   for (int k = 0; k < set.edge_count; ++k) {
-    if (((midpoints >> k) & 1u) == 0 || !probes.is_point(static_cast<std::size_t>(k))) continue;
+    if (((midpoints >> k) & 1u) == 0 || !probes.may_be_point(static_cast<std::size_t>(k))) continue;
     const Edge_probe& e = set.edges[static_cast<std::size_t>(k)];
     const auto q = quarter_base + 2 * static_cast<std::size_t>(k);
     if (probes.request(q, e.first_quarter)) quarters |= 1u << (2 * k);
@@ -186,7 +192,8 @@ Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf) {
     const auto axes = set.edges[static_cast<std::size_t>(k)].axes;
     if ((bits & axes) == axes) continue;
     const auto q = quarter_base + 2 * static_cast<std::size_t>(k);
-    if (((asked & 1u) != 0 && probes.is_point(q)) || ((asked & 2u) != 0 && probes.is_point(q + 1))) bits |= axes;
+    if (((asked & 1u) != 0 && probes.is_point(q)) || ((asked & 2u) != 0 && probes.is_point(q + 1)))
+      if (probes.is_point(static_cast<std::size_t>(k))) bits |= axes;
   }
   for (int f = 0; f < set.face_count; ++f) {
     const Face_probe& face = set.faces[static_cast<std::size_t>(f)];

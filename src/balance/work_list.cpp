@@ -5,8 +5,8 @@
 // (its edges' midpoints and quarter points, its faces' interior quarter points), and points are never
 // removed. During balance, points appear only as corners of the children of a split leaf S, so they lie
 // in S: a leaf whose verdict was empty can change its mind only after a split of a leaf S whose new
-// points touch it, and such a leaf's box meets S's box. So after each split the work list re-queues the
-// leaves of Forest::leaves_meeting(S's box) whose boxes hold one of the split's new points.
+// points touch it. So after each split the work list re-queues the leaves whose boxes hold one of the
+// split's new points (Forest::leaves_holding).
 #include <algorithm>
 #include <iterator>
 #include <queue>
@@ -23,12 +23,6 @@ using forest::Node_index;
 
 namespace {
 
-bool box_holds(const Lattice_box& box, const Lattice_point& p) {
-  for (int axis = 0; axis < 3; ++axis)
-    if (p[axis] < box.min[axis] || box.max[axis] < p[axis]) return false;
-  return true;
-}
-
 bool box_holds_inside(const Lattice_box& outer, const Lattice_box& inner) {
   for (int axis = 0; axis < 3; ++axis)
     if (inner.min[axis] <= outer.min[axis] || outer.max[axis] <= inner.max[axis]) return false;
@@ -36,21 +30,20 @@ bool box_holds_inside(const Lattice_box& outer, const Lattice_box& inner) {
 }
 
 // The leaves whose verdict the points [first_point, end_point) can have changed, all of them lying in
-// the split leaf `split`: the leaves meeting its box that hold one of the points.
+// the split leaf `split`: the leaves whose boxes hold one of the points (Forest::leaves_holding).
 //
 // They are looked for below the lowest brick ancestor A of the split whose box holds the split's
-// closed box in its interior, and among all leaves (Forest::leaves_meeting) when there is none. A leaf
-// X whose element holds a point p of the split's box is below A: p is interior to A's element (a brick
-// is its box), so X's interior meets A's, and nodes of a forest are nested or interior-disjoint. Below
-// A the same leaves are found as by leaves_meeting, in another order, which the work lists do not
-// depend on (they sort or heap what they queue). The descent from A is shorter than from the roots.
+// closed box in its interior, and among all leaves when there is none. A leaf X whose element holds a
+// point p of the split's box is below A: p is interior to A's element (a brick is its box), so X's
+// interior meets A's, and nodes of a forest are nested or interior-disjoint. Below A the same leaves
+// are found as from the roots, in another order, which the work lists do not depend on (they sort or
+// heap what they queue). The descent from A is shorter than from the roots.
 class Touched_leaves {
  public:
   const std::vector<Node_index>& find(const Forest& forest, Node_index split, std::size_t first_point,
                                       std::size_t end_point) {
     touched_.clear();
-    if (first_point == end_point) return touched_;
-    nearby_.clear();
+    const std::span<const Lattice_point> points(forest.points().data() + first_point, end_point - first_point);
     const Lattice_box& box = forest.node(split).element.box;
     Node_index ancestor = forest.node(split).parent;
     while (ancestor != forest::no_node) {
@@ -59,23 +52,14 @@ class Touched_leaves {
       ancestor = node.parent;
     }
     if (ancestor == forest::no_node)
-      forest.leaves_meeting(box, nearby_);
+      forest.leaves_holding(points, touched_);
     else
-      forest.leaves_meeting(box, ancestor, nearby_);
-    const auto& points = forest.points();
-    for (const Node_index leaf : nearby_) {
-      const Lattice_box& leaf_box = forest.node(leaf).element.box;
-      for (std::size_t k = first_point; k < end_point; ++k)
-        if (box_holds(leaf_box, points[k])) {
-          touched_.push_back(leaf);
-          break;
-        }
-    }
+      forest.leaves_holding(points, ancestor, touched_);
     return touched_;
   }
 
  private:
-  std::vector<Node_index> nearby_, touched_;
+  std::vector<Node_index> touched_;
 };
 
 // Membership flags for a queue of nodes, growing with the forest.

@@ -155,9 +155,31 @@ Node_index Forest::refine(Node_index leaf, Axis_set requested) {
   split_node.first_child = first;
   split_node.child_count = static_cast<std::uint8_t>(children.size());
   split_node.split_axes = axes;
-  for (const auto& child : children)
-    for (const auto& p : element_vertices(child)) points_.insert(p);
+  enter_corners(parent.box, children);
   return first;
+}
+
+// Enters the children's corners in order, so that new points are numbered as a plain insertion of every
+// corner of every child would number them. Corners of the parent's box are skipped: a child corner there
+// is a corner of the parent element (an extreme point of it), which is in the table. The others are
+// hashed and their groups requested before the first is entered, so that their cache misses overlap.
+void Forest::enter_corners(const element::Lattice_box& parent_box, const Children& children) {
+  std::array<Lattice_point, 64> corners;
+  std::array<std::uint64_t, 64> hashes;
+  std::size_t count = 0;
+  for (const auto& child : children)
+    for (const auto& p : element_vertices(child)) {
+      bool parent_corner = true;
+      for (int axis = 0; axis < 3; ++axis)
+        parent_corner = parent_corner && (p[axis] == parent_box.min[axis] || p[axis] == parent_box.max[axis]);
+      if (parent_corner) continue;
+      if (count == corners.size()) throw Internal_error("forest: a split with more than 64 child corners");
+      corners[count] = p;
+      hashes[count] = point_table_hash(p);
+      points_.prefetch(hashes[count]);
+      ++count;
+    }
+  for (std::size_t k = 0; k < count; ++k) points_.insert(corners[k], hashes[k]);
 }
 
 bool Forest::precedes(Node_index a, Node_index b) const {

@@ -55,31 +55,59 @@ void Forest::build_root_clusters(std::size_t cluster, std::size_t begin, std::si
   build_root_clusters(2 * cluster + 2, middle, end);
 }
 
-void Forest::leaves_meeting(const Lattice_box& box, std::vector<Node_index>& out) const {
-  if (root_count_ != 0) collect_roots_meeting(box, 0, 0, root_count_, out);
+namespace {
+
+bool box_holds_any(const Lattice_box& box, std::span<const Lattice_point> points) {
+  for (const Lattice_point& p : points) {
+    bool inside = true;
+    for (int axis = 0; axis < 3; ++axis) inside = inside && box.min[axis] <= p[axis] && p[axis] <= box.max[axis];
+    if (inside) return true;
+  }
+  return false;
 }
 
-void Forest::collect_roots_meeting(const Lattice_box& box, std::size_t cluster, std::size_t begin, std::size_t end,
-                                   std::vector<Node_index>& out) const {
-  if (!boxes_meet(root_clusters_[cluster], box)) return;
+}  // namespace
+
+template <class Meets>
+void Forest::collect_roots(const Meets& meets, std::size_t cluster, std::size_t begin, std::size_t end,
+                           std::vector<Node_index>& out) const {
+  if (!meets(root_clusters_[cluster])) return;
   if (end - begin <= roots_per_cluster) {
-    for (std::size_t k = begin; k < end; ++k) leaves_meeting(box, root_order_[k], out);
+    for (std::size_t k = begin; k < end; ++k) collect_leaves(meets, root_order_[k], out);
     return;
   }
   const std::size_t middle = begin + (end - begin) / 2;
-  collect_roots_meeting(box, 2 * cluster + 1, begin, middle, out);
-  collect_roots_meeting(box, 2 * cluster + 2, middle, end, out);
+  collect_roots(meets, 2 * cluster + 1, begin, middle, out);
+  collect_roots(meets, 2 * cluster + 2, middle, end, out);
 }
 
-void Forest::leaves_meeting(const Lattice_box& box, Node_index n, std::vector<Node_index>& out) const {
+template <class Meets>
+void Forest::collect_leaves(const Meets& meets, Node_index n, std::vector<Node_index>& out) const {
   const Forest_node& node = nodes_[n];
-  if (!boxes_meet(node.element.box, box)) return;
+  if (!meets(node.element.box)) return;
   if (node.is_leaf()) {
     out.push_back(n);
     return;
   }
   for (Node_index child = node.first_child; child < node.first_child + node.child_count; ++child)
-    leaves_meeting(box, child, out);
+    collect_leaves(meets, child, out);
+}
+
+void Forest::leaves_meeting(const Lattice_box& box, std::vector<Node_index>& out) const {
+  if (root_count_ != 0) collect_roots([&](const Lattice_box& b) { return boxes_meet(b, box); }, 0, 0, root_count_, out);
+}
+
+void Forest::leaves_meeting(const Lattice_box& box, Node_index n, std::vector<Node_index>& out) const {
+  collect_leaves([&](const Lattice_box& b) { return boxes_meet(b, box); }, n, out);
+}
+
+void Forest::leaves_holding(std::span<const Lattice_point> points, std::vector<Node_index>& out) const {
+  if (root_count_ != 0 && !points.empty())
+    collect_roots([&](const Lattice_box& b) { return box_holds_any(b, points); }, 0, 0, root_count_, out);
+}
+
+void Forest::leaves_holding(std::span<const Lattice_point> points, Node_index n, std::vector<Node_index>& out) const {
+  if (!points.empty()) collect_leaves([&](const Lattice_box& b) { return box_holds_any(b, points); }, n, out);
 }
 
 }  // namespace metree::forest

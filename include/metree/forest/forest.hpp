@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "metree/element/element.hpp"
@@ -126,15 +127,28 @@ class Forest {
   /// The same below node n (n included): the leaves of n's subtree whose closed boxes meet `box`.
   void leaves_meeting(const element::Lattice_box& box, Node_index n, std::vector<Node_index>& out) const;
 
+  /// Appends to `out` every leaf whose closed box holds one of `points`, in the order of leaves_meeting.
+  /// The descent enters only nodes whose boxes hold one of them: a split's neighbours that hold none of
+  /// its new points are never visited, where leaves_meeting of its box lists them all.
+  void leaves_holding(std::span<const Lattice_point> points, std::vector<Node_index>& out) const;
+  /// The same below node n (n included).
+  void leaves_holding(std::span<const Lattice_point> points, Node_index n, std::vector<Node_index>& out) const;
+
   /// Depth-first order of two leaves (or of any two nodes neither of which is an ancestor of the other).
   bool precedes(Node_index a, Node_index b) const;
 
   Forest_counts counts() const;
 
  private:
+  void enter_corners(const element::Lattice_box& parent_box, const element::Children& children);
   void build_root_clusters(std::size_t cluster, std::size_t begin, std::size_t end);
-  void collect_roots_meeting(const element::Lattice_box& box, std::size_t cluster, std::size_t begin,
-                             std::size_t end, std::vector<Node_index>& out) const;
+  // The leaves below the roots, or below n, whose boxes pass `meets` (true for every ancestor's box of a
+  // box it is true for). Defined and instantiated in leaf_search.cpp only.
+  template <class Meets>
+  void collect_roots(const Meets& meets, std::size_t cluster, std::size_t begin, std::size_t end,
+                     std::vector<Node_index>& out) const;
+  template <class Meets>
+  void collect_leaves(const Meets& meets, Node_index n, std::vector<Node_index>& out) const;
 
   std::vector<Forest_node> nodes_;
   std::size_t root_count_ = 0;
