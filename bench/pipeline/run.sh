@@ -4,7 +4,8 @@
 # the same device as a .poly; then the octree baselines (--isotropic) of mosfet and of the paper's CMOS.
 # Prints a Markdown table of points, cells, seconds per stage, peak MB and the points-per-second ratio
 # metree / TetGen. A benchmark, not a test.
-#   bash bench/pipeline/run.sh            # mosfet at three densities (to about 10^5 points), mct at two, the octrees
+#   bash bench/pipeline/run.sh            # mosfet at three densities (to about 10^5 points), mct at two, the octrees,
+#                                         # and the p4est balance comparison (bench/run.sh --balance-only)
 #   bash bench/pipeline/run.sh --quick    # the two smallest densities of mosfet
 #   bash bench/pipeline/run.sh --huge     # also mosfet at --max-size 0.03, 0.02 and 0.02,0.01,0.02 (10^6 points)
 #   bash bench/pipeline/run.sh --million  # only the last of those
@@ -84,3 +85,24 @@ if [ "$mode" != --quick ] && [ "$mode" != --million ]; then
   run examples/mosfet.toml "mosfet --isotropic (the octree)" --isotropic
   run examples/paper/cmos.toml "paper/cmos --isotropic (Table 1's octree baseline)" --isotropic
 fi
+
+# The balance row: 10^6 random octree leaves through metree::balance and p4est's p8est_balance in one
+# process (bench/run.sh --balance-only, bench/README.md), with the ratio of their CPU seconds.
+if [ "$mode" != --quick ] && [ "$mode" != --million ]; then
+  echo
+  echo "| balance (bench/run.sh --balance-only) | leaves before -> after | leaf checks | metree CPU s | metree B/leaf | p4est leaves after | p4est CPU s | p4est B/leaf | metree/p4est CPU s |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+  bash bench/run.sh --balance-only | python3 -c '
+import re, sys
+text = sys.stdin.read()
+before, after, checks = re.search(r"leaves before (\d+), after (\d+) .*leaf checks (\d+)", text).groups()
+cpu = re.findall(r"^  cpu ([\d.]+) s", text, re.M)
+together = re.search(r"together ([\d.]+); points", text).group(1)
+p4est_after = re.findall(r"leaves before \d+, after (\d+)", text)[1]
+p4est_bytes = re.search(r"bytes/leaf ([\d.]+) \(p8est_memory_used\)", text).group(1)
+ratio = re.search(r"ratio metree seconds / p4est seconds: ([\d.]+) \(cpu\)", text).group(1)
+print(f"| 10^6 random octree leaves | {int(before):,} -> {int(after):,} | {int(checks):,} | {cpu[0]} | {together} | "
+      f"{int(p4est_after):,} | {cpu[1]} | {p4est_bytes} | {ratio} |")
+'
+fi
+

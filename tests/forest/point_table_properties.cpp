@@ -6,6 +6,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 
 #include "metree/forest.hpp"
@@ -91,6 +92,53 @@ RC_GTEST_PROP(PointTableProperties, LeavesMeetingEqualsAFilterOverAllLeaves, ())
   std::sort(expected.begin(), expected.end());
   RC_CLASSIFY(expected.empty(), "meets nothing");
   RC_ASSERT(found == expected);
+}
+
+// FOR-8: leaves_holding finds exactly the leaves whose closed boxes hold one of the points, from the roots
+// and below any node, in the order leaves_meeting of their bounding box lists them. The points are
+// corners and quarter positions of random leaves (on boxes' boundaries, where the pruning decides) and,
+// now and then, a point outside every root.
+RC_GTEST_PROP(PointTableProperties, LeavesHoldingEqualsAFilterOverAllLeaves, ()) {
+  const auto c = *forest_case();
+  Forest forest(c.roots);
+  apply_steps(forest, *random_steps());
+  const auto leaves = forest.leaves();
+  const auto count = *uniform_in_range<std::size_t>(0, 6);
+  std::vector<Lattice_point> points;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Lattice_box& b = forest.node(leaves[*uniform_in_range<std::size_t>(0, leaves.size())]).element.box;
+    Lattice_point p;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int quarter = *uniform_in_range(0, 5);
+      p[axis] = b.min[axis] + (b.max[axis] - b.min[axis]) / 4 * quarter;
+    }
+    if (*uniform_in_range(0, 8) == 0) p[0] = -(Lattice_coordinate{1} << 40);
+    points.push_back(p);
+  }
+  const Node_index below = *uniform_in_range<Node_index>(0, static_cast<Node_index>(forest.node_count()));
+  const auto holds = [&](Node_index leaf) {
+    const Lattice_box& b = forest.node(leaf).element.box;
+    return std::any_of(points.begin(), points.end(), [&](const Lattice_point& p) {
+      for (int axis = 0; axis < 3; ++axis)
+        if (p[axis] < b.min[axis] || b.max[axis] < p[axis]) return false;
+      return true;
+    });
+  };
+  // Expected: leaves_meeting of a box around everything, filtered, which keeps its order.
+  const Lattice_box everything{{{-(Lattice_coordinate{1} << 41), -(Lattice_coordinate{1} << 41), -(Lattice_coordinate{1} << 41)}},
+                               {{Lattice_coordinate{1} << 41, Lattice_coordinate{1} << 41, Lattice_coordinate{1} << 41}}};
+  std::vector<Node_index> all, all_below, expected, expected_below;
+  forest.leaves_meeting(everything, all);
+  forest.leaves_meeting(everything, below, all_below);
+  std::copy_if(all.begin(), all.end(), std::back_inserter(expected), holds);
+  std::copy_if(all_below.begin(), all_below.end(), std::back_inserter(expected_below), holds);
+  std::vector<Node_index> found, found_below;
+  forest.leaves_holding(points, found);
+  forest.leaves_holding(points, below, found_below);
+  RC_CLASSIFY(expected.empty(), "holds nothing");
+  RC_CLASSIFY(expected.size() > 4, "many");
+  RC_ASSERT(found == expected);
+  RC_ASSERT(found_below == expected_below);
 }
 
 // Many roots, so that the bounding-box tree over the roots has several levels: a 5x4x3 block of bricks.
