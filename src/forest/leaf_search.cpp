@@ -57,13 +57,14 @@ void Forest::build_root_clusters(std::size_t cluster, std::size_t begin, std::si
 
 namespace {
 
+// Without early exits: the points are a split's new ones (at most a few dozen), and the branches of a
+// short-circuit test were mispredicted on nearly every point.
 bool box_holds_any(const Lattice_box& box, std::span<const Lattice_point> points) {
-  for (const Lattice_point& p : points) {
-    bool inside = true;
-    for (int axis = 0; axis < 3; ++axis) inside = inside && box.min[axis] <= p[axis] && p[axis] <= box.max[axis];
-    if (inside) return true;
-  }
-  return false;
+  bool any = false;
+  for (const Lattice_point& p : points)
+    any |= (box.min[0] <= p[0]) & (p[0] <= box.max[0]) & (box.min[1] <= p[1]) & (p[1] <= box.max[1]) &
+           (box.min[2] <= p[2]) & (p[2] <= box.max[2]);
+  return any;
 }
 
 }  // namespace
