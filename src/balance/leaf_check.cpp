@@ -156,7 +156,7 @@ class Probes {
 //
 // A midpoint is asked about by its hash's tags only (may_be_point), and confirmed by its key only when a
 // quarter point of its edge is there: most leaves have bisected edges and no quarter points, and the
-// key comparison, two dependent cache misses, was half of the check.
+// key comparison, two dependent cache misses, would be half of the check.
 Axis_set overrefined_edge_axes(const Forest& forest, Node_index leaf) {
   static const Probe_tables tables;
   const Element& element = forest.node(leaf).element;

@@ -58,7 +58,7 @@ void Forest::build_root_clusters(std::size_t cluster, std::size_t begin, std::si
 namespace {
 
 // Without early exits: the points are a split's new ones (at most a few dozen), and the branches of a
-// short-circuit test were mispredicted on nearly every point.
+// short-circuit test would be mispredicted on nearly every point.
 bool box_holds_any(const Lattice_box& box, std::span<const Lattice_point> points) {
   bool any = false;
   for (const Lattice_point& p : points)

@@ -10,7 +10,7 @@
 // the same cache line, only when the group is full. An absent point, balance's usual question, costs one
 // read of a 2-byte-per-slot array; a tag matches an absent point's in about 1 of 16,000 look-ups, so the
 // point number and the key (two more cache misses) are read almost only for points that are there.
-// (With 7-bit tags those false matches were a third of balance's leaf check.) Points are never removed.
+// (With 7-bit tags the false matches would be a third of balance's leaf check.) Points are never removed.
 #include <bit>
 #include <cstddef>
 #include <cstring>
@@ -36,8 +36,8 @@ inline std::uint64_t point_table_hash_term(int axis, Lattice_coordinate c) {
   return static_cast<std::uint64_t>(c) * multipliers[axis];
 }
 inline std::uint64_t point_table_hash_finish(std::uint64_t h) {
-  // Moves the mixed high bits down, where the 32-bit tag is taken; the top bits (the slot index) then
-  // depend on every coordinate bit.
+  // Moves the mixed high bits down, where the tag is taken (the low 15 bits); the top bits (the group)
+  // then depend on every coordinate bit.
   h ^= h >> 29;
   h *= 0xbf58476d1ce4e5b9ULL;
   h ^= h >> 32;
