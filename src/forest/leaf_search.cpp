@@ -60,11 +60,14 @@ namespace {
 // Without early exits: the points are a split's new ones (at most a few dozen), and the branches of a
 // short-circuit test would be mispredicted on nearly every point.
 bool box_holds_any(const Lattice_box& box, std::span<const Lattice_point> points) {
-  bool any = false;
+  const auto between = [](Lattice_coordinate low, Lattice_coordinate x, Lattice_coordinate high) {
+    return static_cast<unsigned>(low <= x) & static_cast<unsigned>(x <= high);
+  };
+  unsigned any = 0;
   for (const Lattice_point& p : points)
-    any |= (box.min[0] <= p[0]) & (p[0] <= box.max[0]) & (box.min[1] <= p[1]) & (p[1] <= box.max[1]) &
-           (box.min[2] <= p[2]) & (p[2] <= box.max[2]);
-  return any;
+    any |= between(box.min[0], p[0], box.max[0]) & between(box.min[1], p[1], box.max[1]) &
+           between(box.min[2], p[2], box.max[2]);
+  return any != 0;
 }
 
 }  // namespace
