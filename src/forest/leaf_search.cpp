@@ -32,6 +32,19 @@ Lattice_box enclosing(const Lattice_box& a, const Lattice_box& b) {
 Lattice_coordinate centre(const Lattice_box& box, int axis) { return (box.min[axis] >> 1) + (box.max[axis] >> 1); }
 Lattice_coordinate half_extent(const Lattice_box& box, int axis) { return (box.max[axis] >> 1) - (box.min[axis] >> 1); }
 
+// Without early exits: the points are a split's new ones (at most a few dozen), and the branches of a
+// short-circuit test would be mispredicted on nearly every point.
+bool box_holds_any(const Lattice_box& box, std::span<const Lattice_point> points) {
+  const auto between = [](Lattice_coordinate low, Lattice_coordinate x, Lattice_coordinate high) {
+    return static_cast<unsigned>(low <= x) & static_cast<unsigned>(x <= high);
+  };
+  unsigned any = 0;
+  for (const Lattice_point& p : points)
+    any |= between(box.min[0], p[0], box.max[0]) & between(box.min[1], p[1], box.max[1]) &
+           between(box.min[2], p[2], box.max[2]);
+  return any != 0;
+}
+
 }  // namespace
 
 void Forest::build_root_clusters(std::size_t cluster, std::size_t begin, std::size_t end) {
@@ -54,23 +67,6 @@ void Forest::build_root_clusters(std::size_t cluster, std::size_t begin, std::si
   build_root_clusters(2 * cluster + 1, begin, middle);
   build_root_clusters(2 * cluster + 2, middle, end);
 }
-
-namespace {
-
-// Without early exits: the points are a split's new ones (at most a few dozen), and the branches of a
-// short-circuit test would be mispredicted on nearly every point.
-bool box_holds_any(const Lattice_box& box, std::span<const Lattice_point> points) {
-  const auto between = [](Lattice_coordinate low, Lattice_coordinate x, Lattice_coordinate high) {
-    return static_cast<unsigned>(low <= x) & static_cast<unsigned>(x <= high);
-  };
-  unsigned any = 0;
-  for (const Lattice_point& p : points)
-    any |= between(box.min[0], p[0], box.max[0]) & between(box.min[1], p[1], box.max[1]) &
-           between(box.min[2], p[2], box.max[2]);
-  return any != 0;
-}
-
-}  // namespace
 
 template <class Meets>
 void Forest::collect_roots(const Meets& meets, std::size_t cluster, std::size_t begin, std::size_t end,

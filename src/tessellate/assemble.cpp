@@ -18,7 +18,7 @@ namespace {
 // The forest's points in physical coordinates. A tensor grid's points share few coordinates per axis,
 // so each distinct coordinate is converted once (four rational operations) and then copied.
 std::vector<Rational_point> physical_points(const Forest& forest, const Lattice_frame& frame, unsigned threads) {
-  const auto& lattice = forest.points();
+  const std::vector<Lattice_point>& lattice = forest.points();
   std::array<std::vector<Lattice_coordinate>, 3> coordinates;
   std::array<std::vector<Rational>, 3> values;
   for (int axis = 0; axis < 3; ++axis) {

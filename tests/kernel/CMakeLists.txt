@@ -1,5 +1,5 @@
 metree_stage_tests(kernel decimal_test.cpp elementary_enclosures_test.cpp lattice_test.cpp polytope_test.cpp predicates_test.cpp
-                   vector_test.cpp huge_page_allocator_test.cpp)
+                   vector_test.cpp)
 # The elementary enclosures are judged against MPFR.
 find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)

@@ -42,9 +42,6 @@ struct Forest_node {
   friend bool operator==(const Forest_node&, const Forest_node&) = default;
 };
 
-/// The nodes in index order (huge pages when big: every stage reads them at random).
-using Node_list = std::vector<Forest_node, kernel::Huge_page_allocator<Forest_node>>;
-
 /// A good 64-bit mix of the three coordinates (splitmix64 finaliser on each, combined), for
 /// std::unordered_map keyed by lattice points; the forest's own table uses point_table_hash.
 struct Lattice_point_hash {
@@ -96,7 +93,7 @@ class Forest {
   std::size_t root_count() const { return root_count_; }
   std::size_t node_count() const { return nodes_.size(); }
   const Forest_node& node(Node_index n) const { return nodes_[n]; }
-  const Node_list& nodes() const { return nodes_; }
+  const std::vector<Forest_node>& nodes() const { return nodes_; }
 
   /// The leaves in depth-first order: roots in order, children in split-table order. This order depends
   /// only on the tree, not on the order in which it was refined.
@@ -121,7 +118,7 @@ class Forest {
   const Point_table& point_table() const { return points_; }
   std::size_t point_count() const { return points_.size(); }
   /// The points in order of their numbers.
-  const Point_list& points() const { return points_.points(); }
+  const std::vector<Lattice_point>& points() const { return points_.points(); }
 
   /// Appends to `out` every leaf whose closed box meets the closed box `box` (a superset of the leaves
   /// whose closed element meets it), in no particular order. Balance uses it to find the leaves a split
@@ -153,7 +150,7 @@ class Forest {
   template <class Meets>
   void collect_leaves(const Meets& meets, Node_index n, std::vector<Node_index>& out) const;
 
-  Node_list nodes_;
+  std::vector<Forest_node> nodes_;
   std::size_t root_count_ = 0;
   Point_table points_;
   // The roots as a binary tree of bounding boxes: cluster c covers root_order_[begin, end), its halves

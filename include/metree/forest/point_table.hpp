@@ -18,14 +18,11 @@
 #include <optional>
 #include <vector>
 
-#include "metree/kernel/huge_page_allocator.hpp"
 #include "metree/kernel/lattice.hpp"
 
 namespace metree::forest {
 
 using Point_number = std::uint32_t;
-/// The points in order of their numbers (huge pages for the big ones: balance reads keys at random).
-using Point_list = std::vector<Lattice_point, kernel::Huge_page_allocator<Lattice_point>>;
 
 /// point_table_hash in two steps, for callers that hash many points sharing coordinates (a leaf check
 /// asks about up to 84 points on a 5 x 5 x 5 grid of 15 coordinates): the contribution of one coordinate,
@@ -87,7 +84,7 @@ class Point_table {
 
   std::size_t size() const { return points_.size(); }
   /// The points in order of their numbers.
-  const Point_list& points() const { return points_; }
+  const std::vector<Lattice_point>& points() const { return points_; }
   /// Bytes held: the control words, the slots' numbers and the point list (capacities).
   std::size_t bytes() const;
 
@@ -145,9 +142,9 @@ class Point_table {
   void place(std::size_t number, std::uint64_t hash);
   void grow();
 
-  std::vector<std::uint16_t, kernel::Huge_page_allocator<std::uint16_t>> control_;
-  std::vector<Point_number, kernel::Huge_page_allocator<Point_number>> numbers_;
-  Point_list points_;
+  std::vector<std::uint16_t> control_;
+  std::vector<Point_number> numbers_;
+  std::vector<Lattice_point> points_;
   int shift_;  // 64 - log2(slot count): the group is the hash's top bits
 };
 
