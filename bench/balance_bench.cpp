@@ -29,16 +29,19 @@ struct Options {
   std::size_t reference_leaves = 100'000;  // balance_reference is one full pass per round: quick size only
   bool isotropic = true;                   // the leaf-for-leaf comparison with p4est
   bool balance_only = false;               // metree::balance and p4est only (for perf record)
+  bool anisotropic = true;                 // the doping case, anisotropic against isotropic refinement
 };
 
 [[noreturn]] void usage(const char* program, int status) {
   std::fprintf(status == 0 ? stdout : stderr,
-               "usage: %s [--leaves N] [--quick] [--seed S] [--reference-leaves N] [--no-isotropic] [--balance-only]\n"
+               "usage: %s [--leaves N] [--quick] [--seed S] [--reference-leaves N] [--no-isotropic] [--no-anisotropic]\n"
+               "       [--balance-only]\n"
                "  --leaves N            leaves of the random octree before balance (default 1000000)\n"
                "  --quick               --leaves 100000\n"
                "  --seed S              seed of the random refinement (default 20261213)\n"
                "  --reference-leaves N  size for balance_reference (default 100000; 0 skips it)\n"
                "  --no-isotropic        skip the isotropic Algorithm 2 compared leaf by leaf with p4est\n"
+               "  --no-anisotropic      skip the doping case refined anisotropically and isotropically\n"
                "  --balance-only        metree::balance and p4est's balance, with the ratio; no checker, no\n"
                "                        agreement, no other balances (to profile: perf record ... --balance-only)\n",
                program);
@@ -66,6 +69,8 @@ Options parse(int argc, char** argv) {
       options.reference_leaves = number();
     else if (arg == "--no-isotropic")
       options.isotropic = false;
+    else if (arg == "--no-anisotropic")
+      options.anisotropic = false;
     else if (arg == "--balance-only")
       options.balance_only = true;
     else if (arg == "--help" || arg == "-h")
@@ -82,6 +87,21 @@ double peak_megabytes() {
   rusage self{};
   getrusage(RUSAGE_SELF, &self);
   return static_cast<double>(self.ru_maxrss) / 1024.0;
+}
+
+// The benchmark's cross-checks (p4est's replay and verdict, the checker, the leaf-for-leaf and node-for-node
+// comparisons): each prints its answer, and any "NO" makes the exit status 1, so that a ctest at a small
+// size (bench/CMakeLists.txt) fails when an implementation stops agreeing. Times are never judged.
+bool all_agree = true;
+
+const char* verdict(bool agrees) {
+  all_agree = all_agree && agrees;
+  return agrees ? "yes" : "NO";
+}
+
+int finish() {
+  if (!all_agree) std::fprintf(stderr, "metree_balance_bench: a cross-check above answered NO\n");
+  return all_agree ? 0 : 1;
 }
 
 int max_level(const Forest& forest) {
@@ -153,7 +173,7 @@ int main(int argc, char** argv) {
     const Stopwatch check_watch;
     const std::size_t overrefined = overrefined_leaves(forest).size();
     std::printf("  1-irregular by the checker overrefined_leaves: %s (%zu over-refined leaves, cpu %.3f s)\n",
-                overrefined == 0 ? "yes" : "NO", overrefined, check_watch.elapsed().cpu);
+                verdict(overrefined == 0), overrefined, check_watch.elapsed().cpu);
     metree_cubes = leaf_keys(forest, non_cubes);
     std::printf("  leaves that are not cubes (split across one or two axes only): %zu of %zu\n", non_cubes,
                 counts.leaves);
@@ -164,20 +184,20 @@ int main(int argc, char** argv) {
   const P4est_result p4 = p4est_balance_replay(internal_keys(forest, nodes_before), leaf_keys_at(forest, nodes_before));
   std::printf("\n== p4est 2.2: p8est_balance(p8est, P8EST_CONNECT_EDGE, NULL), one tree, one MPI process\n");
   std::printf("  replayed octree: %zu leaves, the same leaves as metree's: %s (cpu %.3f s to refine)\n",
-              p4.leaves_before, p4.replay_matches ? "yes" : "NO", p4.refine.cpu);
+              p4.leaves_before, verdict(p4.replay_matches), p4.refine.cpu);
   std::printf("  leaves before %zu, after %zu (x%.2f)\n", p4.leaves_before, p4.leaves_after,
               static_cast<double>(p4.leaves_after) / static_cast<double>(p4.leaves_before));
   std::printf("  cpu %.3f s (wall %.3f s), %.0f balanced leaves per cpu second\n", p4.balance.cpu,
               p4.balance.wall, static_cast<double>(p4.leaves_after) / p4.balance.cpu);
   std::printf("  bytes/leaf %.1f (p8est_memory_used), p8est_is_balanced(EDGE): %s\n",
               static_cast<double>(p4.memory_bytes) / static_cast<double>(p4.leaves_after),
-              p4.is_balanced ? "yes" : "NO");
+              verdict(p4.is_balanced));
   std::printf("  ratio metree seconds / p4est seconds: %.1f (cpu), %.1f (wall)\n", metree_seconds.cpu / p4.balance.cpu,
               metree_seconds.wall / p4.balance.wall);
   std::printf("  ratio per balanced leaf (metree s/leaf over p4est s/leaf, cpu): %.1f\n",
               (metree_seconds.cpu / static_cast<double>(counts.leaves)) /
                   (p4.balance.cpu / static_cast<double>(p4.leaves_after)));
-  if (options.balance_only) return 0;
+  if (options.balance_only) return finish();
 
   // 3. Do the two agree? metree splits an over-refined leaf only across the axes of its offending edges,
   // p4est always into eight; on an octree both must agree once metree splits into eight too.
@@ -206,7 +226,7 @@ int main(int argc, char** argv) {
     std::size_t iso_non_cubes = 0;
     const bool same = leaf_keys(iso, iso_non_cubes) == p4.balanced_leaves && iso_non_cubes == 0;
     std::printf("  isotropic Algorithm 2 (every split into eight) equals p4est leaf for leaf: %s\n",
-                same ? "yes" : "NO");
+                verdict(same));
   }
 
   // 4. The other two implementations of Algorithm 2 (include/metree/balance.hpp).
@@ -223,16 +243,18 @@ int main(int argc, char** argv) {
     std::printf("  at %zu leaves:\n", small.target_leaves);
     print_balance("  balance (work list)", work, metree::balance::balance);
     print_balance("  balance_reference", reference, balance_reference);
-    std::printf("  the same forest: %s\n", work.nodes() == reference.nodes() ? "yes" : "NO");
+    std::printf("  the same forest: %s\n", verdict(work.nodes() == reference.nodes()));
     print_balance("  balance_synchronous", synchronous, synchronous_on_one_thread);
     print_balance("  balance_synchronous_reference", synchronous_reference, balance_synchronous_reference);
-    std::printf("  the same forest: %s\n", synchronous.nodes() == synchronous_reference.nodes() ? "yes" : "NO");
+    std::printf("  the same forest: %s\n", verdict(synchronous.nodes() == synchronous_reference.nodes()));
   }
 
-  std::printf("\n== anisotropic\n  ");
-  report_anisotropic_case(Forest({{Element{Element_type::brick, 0,
-                                           Lattice_box{{{0, 0, 0}}, {{root_side, root_side, root_side}}}},
-                                   0}}));
+  if (options.anisotropic) {
+    std::printf("\n== anisotropic\n  ");
+    report_anisotropic_case(Forest({{Element{Element_type::brick, 0,
+                                             Lattice_box{{{0, 0, 0}}, {{root_side, root_side, root_side}}}},
+                                     0}}));
+  }
   std::printf("\npeak RSS of the whole run %.1f MB\n", peak_megabytes());
-  return 0;
+  return finish();
 }

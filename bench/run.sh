@@ -8,22 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash scripts/setup.sh  # the library's own packages (idempotent, silent when all are there)
-
-# Only the benchmark needs these, so scripts/setup.sh does not install them: Debian's p4est 2.2 is
-# built with OpenMPI, and its sc.h includes <mpi.h>, which comes with libopenmpi-dev.
-packages=(libp4est-dev libopenmpi-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -ne 0 ]; then
-  echo "bench: installing ${missing[*]}"
-  if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+bash scripts/setup.sh  # the packages, p4est and OpenMPI's headers among them (idempotent, silent when all are there)
 
 # Release at -O2 rather than CMake's -O3: the project builds warning-free (-Werror) at -O2, the level of
 # its presets; at -O3 gcc 12 reports false -Wrestrict and -Wmaybe-uninitialized inside std::string in

@@ -17,6 +17,7 @@ packages=(
   pybind11-dev python3-dev                         # the Python module (python/, docs/python.md)
   python3-numpy python3-pytest                     # its arrays and its tests (tests/python)
   python3-matplotlib                               # docs/figures (scripts/figures.py, its test)
+  libp4est-dev libopenmpi-dev                      # bench/: p4est's balance, built and cross-checked in ctest
 )
 
 missing=()
