@@ -165,6 +165,12 @@ int main(int argc, char** argv) {
               counts.bytes_per_leaf, static_cast<double>(counts.point_table_bytes) / static_cast<double>(counts.leaves),
               static_cast<double>(counts.node_bytes + counts.point_table_bytes) / static_cast<double>(counts.leaves),
               counts.points);
+  const double leaves = static_cast<double>(counts.leaves);
+  std::printf("  in use, without the vectors' spare capacity: nodes %zu x %zu B = %.1f B/leaf, point coordinates "
+              "%zu x %zu B = %.1f B/leaf\n",
+              counts.nodes, sizeof(Forest_node), static_cast<double>(counts.nodes * sizeof(Forest_node)) / leaves,
+              counts.points, sizeof(metree::Lattice_point),
+              static_cast<double>(counts.points * sizeof(metree::Lattice_point)) / leaves);
   std::printf("  peak RSS %.1f MB, %.0f bytes per balanced leaf (the forest, grown in place, and balance's work list)\n",
               metree_peak, metree_peak * 1024 * 1024 / static_cast<double>(counts.leaves));
   std::size_t non_cubes = 0;
