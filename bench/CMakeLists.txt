@@ -20,8 +20,9 @@ add_executable(metree_balance_bench balance_bench.cpp octree.cpp p4est_replay.cp
 target_link_libraries(metree_balance_bench PRIVATE metree::metree metree_warnings metree_bench_p4est)
 
 if(METREE_BUILD_TESTS)
-  # Two seconds: p4est's replay and verdict, the checker, the isotropic run leaf for leaf against p4est,
-  # and balance and balance_synchronous node for node against their references. No time is judged.
+  # About 10 s in the ci build (its expensive checks), 2 s in Release: p4est's replay and verdict, the
+  # checker, the isotropic run leaf for leaf against p4est, and balance and balance_synchronous node for
+  # node against their references. No time is judged.
   add_test(NAME bench.balance.cross_checks
            COMMAND metree_balance_bench --leaves 20000 --reference-leaves 5000 --no-anisotropic)
 endif()
