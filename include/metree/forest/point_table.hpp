@@ -94,10 +94,6 @@ class Point_table {
   static constexpr std::uint16_t empty = 0x8000;
   static constexpr std::size_t group_size = 4;
 
-  // Three comparisons; the defaulted operator== goes through a memcmp call.
-  static bool is_same_point(const Lattice_point& a, const Lattice_point& b) {
-    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-  }
   static std::uint16_t tag_of(std::uint64_t hash) { return static_cast<std::uint16_t>(hash & 0x7fff); }
   // The first slot of the group where the probe for this hash starts: the hash's top bits, rounded
   // down to a multiple of the group size.
@@ -127,7 +123,7 @@ class Point_table {
       const std::uint64_t word = group_word(g);
       for (std::uint64_t m = matching(word, tag); m != 0; m &= m - 1) {
         const std::size_t slot = g + slot_of(m);
-        if (is_same_point(points_[numbers_[slot]], p)) return slot;
+        if (points_[numbers_[slot]] == p) return slot;
       }
       if ((word & highs) != 0) return absent;  // an empty slot ends the probe: p would have been put there
     }
